@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(courier VERSION 0.1 LANGUAGES CXX)
+
+# courier: a simulator of Boddy & Dean's robot courier. See README.md and
+# DESIGN (../shared/DESIGN.md). Dependencies run one way:
+#   scheduling, planners  <-  sim (kernel, world, execution)  <-  tools (CLI)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(COURIER_WERROR "Treat warnings as errors" ON)
+option(COURIER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(COURIER_BENCHMARKS "Build the Google Benchmark suite" OFF)
+set(COURIER_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
+    CACHE PATH "Reference data (TSPLIB, Moving AI maps)")
+
+find_package(Boost 1.74 REQUIRED CONFIG COMPONENTS headers graph)
+find_package(yaml-cpp REQUIRED CONFIG)
+find_package(spdlog REQUIRED CONFIG)
+find_package(fmt REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+
+if(COURIER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Warnings are set per target, so that third-party headers stay theirs.
+function(courier_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
+                         $<$<BOOL:${COURIER_WERROR}>:-Werror>)
+endfunction()
+
+add_subdirectory(scheduling)
+add_subdirectory(planners)
+add_subdirectory(sim)
+add_subdirectory(tools)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(doctest REQUIRED CONFIG)
+  add_subdirectory(tests)
+endif()
+if(COURIER_BENCHMARKS)
+  find_package(benchmark REQUIRED CONFIG)
+  add_subdirectory(tools/benchmarks)
+endif()

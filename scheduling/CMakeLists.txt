@@ -1,0 +1,13 @@
+# Pure computation: performance profiles in, deliberation schedules out.
+# Includes nothing of ours.
+add_library(courier_scheduling
+  path_profile.cpp
+  tour_profile.cpp
+  sched1.cpp
+  sched2.cpp
+  pr3.cpp
+  baselines.cpp
+  feasibility.cpp)
+add_library(courier::scheduling ALIAS courier_scheduling)
+target_include_directories(courier_scheduling PUBLIC ${PROJECT_SOURCE_DIR})
+courier_warnings(courier_scheduling)

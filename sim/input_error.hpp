@@ -1,0 +1,41 @@
+// Bad input as a value: which file, where in it, and what was expected.
+//
+// Loaders of user files (maps, scenarios, profiles, TSPLIB) report problems
+// with this type; the CLI prints `what()` on one line and exits with status 2.
+// Programmer errors are asserts, never InputErrors.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace courier {
+
+class InputError : public std::runtime_error {
+ public:
+  // line and column count from 1; 0 means "not applicable" and is omitted.
+  InputError(std::string file, int line, int column, const std::string& message)
+      : std::runtime_error(format(file, line, column, message)),
+        file_(std::move(file)),
+        line_(line),
+        column_(column) {}
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  int column() const { return column_; }
+
+ private:
+  static std::string format(const std::string& file, int line, int column,
+                            const std::string& message) {
+    std::string where = file;
+    if (line > 0) where += ":" + std::to_string(line);
+    if (line > 0 && column > 0) where += ":" + std::to_string(column);
+    return where.empty() ? message : where + ": " + message;
+  }
+
+  std::string file_;
+  int line_ = 0;
+  int column_ = 0;
+};
+
+}  // namespace courier

@@ -1,0 +1,1 @@
+courier_test(cli_test courier::cli)

@@ -1,0 +1,5 @@
+courier_test(event_queue_test courier::kernel)
+courier_test(simulation_test courier::kernel)
+courier_test(grid_test courier::world)
+courier_test(map_file_test courier::world)
+courier_test(navigator_test courier::world)

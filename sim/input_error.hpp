@@ -27,10 +27,12 @@ class InputError : public std::runtime_error {
  private:
   static std::string format(const std::string& file, int line, int column,
                             const std::string& message) {
+    // Built with append(): g++ 12 -O3 warns falsely (-Wrestrict) on "x" + string.
     std::string where = file;
-    if (line > 0) where += ":" + std::to_string(line);
-    if (line > 0 && column > 0) where += ":" + std::to_string(column);
-    return where.empty() ? message : where + ": " + message;
+    if (line > 0) where.append(":").append(std::to_string(line));
+    if (line > 0 && column > 0) where.append(":").append(std::to_string(column));
+    if (where.empty()) return message;
+    return where.append(": ").append(message);
   }
 
   std::string file_;

@@ -1,9 +1,11 @@
 # The command line sits above everything.
 add_library(courier_cli
-  tsplib.cpp
+  app.cpp
+  yaml_reader.cpp
   json_output.cpp
   scenario.cpp
-  commands.cpp)
+  run_command.cpp
+  tsplib.cpp)
 add_library(courier::cli ALIAS courier_cli)
 target_include_directories(courier_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(courier_cli PUBLIC courier::world courier::kernel

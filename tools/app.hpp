@@ -1,0 +1,17 @@
+// The `courier` command line: subcommands run, plan, step, path, tour.
+//
+// courier_main is the whole program minus the process: it parses arguments,
+// runs one subcommand and returns the exit status (0 success, 2 bad input or
+// usage of any kind, 1 internal failure), writing to the given streams, so
+// tests can drive it in-process.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace courier {
+
+int courier_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+}  // namespace courier

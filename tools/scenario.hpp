@@ -1,0 +1,63 @@
+// A scenario: the YAML file users write (schema in scenarios/README.md).
+//
+// Two kinds share one schema. A grid scenario has a `world` (random standard
+// world or a Moving AI map), a robot and deliveries, and is simulated by
+// `courier run`. An abstract scenario has `legs` instead (distances only, no
+// grid) and is accepted by `courier plan`, which needs schedulers alone.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/grid.hpp"
+#include "sim/world.hpp"
+
+namespace courier {
+
+struct WorldSpec {
+  int width = 64;
+  int height = 64;
+  double obstacle_density = 0.2;
+  std::string map_file;  // a Moving AI .map (resolved against the scenario's folder); empty: random
+};
+
+struct Scenario {
+  std::string file;  // where it came from, for messages
+  std::string name;
+  std::uint64_t seed = 1;
+
+  // Grid scenarios.
+  std::optional<WorldSpec> world;
+  // A cell as written in the file, with where it was written (for messages).
+  struct PlacedCell {
+    Cell cell;
+    int line = 0;
+    int column = 0;
+  };
+  std::optional<PlacedCell> start;        // absent: drawn from the free cells
+  double speed = 1.0;                     // cells per simulated second
+  std::vector<PlacedCell> delivery_cells; // given cells, or ...
+  int delivery_count = 0;                 // ... this many drawn at random
+
+  // Abstract scenarios: leg distances d_1..d_k.
+  std::vector<double> legs;
+
+  std::string scheduler = "pr1";
+
+  bool abstract() const { return !world.has_value(); }
+};
+
+// Reads and validates a scenario. Throws InputError (file, line, column, what
+// was expected) on any problem, unknown keys included.
+Scenario load_scenario(const std::string& path);
+Scenario parse_scenario(const std::string& text, const std::string& file);
+
+// Builds the world a grid scenario describes: the grid (generated from the
+// seed or loaded), the start and the deliveries, all free and mutually
+// reachable. Throws InputError when that cannot hold (blocked or unreachable
+// given cells, too few free cells).
+World build_world(const Scenario& scenario);
+
+}  // namespace courier

@@ -1,0 +1,155 @@
+// The command line as users meet it: exit statuses, messages naming the file
+// and line, and outputs that parse. Driven in-process through courier_main,
+// plus a few runs of the real binary for the process exit status.
+#include <doctest/doctest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+#include "tools/app.hpp"
+
+namespace {
+
+struct Result {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+Result run_courier(std::vector<std::string> args) {
+  args.insert(args.begin(), "courier");
+  std::ostringstream out;
+  std::ostringstream err;
+  const int status = courier::courier_main(args, out, err);
+  return {status, out.str(), err.str()};
+}
+
+// A scratch file that removes itself.
+struct TempFile {
+  std::filesystem::path path;
+  explicit TempFile(const std::string& text, const std::string& name = "scenario.yaml") {
+    static int counter = 0;
+    path = std::filesystem::temp_directory_path() /
+           ("courier_cli_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + "_" + name);
+    std::ofstream(path) << text;
+  }
+  ~TempFile() { std::filesystem::remove(path); }
+  std::string str() const { return path.string(); }
+};
+
+const std::string kDefault = std::string(COURIER_SOURCE_DIR) + "/scenarios/default.yaml";
+
+}  // namespace
+
+TEST_CASE("run on the default scenario summarises a reachable world") {
+  const Result r = run_courier({"run", kDefault, "--json"});
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["world"]["width"] == 64);
+  CHECK(j["deliveries"] == 12);
+  REQUIRE(j["legs"].size() == 12);
+  for (const auto& leg : j["legs"]) {
+    CHECK(leg["shortest"].get<int>() >= leg["distance"].get<int>());  // BFS >= Manhattan
+    CHECK((leg["shortest"].get<int>() - leg["distance"].get<int>()) % 2 == 0);  // grid parity
+  }
+}
+
+TEST_CASE("the same scenario and seed give the same output byte for byte") {
+  const Result a = run_courier({"run", kDefault});
+  const Result b = run_courier({"run", kDefault});
+  REQUIRE(a.status == 0);
+  CHECK(a.out == b.out);
+  const Result c = run_courier({"run", kDefault, "--seed", "2"});
+  CHECK(c.out != a.out);
+}
+
+TEST_CASE("bad input exits with status 2 and names the file and line") {
+  SUBCASE("a missing file") {
+    const Result r = run_courier({"run", "/no/such/file.yaml"});
+    CHECK(r.status == 2);
+    CHECK(r.err.find("/no/such/file.yaml") != std::string::npos);
+  }
+  SUBCASE("an unknown key") {
+    TempFile f("seed: 1\nworld:\n  width: 8\n  height: 8\n  obstacle_densty: 0.2\ndeliveries: 2\n");
+    const Result r = run_courier({"run", f.str()});
+    CHECK(r.status == 2);
+    CHECK(r.err.find(f.str() + ":5:3:") != std::string::npos);
+    CHECK(r.err.find("obstacle_densty") != std::string::npos);
+  }
+  SUBCASE("a density outside [0, 1)") {
+    TempFile f("world: {width: 8, height: 8, obstacle_density: 1.5}\ndeliveries: 2\n");
+    const Result r = run_courier({"run", f.str()});
+    CHECK(r.status == 2);
+    CHECK(r.err.find(":1:") != std::string::npos);
+  }
+  SUBCASE("a negative size") {
+    TempFile f("world: {width: -8, height: 8}\ndeliveries: 2\n");
+    CHECK(run_courier({"run", f.str()}).status == 2);
+  }
+  SUBCASE("a huge world") {
+    TempFile f("world: {width: 65536, height: 65536}\ndeliveries: 2\n");
+    const Result r = run_courier({"run", f.str()});
+    CHECK(r.status == 2);
+    CHECK(r.err.find("too large") != std::string::npos);
+  }
+  SUBCASE("a start on a blocked cell") {
+    TempFile map("type octile\nheight 2\nwidth 3\nmap\n.@.\n...\n", "tiny.map");
+    TempFile f("world: {map: " + map.str() + "}\nrobot:\n  start: [1, 0]\ndeliveries: [[0, 1]]\n");
+    const Result r = run_courier({"run", f.str()});
+    CHECK(r.status == 2);
+    CHECK(r.err.find(":3:10:") != std::string::npos);
+    CHECK(r.err.find("blocked") != std::string::npos);
+  }
+  SUBCASE("an unreachable delivery") {
+    TempFile map("type octile\nheight 1\nwidth 3\nmap\n.@.\n", "wall.map");
+    TempFile f("world: {map: " + map.str() + "}\nrobot: {start: [0, 0]}\ndeliveries: [[2, 0]]\n");
+    const Result r = run_courier({"run", f.str()});
+    CHECK(r.status == 2);
+    CHECK(r.err.find("cannot be reached") != std::string::npos);
+  }
+  SUBCASE("more deliveries than free cells") {
+    TempFile f("world: {width: 3, height: 3, obstacle_density: 0.0}\ndeliveries: 9\n");
+    CHECK(run_courier({"run", f.str()}).status == 2);
+  }
+  SUBCASE("malformed YAML") {
+    TempFile f("world: [unclosed\n");
+    const Result r = run_courier({"run", f.str()});
+    CHECK(r.status == 2);
+    CHECK(r.err.find(f.str() + ":") != std::string::npos);
+  }
+  SUBCASE("a wrong type") {
+    TempFile f("seed: abc\nworld: {width: 8, height: 8}\ndeliveries: 2\n");
+    const Result r = run_courier({"run", f.str()});
+    CHECK(r.status == 2);
+    CHECK(r.err.find(":1:7:") != std::string::npos);
+  }
+}
+
+TEST_CASE("usage errors exit with status 2 and help with 0") {
+  CHECK(run_courier({}).status == 2);
+  CHECK(run_courier({"frobnicate"}).status == 2);
+  CHECK(run_courier({"run", kDefault, "--no-such-option"}).status == 2);
+  CHECK(run_courier({"run"}).status == 2);
+  const Result help = run_courier({"run", "--help"});
+  CHECK(help.status == 0);
+  CHECK(help.out.find("--json") != std::string::npos);
+}
+
+TEST_CASE("the installed binary returns the statuses as process exit codes") {
+  const std::string bin = COURIER_BINARY;
+  auto status = [&](const std::string& args) {
+    const int raw = std::system((bin + " " + args + " >/dev/null 2>&1").c_str());
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  };
+  CHECK(status("run " + kDefault) == 0);
+  CHECK(status("run /no/such/file.yaml") == 2);
+  CHECK(status("--help") == 0);
+  CHECK(status("nonsense") == 2);
+}

@@ -5,6 +5,8 @@ add_library(courier_cli
   json_output.cpp
   scenario.cpp
   run_command.cpp
+  path_command.cpp
+  world_source.cpp
   tsplib.cpp)
 add_library(courier::cli ALIAS courier_cli)
 target_include_directories(courier_cli PUBLIC ${PROJECT_SOURCE_DIR})

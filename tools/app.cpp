@@ -18,6 +18,7 @@ int courier_main(const std::vector<std::string>& args, std::ostream& out, std::o
   app.set_version_flag("--version", "courier 0.1");
   const Streams io{out, err};
   add_run_command(app, io);
+  add_path_command(app, io);
 
   std::vector<std::string> reversed(args.rbegin(), args.rend() - (args.empty() ? 0 : 1));
   try {

@@ -153,3 +153,49 @@ TEST_CASE("the installed binary returns the statuses as process exit codes") {
   CHECK(status("--help") == 0);
   CHECK(status("nonsense") == 2);
 }
+
+TEST_CASE("path prints an optimal path as JSON and a partial one when interrupted") {
+  const std::string map = std::string(COURIER_DATA_DIR) + "/movingai/mapf/random-32-32-20.map";
+  const Result full = run_courier({"path", map, "--from", "0,0", "--to", "31,31", "--json"});
+  REQUIRE(full.status == 0);
+  const auto j = nlohmann::json::parse(full.out);
+  CHECK(j["complete"] == true);
+  CHECK(j["length"].get<std::size_t>() + 1 == j["path"].size());
+  CHECK(j["path"].front() == nlohmann::json::array({0, 0}));
+  CHECK(j["path"].back() == nlohmann::json::array({31, 31}));
+  CHECK(j["length"].get<int>() >= 62);  // at least the Manhattan distance
+
+  const Result part =
+      run_courier({"path", map, "--from", "0,0", "--to", "31,31", "--expansions", "20", "--json"});
+  REQUIRE(part.status == 0);
+  const auto p = nlohmann::json::parse(part.out);
+  CHECK(p["complete"] == false);
+  CHECK(p["expansions"] == 20);
+  REQUIRE(!p["path"].empty());
+  CHECK(p["path"].front() == nlohmann::json::array({0, 0}));
+  for (std::size_t i = 1; i < p["path"].size(); ++i) {
+    const int dx = std::abs(p["path"][i][0].get<int>() - p["path"][i - 1][0].get<int>());
+    const int dy = std::abs(p["path"][i][1].get<int>() - p["path"][i - 1][1].get<int>());
+    CHECK(dx + dy == 1);
+  }
+
+  const Result text = run_courier({"path", map, "--from", "0,0", "--to", "31,31"});
+  CHECK(text.status == 0);
+  CHECK(text.out.find("complete path") != std::string::npos);
+  CHECK(text.out.find('G') != std::string::npos);
+}
+
+TEST_CASE("path rejects cells off the map, blocked cells, bad syntax and unreachable goals") {
+  const std::string map = std::string(COURIER_DATA_DIR) + "/movingai/mapf/random-32-32-20.map";
+  CHECK(run_courier({"path", map, "--from", "0,0", "--to", "32,0"}).status == 2);
+  CHECK(run_courier({"path", map, "--from", "0,0", "--to", "-1,0"}).status == 2);
+  CHECK(run_courier({"path", map, "--from", "0,0", "--to", "3;4"}).status == 2);
+  CHECK(run_courier({"path", map, "--from", "0,0"}).status == 2);
+  TempFile walled("type octile\nheight 3\nwidth 3\nmap\n.@.\n@@.\n...\n", "walled.map");
+  const Result unreachable = run_courier({"path", walled.str(), "--from", "0,0", "--to", "2,2"});
+  CHECK(unreachable.status == 2);
+  CHECK(unreachable.err.find("unreachable") != std::string::npos);
+  const Result blocked = run_courier({"path", walled.str(), "--from", "1,0", "--to", "2,2"});
+  CHECK(blocked.status == 2);
+  CHECK(blocked.err.find("blocked") != std::string::npos);
+}

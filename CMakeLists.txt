@@ -34,7 +34,10 @@ endif()
 
 # Warnings are set per target, so that third-party headers stay theirs.
 function(courier_warnings target)
+  # -Wno-restrict: g++ 12 reports false -Wrestrict errors inside libstdc++'s
+  # std::string operator+ at -O3 (GCC bug 105329).
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
                          $<$<BOOL:${COURIER_WERROR}>:-Werror>)
 endfunction()
 

@@ -20,3 +20,12 @@ add_library(courier::world ALIAS courier_world)
 target_include_directories(courier_world PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(courier_world PUBLIC courier::planners)
 courier_warnings(courier_world)
+
+# Execution: a deliberation schedule replayed in the kernel, on the world,
+# with the anytime planners.
+add_library(courier_execution
+  execution.cpp)
+add_library(courier::execution ALIAS courier_execution)
+target_include_directories(courier_execution PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(courier_execution PUBLIC courier::kernel courier::world courier::planners)
+courier_warnings(courier_execution)

@@ -1,0 +1,235 @@
+#include "sim/execution.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "planners/tour.hpp"
+#include "planners/two_opt.hpp"
+
+namespace courier {
+namespace {
+
+// Whole units of work that fit in `seconds` at `cost` each. The epsilon keeps
+// 5.0 / 0.01 = 499.999... from losing a unit to rounding.
+std::uint64_t units(double seconds, double cost) {
+  if (std::isinf(seconds)) return std::numeric_limits<std::uint64_t>::max();
+  if (!(seconds > 0)) return 0;
+  return static_cast<std::uint64_t>(std::floor(seconds / cost * (1 + 1e-12) + 1e-9));
+}
+
+std::string cell_text(Cell c) { return "(" + std::to_string(c.x) + "," + std::to_string(c.y) + ")"; }
+
+}  // namespace
+
+const char* to_string(EventKind kind) {
+  switch (kind) {
+    case EventKind::slice_end: return "slice_end";
+    case EventKind::depart: return "depart";
+    case EventKind::move: return "move";
+  }
+  return "?";
+}
+
+Execution::Execution(const World& world, DeliberationPlan plan, ExecutionConfig config,
+                     Replanner replanner)
+    : world_(&world),
+      plan_(std::move(plan)),
+      config_(config),
+      replanner_(std::move(replanner)),
+      env_(world.grid),
+      order_(world.deliveries),
+      robot_(world.start) {
+  if (!(config_.speed > 0) || !(config_.expansion_cost > 0) || !(config_.exchange_cost > 0))
+    throw std::invalid_argument("speed and planning costs must be positive");
+  visited_.assign(order_.size(), false);
+  if (plan_.tour_improvement > 0 && order_.size() > 1) {
+    start_tour_improvement();
+  } else {
+    adopt_plan(plan_, 0);
+  }
+}
+
+void Execution::start_tour_improvement() {
+  // Open tour from the start (city 0) over the deliveries, Manhattan d_ij:
+  // the robot need not return, and plans on distances it knows.
+  const int n = static_cast<int>(order_.size()) + 1;
+  auto city = [&](int i) { return i == 0 ? world_->start : order_[i - 1]; };
+  const DistanceMatrix d = DistanceMatrix::from(n, [&](int i, int j) { return manhattan(city(i), city(j)); });
+  Tour initial(n);
+  for (int i = 0; i < n; ++i) initial[i] = i;
+  TwoOpt<DistanceMatrix> improver(d, initial, TourKind::open);
+  improver.step(units(plan_.tour_improvement, config_.exchange_cost));
+  tour_exchanges_ = improver.work_done();
+  std::vector<Cell> improved;
+  for (int k = 1; k < n; ++k) improved.push_back(city(improver.best()[k]));
+  processor_busy_ = true;
+  const double end = static_cast<double>(tour_exchanges_) * config_.exchange_cost;
+  sim_.schedule_at(end, static_cast<int>(EventKind::slice_end), [this, improved](Simulation&) {
+    processor_busy_ = false;
+    order_ = improved;
+    std::vector<double> distances;
+    Cell from = world_->start;
+    for (Cell to : order_) distances.push_back(manhattan(from, to)), from = to;
+    DeliberationPlan replanned = replanner_ ? replanner_(distances) : plan_;
+    replanned.scheduler = plan_.scheduler;
+    replanned.tour_improvement = plan_.tour_improvement;
+    replanned.predicted_completion = plan_.predicted_completion;  // the decision's prediction
+    emit(EventKind::slice_end, "tour improvement: " + std::to_string(tour_exchanges_) + " exchanges");
+    adopt_plan(std::move(replanned), sim_.now());
+  });
+}
+
+void Execution::adopt_plan(DeliberationPlan plan, double t0) {
+  if (plan.legs.size() != order_.size())
+    throw std::invalid_argument("the plan has " + std::to_string(plan.legs.size()) +
+                                " legs for a tour of " + std::to_string(order_.size()));
+  plan_ = std::move(plan);
+  legs_.assign(order_.size(), {});
+  deadline_.assign(order_.size(), 0);
+  planned_.assign(order_.size(), {});
+  deliberated_.assign(order_.size(), false);
+  double cumulative = t0;
+  Cell from = world_->start;
+  for (std::size_t i = 0; i < order_.size(); ++i) {
+    LegRecord& leg = legs_[i];
+    leg.from = from;
+    leg.to = order_[i];
+    leg.distance = manhattan(from, order_[i]);
+    leg.scheduled_allotment = plan_.legs[i].deliberation;
+    leg.predicted_begin = t0 + plan_.legs[i].predicted_begin;
+    leg.predicted_end = t0 + plan_.legs[i].predicted_end;
+    cumulative += plan_.legs[i].deliberation;
+    deadline_[i] = cumulative;
+    from = order_[i];
+  }
+  start_slice(0);
+  try_depart();
+}
+
+void Execution::start_slice(int i) {
+  if (i >= static_cast<int>(order_.size()) || processor_busy_ || i != next_slice_) return;
+  const LegAllotment& allot = plan_.legs[i];
+  // The greedy baseline plans a leg only once the robot stands at its start.
+  if (allot.after_arrival && (moving_ || leg_ != i)) return;
+  LegRecord& leg = legs_[i];
+  const double start = sim_.now();
+  leg.realised_allotment = std::isinf(deadline_[i]) ? kUntilComplete : std::max(0.0, deadline_[i] - start);
+  AStar<GridEnvironment> search(env_, leg.from, leg.to);
+  search.step(units(leg.realised_allotment, config_.expansion_cost));
+  if (search.outcome() == Outcome::exhausted || search.outcome() == Outcome::invalid)
+    violation("leg " + std::to_string(i + 1) + ": A* found no path, though the world promises one");
+  leg.expansions = search.work_done();
+  leg.path_complete = search.outcome() == Outcome::complete;
+  leg.deliberation_start = start;
+  leg.deliberation_end = start + static_cast<double>(leg.expansions) * config_.expansion_cost;
+  processor_busy_ = true;
+  sim_.schedule_at(leg.deliberation_end, static_cast<int>(EventKind::slice_end),
+                   [this, i, path = search.best_path()](Simulation&) mutable {
+                     planned_[i] = std::move(path);
+                     end_slice(i);
+                   });
+}
+
+void Execution::end_slice(int i) {
+  processor_busy_ = false;
+  deliberated_[i] = true;
+  next_slice_ = i + 1;
+  const LegRecord& leg = legs_[i];
+  emit(EventKind::slice_end, "leg " + std::to_string(i + 1) + " planned: expansions=" +
+                                 std::to_string(leg.expansions) +
+                                 (leg.path_complete ? " complete" : " partial"));
+  start_slice(next_slice_);
+  try_depart();
+}
+
+void Execution::try_depart() {
+  if (moving_ || done() || leg_ >= static_cast<int>(order_.size()) || !deliberated_[leg_]) return;
+  moving_ = true;  // committed: the depart event is pending
+  sim_.schedule_at(sim_.now(), static_cast<int>(EventKind::depart), [this](Simulation&) { depart(); });
+}
+
+void Execution::depart() {
+  LegRecord& leg = legs_[leg_];
+  ++leg_;
+  leg.begin = sim_.now();
+  leg.started = true;
+  if (leg.deliberation_end > leg.begin)
+    violation("leg " + std::to_string(leg_) + " started before its deliberation ended");
+  path_ = planned_[leg_ - 1];
+  path_index_ = 0;
+  if (path_.empty() || path_.front() != robot_) path_.assign(1, robot_);
+  navigator_.reset();
+  emit(EventKind::depart, "leg " + std::to_string(leg_) + " to " + cell_text(leg.to) + ", " +
+                              std::to_string(path_.size() - 1) + " planned cells");
+  move();
+}
+
+// Moves the robot into its next cell (scheduled one cell's time ahead), or
+// finishes the leg when it stands on the goal.
+void Execution::move() {
+  LegRecord& leg = legs_[leg_ - 1];
+  if (robot_ == leg.to) {
+    leg.end = sim_.now();
+    leg.finished = true;
+    moving_ = false;
+    const auto k = static_cast<std::size_t>(leg_ - 1);
+    if (visited_[k]) violation("delivery " + std::to_string(leg_) + " visited twice");
+    visited_[k] = true;
+    ++delivered_;
+    path_.clear();
+    start_slice(next_slice_);
+    try_depart();
+    return;
+  }
+  Cell next;
+  double dt = 0;
+  bool planned = false;
+  if (path_index_ + 1 < path_.size()) {
+    next = path_[++path_index_];
+    dt = 1.0 / config_.speed;
+    planned = true;
+  } else {
+    if (!navigator_) navigator_.emplace(world_->grid, robot_, leg.to, config_.navigator);
+    const std::optional<Cell> step = navigator_->next();
+    if (!step) {
+      violation("leg " + std::to_string(leg_) + ": the fallback navigator is stuck at " + cell_text(robot_));
+      moving_ = false;
+      return;
+    }
+    next = *step;
+    dt = config_.motion.unplanned_time(1, navigator_->wall_following() ? 1 : 0, config_.speed);
+  }
+  sim_.schedule_in(dt, static_cast<int>(EventKind::move), [this, next, planned](Simulation&) {
+    if (manhattan(robot_, next) != 1) violation("the robot jumped from " + cell_text(robot_) + " to " + cell_text(next));
+    if (world_->grid.blocked(next)) violation("the robot entered the blocked cell " + cell_text(next));
+    robot_ = next;
+    LegRecord& current = legs_[leg_ - 1];
+    (planned ? current.planned_cells : current.fallback_cells) += 1;
+    emit(EventKind::move, planned ? "planned" : "fallback");
+    move();
+  });
+}
+
+void Execution::violation(std::string what) {
+  violations_.push_back("t=" + std::to_string(sim_.now()) + ": " + std::move(what));
+}
+
+void Execution::emit(EventKind kind, const std::string& detail) {
+  if (!trace_) return;
+  trace_(TraceEntry{sim_.executed(), sim_.now(), kind, leg_, robot_, detail});
+}
+
+bool Execution::step() {
+  const double before = sim_.now();
+  if (!sim_.step()) return false;
+  if (sim_.now() < before) violation("time went backwards");
+  return true;
+}
+
+void Execution::run() {
+  while (step()) {
+  }
+  if (!done()) violation("the run ended with " + std::to_string(order_.size() - delivered_) + " deliveries left");
+}
+
+}  // namespace courier

@@ -1,0 +1,177 @@
+// Execution: a deliberation schedule replayed over simulated time.
+//
+// The schedulers predict; this is where the prediction meets the world. One
+// simulated processor runs deliberation slices, the robot moves one cell per
+// kernel event, and every number the scheduler predicted is measured:
+//
+//   processor  optionally first runs 2-opt for `tour_improvement` seconds
+//              (floor(t / exchange_cost) exchanges; the robot waits), then
+//              re-plans the improved tour through the Replanner, then takes
+//              the legs in order. Leg i's slice gets floor(allotment /
+//              expansion_cost) A* expansions and ends when they are used or
+//              the path is complete. Work-conserving: the scheduled
+//              processor timeline is kept as cumulative deadlines
+//              D_i = T0 + delta_1 + ... + delta_i, so time a leg leaves
+//              unused passes to the next (realised allotment D_i - start).
+//   robot      starts leg i as soon as it has arrived at l_{i-1} and leg
+//              i's deliberation has ended; follows the planned prefix at
+//              speed v, then the fallback Navigator at the MotionModel's
+//              unplanned speed, one event per cell.
+//
+// Invariants checked as it runs (violations are counted and described, and
+// tests require none): the robot never enters a blocked cell or jumps, time
+// never goes backwards, the processor never runs two slices at once, a leg's
+// deliberation ends before the leg starts, every delivery is visited once.
+//
+// Equal-time events run in kind order (EventKind below), so a slice that
+// ends at the instant the robot arrives lets it depart at once.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planners/astar.hpp"
+#include "sim/grid_environment.hpp"
+#include "sim/motion_model.hpp"
+#include "sim/navigator.hpp"
+#include "sim/simulation.hpp"
+#include "sim/world.hpp"
+
+namespace courier {
+
+// Event kinds, in their order among events at the same instant.
+enum class EventKind : int { slice_end = 0, depart = 1, move = 2 };
+const char* to_string(EventKind kind);
+
+inline constexpr double kUntilComplete = std::numeric_limits<double>::infinity();
+
+// What a scheduler decided for one leg.
+struct LegAllotment {
+  double deliberation = 0;  // processor seconds; kUntilComplete: plan the path fully
+  double predicted_begin = 0;
+  double predicted_end = 0;
+  // Start this leg's deliberation only once the robot stands at the leg's
+  // start (the `greedy` baseline: no overlap of planning and motion).
+  bool after_arrival = false;
+};
+
+struct DeliberationPlan {
+  std::string scheduler;
+  double tour_improvement = 0;  // seconds of 2-opt before any path planning
+  std::vector<LegAllotment> legs;
+  double predicted_completion = 0;
+};
+
+// Plans the legs of the tour as it stands after tour improvement (leg
+// distances d_ij, Manhattan); times are relative to the end of tour
+// improvement. Called only when tour_improvement > 0.
+using Replanner = std::function<DeliberationPlan(const std::vector<double>& leg_distances)>;
+
+struct ExecutionConfig {
+  double speed = 1.0;              // v, cells per second on a planned path
+  double expansion_cost = 0.01;    // seconds per A* expansion
+  double exchange_cost = 0.05;     // seconds per 2-opt exchange (t0)
+  MotionModel motion;              // unplanned travel
+  NavigatorOptions navigator;
+};
+
+// Everything measured about one leg.
+struct LegRecord {
+  Cell from, to;
+  int distance = 0;                  // Manhattan d
+  double scheduled_allotment = 0;    // what the plan gave
+  double realised_allotment = 0;     // what the processor could give (work-conserving)
+  double deliberation_start = 0, deliberation_end = 0;
+  std::uint64_t expansions = 0;
+  bool path_complete = false;
+  int planned_cells = 0;             // moves along the planned prefix
+  int fallback_cells = 0;            // moves by the navigator
+  double predicted_begin = 0, predicted_end = 0;
+  double begin = 0, end = 0;         // simulated
+  bool started = false, finished = false;
+};
+
+// One executed event, for traces and the stepper.
+struct TraceEntry {
+  std::uint64_t number = 0;
+  double time = 0;
+  EventKind kind = EventKind::move;
+  int leg = 0;              // 1-based leg index
+  Cell cell;                // robot position after the event
+  std::string detail;       // e.g. "planned", "fallback", "expansions=37 complete"
+};
+
+class Execution {
+ public:
+  // `world` must outlive the execution. The tour is world.deliveries in
+  // their given order (possibly reordered by tour improvement).
+  Execution(const World& world, DeliberationPlan plan, ExecutionConfig config,
+            Replanner replanner = nullptr);
+  Execution(const Execution&) = delete;
+  Execution& operator=(const Execution&) = delete;
+
+  // Runs one kernel event; false when the run is over.
+  bool step();
+  void run();
+  // Called after every event (for traces); set before the first step.
+  void set_trace(std::function<void(const TraceEntry&)> sink) { trace_ = std::move(sink); }
+
+  bool done() const { return delivered_ == static_cast<int>(order_.size()); }
+  const Simulation& simulation() const { return sim_; }
+  double now() const { return sim_.now(); }
+  Cell robot() const { return robot_; }
+  int current_leg() const { return leg_; }      // 1-based; 0 before the first departure
+  const std::vector<Cell>& tour() const { return order_; }
+  const std::vector<LegRecord>& legs() const { return legs_; }
+  const DeliberationPlan& plan() const { return plan_; }
+  // The planned path of the leg being travelled (empty when none).
+  const std::vector<Cell>& planned_path() const { return path_; }
+  std::uint64_t tour_exchanges() const { return tour_exchanges_; }
+  double simulated_completion() const { return done() ? legs_.back().end : sim_.now(); }
+  const std::vector<std::string>& violations() const { return violations_; }
+
+ private:
+  void start_tour_improvement();
+  void adopt_plan(DeliberationPlan plan, double t0);
+  void start_slice(int leg);  // 0-based
+  void end_slice(int leg);
+  void try_depart();
+  void depart();
+  void move();
+  void violation(std::string what);
+  void emit(EventKind kind, const std::string& detail);
+
+  const World* world_;
+  DeliberationPlan plan_;
+  ExecutionConfig config_;
+  Replanner replanner_;
+  GridEnvironment env_;
+  Simulation sim_;
+  std::function<void(const TraceEntry&)> trace_;
+
+  std::vector<Cell> order_;         // deliveries in tour order
+  std::vector<LegRecord> legs_;
+  std::vector<double> deadline_;    // cumulative processor deadlines D_i
+  std::vector<std::vector<Cell>> planned_;  // per leg, once its slice has ended
+  std::vector<bool> deliberated_;
+  int next_slice_ = 0;              // next leg the processor will take
+  bool processor_busy_ = false;
+  std::uint64_t tour_exchanges_ = 0;
+
+  Cell robot_;
+  int leg_ = 0;                     // 1-based current leg; 0 = at l_0
+  bool moving_ = false;
+  int delivered_ = 0;
+  std::vector<Cell> path_;          // planned prefix of the current leg
+  std::size_t path_index_ = 0;
+  std::optional<Navigator> navigator_;
+  std::vector<bool> visited_;
+  std::vector<std::string> violations_;
+};
+
+}  // namespace courier

@@ -29,6 +29,13 @@ inline constexpr std::array<Cell, 4> kMoves{{{1, 0}, {0, 1}, {-1, 0}, {0, -1}}};
 
 constexpr Cell operator+(Cell a, Cell b) { return {a.x + b.x, a.y + b.y}; }
 
+// Limits for grids built from user input (map files, scenarios): loaders
+// reject larger sizes with an InputError instead of attempting the
+// allocation. 2^26 cells (64 MiB of cells) is 256 times the largest Moving
+// AI benchmark map we ship (512 x 512).
+inline constexpr int kMaxGridSide = 65536;
+inline constexpr std::size_t kMaxGridCells = std::size_t{1} << 26;
+
 class Grid {
  public:
   Grid() = default;

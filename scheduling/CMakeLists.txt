@@ -3,11 +3,13 @@
 add_library(courier_scheduling
   path_profile.cpp
   tour_profile.cpp
+  detail/timeline.cpp
   sched1.cpp
   sched2.cpp
   pr3.cpp
   baselines.cpp
-  feasibility.cpp)
+  feasibility.cpp
+  scheduler.cpp)
 add_library(courier::scheduling ALIAS courier_scheduling)
 target_include_directories(courier_scheduling PUBLIC ${PROJECT_SOURCE_DIR})
 courier_warnings(courier_scheduling)

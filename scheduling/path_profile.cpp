@@ -1,0 +1,83 @@
+#include "scheduling/path_profile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+namespace courier::scheduling {
+namespace {
+
+std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+void require(bool ok, const std::string& message) {
+  if (!ok) throw std::invalid_argument(message);
+}
+
+}  // namespace
+
+PathProfile PathProfile::paper(double a, double b, double tau_pt, double speed) {
+  require(std::isfinite(speed) && speed > 0,
+          "speed: must be a finite number > 0, got " + num(speed));
+  require(std::isfinite(a) && a > 0, "a: must be a finite number > 0, got " + num(a));
+  require(std::isfinite(b) && b >= a,
+          "b: must be a finite number >= a (" + num(a) + "), got " + num(b));
+  require(std::isfinite(tau_pt) && tau_pt > 0,
+          "tau_pt: must be a finite number > 0, got " + num(tau_pt));
+  std::vector<Breakpoint> points{{0.0, b / speed}};
+  if (b > a) points.push_back({tau_pt, a / speed});
+  PathProfile profile = piecewise(std::move(points));
+  profile.paper_ = PaperParameters{a, b, tau_pt, speed};
+  return profile;
+}
+
+PathProfile PathProfile::piecewise(std::vector<Breakpoint> points) {
+  require(!points.empty(), "breakpoints: need at least one point (0, y0)");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const std::string at = "breakpoints[" + std::to_string(i) + "]";
+    require(std::isfinite(points[i].x), at + ": x must be finite, got " + num(points[i].x));
+    require(std::isfinite(points[i].y) && points[i].y > 0,
+            at + ": y must be a finite number > 0, got " + num(points[i].y));
+  }
+  require(points[0].x == 0, "breakpoints[0]: x must be 0, got " + num(points[0].x));
+  std::vector<double> slopes;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const std::string at = "breakpoints[" + std::to_string(i) + "]";
+    require(points[i].x > points[i - 1].x, at + ": x must be greater than the previous x (" +
+                                               num(points[i - 1].x) + "), got " + num(points[i].x));
+    require(points[i].y < points[i - 1].y,
+            at + ": y must be less than the previous y (" + num(points[i - 1].y) +
+                ") - the profile must fall, got " + num(points[i].y));
+    double s = (points[i - 1].y - points[i].y) / (points[i].x - points[i - 1].x);
+    // Collinear points computed in floating point may round a hair steeper.
+    if (!slopes.empty()) {
+      require(s <= slopes.back() * (1 + 1e-12), at + ": not convex - slope " + num(s) +
+                                                    " is steeper than the previous " +
+                                                    num(slopes.back()));
+      s = std::min(s, slopes.back());
+    }
+    slopes.push_back(s);
+  }
+  PathProfile profile;
+  profile.points_ = std::move(points);
+  profile.slopes_ = std::move(slopes);
+  return profile;
+}
+
+double PathProfile::per_cell_travel(double x) const {
+  for (std::size_t j = 0; j + 1 < points_.size(); ++j)
+    if (x < points_[j + 1].x) return points_[j].y - slopes_[j] * (x - points_[j].x);
+  return points_.back().y;
+}
+
+double PathProfile::travel_time(double distance, double deliberation) const {
+  if (distance <= 0) return 0.0;
+  return distance * per_cell_travel(deliberation / distance);
+}
+
+}  // namespace courier::scheduling

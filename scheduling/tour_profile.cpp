@@ -1,0 +1,76 @@
+#include "scheduling/tour_profile.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+namespace courier::scheduling {
+namespace {
+
+std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+void check_common(double optimal_length, double exchange_time) {
+  if (!(std::isfinite(optimal_length) && optimal_length >= 0))
+    throw std::invalid_argument("optimal_length: must be a finite number >= 0, got " +
+                                num(optimal_length));
+  if (!(std::isfinite(exchange_time) && exchange_time > 0))
+    throw std::invalid_argument("exchange_time: must be a finite number > 0, got " +
+                                num(exchange_time));
+}
+
+void check_lambda(double lambda, const std::string& field) {
+  if (!(std::isfinite(lambda) && lambda > 0))
+    throw std::invalid_argument(field + ": must be a finite number > 0, got " + num(lambda));
+}
+
+}  // namespace
+
+TourProfile::TourProfile(double optimal_length, double lambda, double exchange_time)
+    : optimal_length_(optimal_length), lambda_(lambda), exchange_time_(exchange_time) {
+  check_common(optimal_length, exchange_time);
+  check_lambda(lambda, "lambda");
+}
+
+TourProfile::TourProfile(double optimal_length, std::vector<LambdaPoint> lambda_table,
+                         double exchange_time)
+    : optimal_length_(optimal_length),
+      table_(std::move(lambda_table)),
+      exchange_time_(exchange_time) {
+  check_common(optimal_length, exchange_time);
+  if (table_.empty()) throw std::invalid_argument("lambda: the table is empty");
+  for (std::size_t i = 0; i < table_.size(); ++i) {
+    const std::string at = "lambda[" + std::to_string(i) + "]";
+    check_lambda(table_[i].lambda, at + ".lambda");
+    if (i > 0 && table_[i].n <= table_[i - 1].n)
+      throw std::invalid_argument(at + ".n: must be greater than the previous n (" +
+                                  std::to_string(table_[i - 1].n) + "), got " +
+                                  std::to_string(table_[i].n));
+  }
+}
+
+double TourProfile::lambda_for(std::size_t n) const {
+  if (table_.empty()) return lambda_;
+  if (n < table_.front().n || n > table_.back().n)
+    throw std::invalid_argument("no lambda for n = " + std::to_string(n) + ": calibrated for " +
+                                std::to_string(table_.front().n) + ".." +
+                                std::to_string(table_.back().n));
+  std::size_t i = 0;
+  while (table_[i].n < n) ++i;
+  if (table_[i].n == n) return table_[i].lambda;
+  const LambdaPoint& lo = table_[i - 1];
+  const LambdaPoint& hi = table_[i];
+  const double f = static_cast<double>(n - lo.n) / static_cast<double>(hi.n - lo.n);
+  return lo.lambda + f * (hi.lambda - lo.lambda);
+}
+
+double TourProfile::expected_length(double initial_length, std::size_t n, double t) const {
+  return optimal_length_ +
+         std::exp(-lambda_for(n) * t / exchange_time_) * (initial_length - optimal_length_);
+}
+
+}  // namespace courier::scheduling

@@ -1,0 +1,62 @@
+#include "scheduling/detail/timeline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace courier::scheduling::detail {
+
+std::vector<double> split_by_segment(const PathProfile& profile, double distance, double delta) {
+  std::vector<double> parts(profile.segments(), 0.0);
+  for (std::size_t j = 0; j < parts.size() && delta > 0; ++j) {
+    parts[j] = std::min(delta, distance * profile.width(j));
+    delta -= parts[j];
+  }
+  return parts;
+}
+
+void validate_legs(std::span<const double> legs) {
+  if (legs.empty()) throw std::invalid_argument("legs: need at least one leg");
+  for (std::size_t i = 0; i < legs.size(); ++i)
+    if (!(std::isfinite(legs[i]) && legs[i] >= 0))
+      throw std::invalid_argument("legs[" + std::to_string(i) +
+                                  "]: must be a finite distance >= 0");
+}
+
+void TimelineBuilder::processor_waits_for_robot() { processor_ = std::max(processor_, robot_); }
+
+void TimelineBuilder::add_tour_improvement(double seconds) {
+  if (seconds <= 0) return;
+  schedule_.processor.push_back({SliceKind::tour, 0, processor_, processor_ + seconds});
+  processor_ += seconds;
+  schedule_.tour_improvement += seconds;
+}
+
+void TimelineBuilder::add_leg(double distance, double deliberation, bool expected) {
+  const double cap = profile_.max_useful_deliberation(distance);
+  deliberation = std::clamp(deliberation, 0.0, cap);
+  const std::size_t index = schedule_.legs.size();
+  if (deliberation > 0) {
+    schedule_.processor.push_back({SliceKind::path, index, processor_, processor_ + deliberation});
+    processor_ += deliberation;
+  }
+  LegPlan leg;
+  leg.distance = distance;
+  leg.deliberation = deliberation;
+  leg.segment_deliberation = split_by_segment(profile_, distance, deliberation);
+  // A tour-improvement slice blocks the robot too: the next location is not
+  // known until it ends, so expected legs wait for the processor.
+  leg.begin = std::max(robot_, processor_);
+  leg.end = leg.begin + profile_.travel_time(distance, deliberation);
+  leg.expected = expected;
+  robot_ = leg.end;
+  schedule_.legs.push_back(std::move(leg));
+}
+
+Schedule TimelineBuilder::finish(std::size_t prefix) {
+  schedule_.predicted_completion = robot_;
+  schedule_.prefix = prefix;
+  return std::move(schedule_);
+}
+
+}  // namespace courier::scheduling::detail

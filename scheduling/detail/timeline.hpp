@@ -1,0 +1,51 @@
+// TimelineBuilder: turns deliberation decisions into a Schedule.
+//
+// The processor works as early as possible, legs in order; a leg begins when
+// the robot has arrived and the leg's path planning is done
+// (B_i = max(E_{i-1}, end of its planning)). Building every schedule this way
+// makes feasibility hold by construction, whatever rounding the optimiser
+// did: the timeline is recomputed from the decisions, never copied from them.
+#pragma once
+
+#include <algorithm>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "scheduling/path_profile.hpp"
+#include "scheduling/schedule.hpp"
+
+namespace courier::scheduling::detail {
+
+// delta split over the profile's segments, steepest first.
+std::vector<double> split_by_segment(const PathProfile& profile, double distance, double delta);
+
+// Throws std::invalid_argument unless legs is non-empty, finite and >= 0.
+void validate_legs(std::span<const double> legs);
+
+class TimelineBuilder {
+ public:
+  TimelineBuilder(const PathProfile& profile, std::string scheduler, std::size_t legs = 0)
+      : profile_(profile) {
+    schedule_.scheduler = std::move(scheduler);
+    schedule_.legs.reserve(legs);
+    schedule_.processor.reserve(legs + 1);
+  }
+  double processor_time() const { return processor_; }
+  double robot_time() const { return robot_; }
+  // The processor idles until the robot has arrived (the greedy baseline).
+  void processor_waits_for_robot();
+  // The robot stays where it is until time t (the plan-first baseline).
+  void robot_waits_until(double t) { robot_ = std::max(robot_, t); }
+  void add_tour_improvement(double seconds);
+  void add_leg(double distance, double deliberation, bool expected = false);
+  Schedule finish(std::size_t prefix = 0);
+
+ private:
+  const PathProfile& profile_;
+  Schedule schedule_;
+  double processor_ = 0;
+  double robot_ = 0;
+};
+
+}  // namespace courier::scheduling::detail

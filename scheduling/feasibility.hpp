@@ -1,0 +1,28 @@
+// check_feasible: the contract every scheduler's output satisfies.
+//
+// A schedule is feasible for a profile when (tolerance 1e-9 relative to the
+// completion time):
+//   - 0 <= delta_i <= tau-cap (the profile's d_i x_m); segment parts sum to
+//     delta_i and each fits its segment;
+//   - E_i = B_i + T(d_i, delta_i); B_1 >= 0 and B_i >= E_{i-1} (waiting is
+//     allowed, overlapping legs are not); predicted_completion = E_k;
+//   - the processor is never double-booked: slices are ordered, start >= 0,
+//     each starts after the previous ends;
+//   - the path slices of leg i sum to delta_i and all end by B_i;
+//   - tour slices sum to tour_improvement, end before the first expected leg
+//     begins, and precede every path slice of an expected leg (the improved
+//     tour is not known before the improvement stops).
+// Returns the first violation found, described, or nothing.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "scheduling/path_profile.hpp"
+#include "scheduling/schedule.hpp"
+
+namespace courier::scheduling {
+
+std::optional<std::string> check_feasible(const Schedule& schedule, const PathProfile& profile);
+
+}  // namespace courier::scheduling

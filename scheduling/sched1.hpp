@@ -1,0 +1,54 @@
+// Sched-1: the optimal deliberation schedule for Pr-I (a fixed tour).
+//
+// Problem (DESIGN.md, "Pr-I"): legs d_1..d_k driven in order; choose path
+// planning delta_i in [0, d_i x_m]; one processor, planning for leg i done
+// before leg i begins; minimise the expected end E_k. With a convex piecewise
+// linear profile this is the LP of DESIGN.md with one variable per segment.
+//
+// Guarantee: the exact LP optimum (up to floating-point rounding), with the
+// tie rule: least initial wait, then deliberation as late as possible
+// (latest-first). Proofs in scheduling/README.md.
+//   - two-point (paper's) profile: O(k). Latest-first for a given total
+//     deliberation D minimises every prefix sum at once, so the completion is
+//     a convex function of D alone, max of three lines on each leg's range;
+//     one backward scan finds its least minimiser.
+//   - general convex profile: O(k P), P the pieces of the marginal value of
+//     processor slack (small in practice). Exact dynamic programme over the
+//     slack S available before each leg: f_i(S) = min sum of later travel is
+//     convex piecewise linear; each step is a clamped part plus a merge of
+//     sorted slopes.
+// Source: Boddy & Dean, "Solving Time-Dependent Planning Problems" (IJCAI
+// 1989), Fig. 3 and section 5.1; the seed's Sched-1 as OCR'd is infeasible
+// (see tests/scheduling/scheduler_test.cpp).
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "scheduling/path_profile.hpp"
+#include "scheduling/schedule.hpp"
+
+namespace courier::scheduling {
+
+// Scheduler name "pr1". Throws std::invalid_argument for empty, negative or
+// non-finite legs.
+Schedule sched1(const PathProfile& profile, std::span<const double> legs);
+
+namespace detail {
+// The two algorithms, exposed so tests can run each on any profile they fit.
+Schedule sched1_two_point(const PathProfile& profile,
+                          std::span<const double> legs);  // segments() == 1
+Schedule sched1_convex(const PathProfile& profile, std::span<const double> legs);
+// The optimal delta_i (legs validated by the caller), and the schedule's
+// completion and total deliberation without building it (Pr-III's inner loop).
+std::vector<double> sched1_deliberation(const PathProfile& profile, std::span<const double> legs);
+Schedule build(const PathProfile& profile, std::span<const double> legs,
+               const std::vector<double>& delta);
+struct Sched1Outcome {
+  double completion = 0;
+  double deliberation = 0;
+};
+Sched1Outcome sched1_outcome(const PathProfile& profile, std::span<const double> legs);
+}  // namespace detail
+
+}  // namespace courier::scheduling

@@ -1,0 +1,47 @@
+// Schedule: a deliberation schedule and its predicted timeline, the common
+// result of every scheduler (Sched-1/Pr-I, Sched-2/Pr-II, Pr-III, baselines).
+//
+// The robot travels the legs in order; leg i runs from begin to end and may
+// start only when its path planning (all of it) is done. The one processor
+// runs the slices in `processor`, each either path planning for one leg or
+// tour improvement. Legs marked `expected` belong to the expected improved
+// tour (Sched-2, Pr-III): k' equal legs of length g(t)/k', a prediction, not
+// the legs the robot will actually drive.
+// check_feasible (scheduling/feasibility.hpp) states the invariants.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace courier::scheduling {
+
+struct LegPlan {
+  double distance = 0;
+  double deliberation = 0;  // delta_i, seconds of path planning
+  // delta_i split over the profile's segments, steepest first (segments fill in order).
+  std::vector<double> segment_deliberation;
+  double begin = 0;  // B_i
+  double end = 0;    // E_i = B_i + T(d_i, delta_i)
+  bool expected = false;
+};
+
+enum class SliceKind { path, tour };
+
+struct Slice {
+  SliceKind kind = SliceKind::path;
+  std::size_t leg = 0;  // index into Schedule::legs (path slices only)
+  double start = 0;
+  double end = 0;
+};
+
+struct Schedule {
+  std::string scheduler;
+  std::vector<LegPlan> legs;
+  std::vector<Slice> processor;     // in time order, never overlapping
+  double tour_improvement = 0;      // total seconds of tour improvement
+  double predicted_completion = 0;  // E_k, the expected end of the last leg
+  std::size_t prefix = 0;  // Pr-III: legs of the given tour planned before improving the rest
+};
+
+}  // namespace courier::scheduling

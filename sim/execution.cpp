@@ -41,79 +41,100 @@ Execution::Execution(const World& world, DeliberationPlan plan, ExecutionConfig 
       robot_(world.start) {
   if (!(config_.speed > 0) || !(config_.expansion_cost > 0) || !(config_.exchange_cost > 0))
     throw std::invalid_argument("speed and planning costs must be positive");
+  if (plan_.legs.size() != order_.size() || plan_.prefix > order_.size())
+    throw std::invalid_argument("the plan has " + std::to_string(plan_.legs.size()) +
+                                " legs for a tour of " + std::to_string(order_.size()));
   visited_.assign(order_.size(), false);
-  if (plan_.tour_improvement > 0 && order_.size() > 1) {
-    start_tour_improvement();
-  } else {
-    adopt_plan(plan_, 0);
+  legs_.assign(order_.size(), {});
+  deadline_.assign(order_.size(), 0);
+  planned_.assign(order_.size(), {});
+  deliberated_.assign(order_.size(), false);
+  improvement_pending_ = plan_.tour_improvement > 0 && order_.size() - plan_.prefix > 1;
+  set_legs(0, plan_.legs, 0);
+  start_slice(0);
+  try_depart();
+}
+
+void Execution::set_legs(std::size_t first, const std::vector<LegAllotment>& allotments, double t0) {
+  double cumulative = t0;
+  Cell from = first == 0 ? world_->start : order_[first - 1];
+  for (std::size_t i = first; i < order_.size(); ++i) {
+    const LegAllotment& a = allotments[i - first];
+    LegRecord& leg = legs_[i];
+    leg.from = from;
+    leg.to = order_[i];
+    leg.distance = manhattan(from, order_[i]);
+    leg.scheduled_allotment = a.deliberation;
+    leg.predicted_begin = t0 + a.predicted_begin;
+    leg.predicted_end = t0 + a.predicted_end;
+    cumulative += a.deliberation;
+    deadline_[i] = cumulative;
+    from = order_[i];
   }
 }
 
 void Execution::start_tour_improvement() {
-  // Open tour from the start (city 0) over the deliveries, Manhattan d_ij:
-  // the robot need not return, and plans on distances it knows.
-  const int n = static_cast<int>(order_.size()) + 1;
-  auto city = [&](int i) { return i == 0 ? world_->start : order_[i - 1]; };
-  const DistanceMatrix d = DistanceMatrix::from(n, [&](int i, int j) { return manhattan(city(i), city(j)); });
+  // An open tour from l_prefix over the deliveries after it, on Manhattan
+  // d_ij: the robot need not return, and plans on distances it knows.
+  const std::size_t first = plan_.prefix;
+  const int n = static_cast<int>(order_.size() - first) + 1;
+  const Cell origin = first == 0 ? world_->start : order_[first - 1];
+  auto city = [&](int i) { return i == 0 ? origin : order_[first + i - 1]; };
+  const DistanceMatrix d =
+      DistanceMatrix::from(n, [&](int i, int j) { return manhattan(city(i), city(j)); });
   Tour initial(n);
   for (int i = 0; i < n; ++i) initial[i] = i;
   TwoOpt<DistanceMatrix> improver(d, initial, TourKind::open);
   improver.step(units(plan_.tour_improvement, config_.exchange_cost));
   tour_exchanges_ = improver.work_done();
-  std::vector<Cell> improved;
+  std::vector<Cell> improved(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(first));
   for (int k = 1; k < n; ++k) improved.push_back(city(improver.best()[k]));
   processor_busy_ = true;
-  const double end = static_cast<double>(tour_exchanges_) * config_.exchange_cost;
-  sim_.schedule_at(end, static_cast<int>(EventKind::slice_end), [this, improved](Simulation&) {
-    processor_busy_ = false;
-    order_ = improved;
-    std::vector<double> distances;
-    Cell from = world_->start;
-    for (Cell to : order_) distances.push_back(manhattan(from, to)), from = to;
-    DeliberationPlan replanned = replanner_ ? replanner_(distances) : plan_;
-    replanned.scheduler = plan_.scheduler;
-    replanned.tour_improvement = plan_.tour_improvement;
-    replanned.predicted_completion = plan_.predicted_completion;  // the decision's prediction
-    emit(EventKind::slice_end, "tour improvement: " + std::to_string(tour_exchanges_) + " exchanges");
-    adopt_plan(std::move(replanned), sim_.now());
-  });
+  const double end = sim_.now() + static_cast<double>(tour_exchanges_) * config_.exchange_cost;
+  sim_.schedule_at(end, static_cast<int>(EventKind::slice_end),
+                   [this, improved](Simulation&) { finish_tour_improvement(improved); });
 }
 
-void Execution::adopt_plan(DeliberationPlan plan, double t0) {
-  if (plan.legs.size() != order_.size())
-    throw std::invalid_argument("the plan has " + std::to_string(plan.legs.size()) +
-                                " legs for a tour of " + std::to_string(order_.size()));
-  plan_ = std::move(plan);
-  legs_.assign(order_.size(), {});
-  deadline_.assign(order_.size(), 0);
-  planned_.assign(order_.size(), {});
-  deliberated_.assign(order_.size(), false);
-  double cumulative = t0;
-  Cell from = world_->start;
-  for (std::size_t i = 0; i < order_.size(); ++i) {
-    LegRecord& leg = legs_[i];
-    leg.from = from;
-    leg.to = order_[i];
-    leg.distance = manhattan(from, order_[i]);
-    leg.scheduled_allotment = plan_.legs[i].deliberation;
-    leg.predicted_begin = t0 + plan_.legs[i].predicted_begin;
-    leg.predicted_end = t0 + plan_.legs[i].predicted_end;
-    cumulative += plan_.legs[i].deliberation;
-    deadline_[i] = cumulative;
+void Execution::finish_tour_improvement(std::vector<Cell> improved) {
+  processor_busy_ = false;
+  improvement_pending_ = false;
+  order_ = std::move(improved);
+  const std::size_t first = plan_.prefix;
+  std::vector<double> distances;
+  Cell from = first == 0 ? world_->start : order_[first - 1];
+  for (std::size_t i = first; i < order_.size(); ++i) {
+    distances.push_back(manhattan(from, order_[i]));
     from = order_[i];
   }
-  start_slice(0);
+  std::vector<LegAllotment> rest(plan_.legs.begin() + static_cast<std::ptrdiff_t>(first), plan_.legs.end());
+  if (replanner_) {
+    DeliberationPlan replanned = replanner_(distances);
+    if (replanned.legs.size() != distances.size())
+      throw std::invalid_argument("the re-planner returned a plan of the wrong length");
+    rest = std::move(replanned.legs);
+    std::copy(rest.begin(), rest.end(), plan_.legs.begin() + static_cast<std::ptrdiff_t>(first));
+  }
+  set_legs(first, rest, sim_.now());
+  emit(EventKind::slice_end, "tour improvement: " + std::to_string(tour_exchanges_) + " exchanges");
+  start_slice(static_cast<int>(first));
   try_depart();
 }
 
 void Execution::start_slice(int i) {
   if (i >= static_cast<int>(order_.size()) || processor_busy_ || i != next_slice_) return;
+  if (improvement_pending_ && static_cast<std::size_t>(i) == plan_.prefix) {
+    start_tour_improvement();
+    return;
+  }
   const LegAllotment& allot = plan_.legs[i];
   // The greedy baseline plans a leg only once the robot stands at its start.
   if (allot.after_arrival && (moving_ || leg_ != i)) return;
   LegRecord& leg = legs_[i];
   const double start = sim_.now();
-  leg.realised_allotment = std::isinf(deadline_[i]) ? kUntilComplete : std::max(0.0, deadline_[i] - start);
+  const double until_deadline = std::max(0.0, deadline_[i] - start);
+  leg.realised_allotment = std::isinf(deadline_[i]) ? kUntilComplete
+                           : config_.carry_over  ? until_deadline
+                                                 : std::min(allot.deliberation, until_deadline);
   AStar<GridEnvironment> search(env_, leg.from, leg.to);
   search.step(units(leg.realised_allotment, config_.expansion_cost));
   if (search.outcome() == Outcome::exhausted || search.outcome() == Outcome::invalid)

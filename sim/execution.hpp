@@ -9,10 +9,14 @@
 //              re-plans the improved tour through the Replanner, then takes
 //              the legs in order. Leg i's slice gets floor(allotment /
 //              expansion_cost) A* expansions and ends when they are used or
-//              the path is complete. Work-conserving: the scheduled
-//              processor timeline is kept as cumulative deadlines
-//              D_i = T0 + delta_1 + ... + delta_i, so time a leg leaves
-//              unused passes to the next (realised allotment D_i - start).
+//              the path is complete. Work-conserving: time a leg leaves
+//              unused passes to the next, which starts at once. By default
+//              the next keeps its own allotment (the prediction stays
+//              unbiased); with `carry_over` it also inherits the unused
+//              time, up to the scheduled cumulative deadline
+//              D_i = T0 + delta_1 + ... + delta_i (faster tours, but the
+//              prediction no longer accounts for them: it becomes
+//              pessimistic, about +9% on standard worlds).
 //   robot      starts leg i as soon as it has arrived at l_{i-1} and leg
 //              i's deliberation has ended; follows the planned prefix at
 //              speed v, then the fallback Navigator at the MotionModel's
@@ -62,12 +66,18 @@ struct LegAllotment {
 
 struct DeliberationPlan {
   std::string scheduler;
-  double tour_improvement = 0;  // seconds of 2-opt before any path planning
+  // Seconds of 2-opt over the deliveries after the first `prefix` legs
+  // (start fixed at l_prefix), run once the prefix legs' slices are done:
+  // Pr-II has prefix 0, Pr-III a prefix planned first.
+  double tour_improvement = 0;
+  std::size_t prefix = 0;
+  // One per leg; past the prefix of an improving plan they are predictions
+  // for the expected improved tour, replaced by the Replanner's.
   std::vector<LegAllotment> legs;
   double predicted_completion = 0;
 };
 
-// Plans the legs of the tour as it stands after tour improvement (leg
+// Plans the legs after the prefix as they stand after tour improvement (leg
 // distances d_ij, Manhattan); times are relative to the end of tour
 // improvement. Called only when tour_improvement > 0.
 using Replanner = std::function<DeliberationPlan(const std::vector<double>& leg_distances)>;
@@ -78,6 +88,7 @@ struct ExecutionConfig {
   double exchange_cost = 0.05;     // seconds per 2-opt exchange (t0)
   MotionModel motion;              // unplanned travel
   NavigatorOptions navigator;
+  bool carry_over = false;         // unused deliberation enlarges the next leg's allotment
 };
 
 // Everything measured about one leg.
@@ -137,7 +148,10 @@ class Execution {
 
  private:
   void start_tour_improvement();
-  void adopt_plan(DeliberationPlan plan, double t0);
+  void finish_tour_improvement(std::vector<Cell> improved);
+  // Leg records and processor deadlines for legs [first, k) from `allotments`
+  // (indexed from `first`), with times relative to t0.
+  void set_legs(std::size_t first, const std::vector<LegAllotment>& allotments, double t0);
   void start_slice(int leg);  // 0-based
   void end_slice(int leg);
   void try_depart();
@@ -162,6 +176,7 @@ class Execution {
   int next_slice_ = 0;              // next leg the processor will take
   bool processor_busy_ = false;
   std::uint64_t tour_exchanges_ = 0;
+  bool improvement_pending_ = false;
 
   Cell robot_;
   int leg_ = 0;                     // 1-based current leg; 0 = at l_0

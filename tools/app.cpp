@@ -19,6 +19,9 @@ int courier_main(const std::vector<std::string>& args, std::ostream& out, std::o
   const Streams io{out, err};
   add_run_command(app, io);
   add_path_command(app, io);
+  add_plan_command(app, io);
+  add_tour_command(app, io);
+  add_calibrate_command(app, io);
 
   std::vector<std::string> reversed(args.rbegin(), args.rend() - (args.empty() ? 0 : 1));
   try {

@@ -1,16 +1,13 @@
-// courier run SCENARIO.yaml: build the scenario's world and simulate it.
-#include <fmt/format.h>
-
-#include <numeric>
+// courier run SCENARIO.yaml: predict with the scenario's scheduler, then
+// simulate the schedule in the kernel and compare.
 #include <ostream>
+#include <sstream>
 
-#include "sim/ascii_render.hpp"
-#include "sim/bfs.hpp"
 #include "sim/input_error.hpp"
-#include "sim/world_generator.hpp"
 #include "tools/commands.hpp"
 #include "tools/json_output.hpp"
 #include "tools/scenario.hpp"
+#include "tools/simulation_setup.hpp"
 
 namespace courier {
 namespace {
@@ -18,92 +15,49 @@ namespace {
 struct RunOptions {
   std::string scenario;
   bool json = false;
+  std::string trace;
   std::optional<std::uint64_t> seed;
+  std::string scheduler;
 };
 
-// Figures of the world itself, before any planning.
-Json world_summary(const Scenario& s, const World& w) {
-  const std::vector<int> labels = component_labels(w.grid);
-  Json legs = Json::array();
-  long manhattan_total = 0;
-  long shortest_total = 0;
-  Cell from = w.start;
-  for (Cell to : w.deliveries) {
-    const int d = manhattan(from, to);
-    const int shortest = bfs_distance(w.grid, from, to);
-    manhattan_total += d;
-    shortest_total += shortest;
-    legs.push_back({{"from", to_json(from)}, {"to", to_json(to)}, {"distance", d},
-                    {"shortest", shortest}});
-    from = to;
-  }
-  const std::size_t free_cells = w.grid.free_count();
-  return {{"scenario", s.name},
-          {"seed", s.seed},
-          {"world",
-           {{"width", w.grid.width()},
-            {"height", w.grid.height()},
-            {"map", s.world->map_file},
-            {"free_cells", free_cells},
-            {"blocked_fraction", 1.0 - static_cast<double>(free_cells) /
-                                           static_cast<double>(w.grid.size())}}},
-          {"start", to_json(w.start)},
-          {"deliveries", w.deliveries.size()},
-          {"tour_manhattan", manhattan_total},
-          {"tour_shortest", shortest_total},
-          {"legs", legs}};
-}
-
-void print_summary(std::ostream& out, const Json& j, const World& w) {
-  out << fmt::format("scenario {} (seed {})\n", j["scenario"].get<std::string>(),
-                     j["seed"].get<std::uint64_t>());
-  const Json& world = j["world"];
-  out << fmt::format("world    {} x {}{}, {} free cells, blocked fraction {:.3f}\n",
-                     world["width"].get<int>(), world["height"].get<int>(),
-                     world["map"].get<std::string>().empty()
-                         ? std::string()
-                         : " from " + world["map"].get<std::string>(),
-                     world["free_cells"].get<std::size_t>(), world["blocked_fraction"].get<double>());
-  out << fmt::format("robot    start ({}, {}), {} deliveries\n", w.start.x, w.start.y,
-                     w.deliveries.size());
-  out << fmt::format("{:>4}  {:>10}  {:>10}  {:>8}  {:>8}\n", "leg", "from", "to", "d", "shortest");
-  int i = 1;
-  for (const Json& leg : j["legs"]) {
-    auto cell = [](const Json& c) { return fmt::format("({},{})", c[0].get<int>(), c[1].get<int>()); };
-    out << fmt::format("{:>4}  {:>10}  {:>10}  {:>8}  {:>8}\n", i++, cell(leg["from"]),
-                       cell(leg["to"]), leg["distance"].get<int>(), leg["shortest"].get<int>());
-  }
-  out << fmt::format("tour     Manhattan {} cells, shortest 4-connected {} cells\n",
-                     j["tour_manhattan"].get<long>(), j["tour_shortest"].get<long>());
-  if (w.grid.width() <= 100 && w.grid.height() <= 100) {
-    Overlay overlay;
-    overlay.robot = w.start;
-    overlay.deliveries = w.deliveries;
-    out << '\n' << render(w.grid, overlay);
-  }
+std::string trace_line(const TraceEntry& t) {
+  return Json{{"event", t.number},
+              {"time", t.time},
+              {"kind", to_string(t.kind)},
+              {"leg", t.leg},
+              {"robot", to_json(t.cell)},
+              {"detail", t.detail}}
+             .dump();
 }
 
 }  // namespace
 
 void add_run_command(CLI::App& app, Streams io) {
-  auto options = std::make_shared<RunOptions>();
-  CLI::App* run = app.add_subcommand("run", "Simulate a scenario and report its figures");
-  run->add_option("scenario", options->scenario, "Scenario YAML file")->required();
-  run->add_flag("--json", options->json, "Print one JSON object instead of the readable summary");
-  run->add_option("--seed", options->seed, "Override the scenario's seed");
-  run->callback([options, io] {
-    Scenario s = load_scenario(options->scenario);
-    if (options->seed) s.seed = *options->seed;
-    if (s.abstract())
-      throw InputError(s.file, 0, 0,
-                       "an abstract scenario (legs, no world) cannot be simulated; use 'courier "
-                       "plan'");
-    const World w = build_world(s);
-    const Json summary = world_summary(s, w);
-    if (options->json)
-      io.out << summary.dump() << '\n';
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* run = app.add_subcommand(
+      "run", "Schedule deliberation for a scenario, simulate it, and compare predicted with simulated");
+  run->add_option("scenario", o->scenario, "Grid scenario YAML file")->required();
+  run->add_flag("--json", o->json, "Print one JSON object (the plan plus the simulated figures)");
+  run->add_option("--trace", o->trace, "Write every event to FILE.jsonl, one JSON object a line");
+  run->add_option("--seed", o->seed, "Override the scenario's seed");
+  run->add_option("--scheduler", o->scheduler, "Override the scenario's scheduler")
+      ->check(CLI::IsMember({"none", "plan-first", "greedy", "pr1", "pr2", "pr3"}));
+  run->callback([o, io] {
+    Scenario s = load_scenario(o->scenario);
+    if (o->seed) s.seed = *o->seed;
+    if (!o->scheduler.empty()) s.scheduler = o->scheduler;
+    const auto prepared = prepare_run(std::move(s));
+    std::ostringstream trace;
+    if (!o->trace.empty())
+      prepared->execution->set_trace([&trace](const TraceEntry& t) { trace << trace_line(t) << '\n'; });
+    prepared->execution->run();
+    if (!o->trace.empty()) write_file_atomically(o->trace, trace.str());
+    if (o->json)
+      io.out << run_json(*prepared).dump() << '\n';
     else
-      print_summary(io.out, summary, w);
+      io.out << run_summary(*prepared);
+    if (!prepared->execution->violations().empty())
+      throw std::runtime_error("the simulation violated its invariants (see above)");
   });
 }
 

@@ -6,13 +6,15 @@
 #include "sim/map_file.hpp"
 #include "sim/rng.hpp"
 #include "sim/world_generator.hpp"
+#include "tools/profile_yaml.hpp"
 #include "tools/yaml_reader.hpp"
 
 namespace courier {
 namespace {
 
-constexpr long long kMaxSide = 65536;
-constexpr long long kMaxCells = 1LL << 28;  // 268M cells: about 0.3 GB for the grid alone
+constexpr const char* kSchedulers[] = {"none", "plan-first", "greedy", "pr1", "pr2", "pr3"};
+constexpr long long kMaxSide = kMaxGridSide;
+constexpr long long kMaxCells = static_cast<long long>(kMaxGridCells);
 
 Scenario::PlacedCell read_cell(const YamlReader& node) {
   node.expect_sequence();
@@ -52,14 +54,50 @@ WorldSpec read_world(const YamlReader& node, const std::string& scenario_file) {
 Scenario parse_scenario(const std::string& text, const std::string& file) {
   const YamlReader root = YamlReader::parse(text, file);
   if (!root.is_map()) root.fail("a scenario must be a mapping of keys (name, seed, world, ...)");
-  root.allow_only({"name", "seed", "world", "robot", "deliveries", "legs", "scheduler"});
+  root.allow_only({"name", "seed", "world", "robot", "deliveries", "legs", "scheduler",
+                   "planning", "motion", "profile", "tour_profile"});
 
   Scenario s;
   s.file = file;
   s.name = root.has("name") ? root["name"].as_string()
                             : std::filesystem::path(file).stem().string();
   if (root.has("seed")) s.seed = root["seed"].as_uint64();
-  if (root.has("scheduler")) s.scheduler = root["scheduler"].as_string();
+  if (root.has("scheduler")) {
+    const YamlReader scheduler = root["scheduler"];
+    s.scheduler = scheduler.as_string();
+    bool known = false;
+    for (const char* name : kSchedulers) known = known || s.scheduler == name;
+    if (!known)
+      scheduler.fail("unknown scheduler '" + s.scheduler +
+                     "' (expected one of: none, plan-first, greedy, pr1, pr2, pr3)");
+  }
+  if (root.has("planning")) {
+    const YamlReader planning = root["planning"];
+    planning.allow_only({"expansion_cost", "exchange_cost", "carry_over"});
+    if (planning.has("carry_over")) s.carry_over = planning["carry_over"].as_bool();
+    auto positive = [&](const char* key, double& value) {
+      if (!planning.has(key)) return;
+      const YamlReader v = planning[key];
+      value = v.as_double();
+      if (!(value > 0)) v.fail("expected a positive number of seconds, got " + v.node().Scalar());
+    };
+    positive("expansion_cost", s.expansion_cost);
+    positive("exchange_cost", s.exchange_cost);
+  }
+  if (root.has("motion")) {
+    const YamlReader motion = root["motion"];
+    motion.allow_only({"unplanned_speed_factor", "wall_following_speed_factor"});
+    auto factor = [&](const char* key, double& value) {
+      if (!motion.has(key)) return;
+      const YamlReader v = motion[key];
+      value = v.as_double();
+      if (!(value > 0) || value > 1) v.fail("expected a speed factor in (0, 1], got " + v.node().Scalar());
+    };
+    factor("unplanned_speed_factor", s.motion.unplanned_speed_factor);
+    factor("wall_following_speed_factor", s.motion.wall_following_speed_factor);
+  }
+  if (root.has("profile")) s.profile = read_path_profile(root["profile"]);
+  if (root.has("tour_profile")) s.tour_profile = read_tour_profile(root["tour_profile"]);
 
   if (root.has("world") == root.has("legs"))
     root.fail("a scenario needs either 'world' (a grid scenario) or 'legs' (an abstract one)");

@@ -11,7 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "scheduling/path_profile.hpp"
+#include "scheduling/tour_profile.hpp"
 #include "sim/grid.hpp"
+#include "sim/motion_model.hpp"
 #include "sim/world.hpp"
 
 namespace courier {
@@ -45,6 +48,18 @@ struct Scenario {
   std::vector<double> legs;
 
   std::string scheduler = "pr1";
+
+  // Planning costs in simulated seconds per unit of work.
+  // Defaults put standard worlds where planning pays: the calibrated
+  // profile's first slope c is about 3.5 (paper-form mean slope about 2).
+  double expansion_cost = 0.3;   // one A* expansion
+  double exchange_cost = 0.05;   // one 2-opt exchange (the tour profile's t0)
+  bool carry_over = false;       // unused deliberation enlarges the next leg's allotment
+  MotionModel motion;            // unplanned travel (sim/motion_model.hpp)
+
+  // Absent: the calibrated default (grid scenarios) or an error (abstract).
+  std::optional<scheduling::PathProfile> profile;
+  std::optional<scheduling::TourProfile> tour_profile;
 
   bool abstract() const { return !world.has_value(); }
 };

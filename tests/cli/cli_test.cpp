@@ -3,6 +3,7 @@
 // plus a few runs of the real binary for the process exit status.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "tools/app.hpp"
+#include "tools/tsplib.hpp"
 
 namespace {
 
@@ -48,16 +50,40 @@ const std::string kDefault = std::string(COURIER_SOURCE_DIR) + "/scenarios/defau
 
 }  // namespace
 
-TEST_CASE("run on the default scenario summarises a reachable world") {
+TEST_CASE("run on the default scenario simulates every leg after its deliberation") {
   const Result r = run_courier({"run", kDefault, "--json"});
   REQUIRE(r.status == 0);
   const auto j = nlohmann::json::parse(r.out);
-  CHECK(j["world"]["width"] == 64);
-  CHECK(j["deliveries"] == 12);
-  REQUIRE(j["legs"].size() == 12);
-  for (const auto& leg : j["legs"]) {
-    CHECK(leg["shortest"].get<int>() >= leg["distance"].get<int>());  // BFS >= Manhattan
-    CHECK((leg["shortest"].get<int>() - leg["distance"].get<int>()) % 2 == 0);  // grid parity
+  CHECK(j["scheduler"] == "pr1");
+  CHECK(j["simulation"]["violations"].empty());
+  const auto& legs = j["simulation"]["legs"];
+  REQUIRE(legs.size() == 12);
+  double previous_end = 0;
+  for (const auto& leg : legs) {
+    CHECK(leg["begin"].get<double>() >= previous_end);
+    CHECK(leg["end"].get<double>() > leg["begin"].get<double>());
+    // Every move is one cell, so the robot makes at least d of them.
+    CHECK(leg["planned_cells"].get<int>() + leg["fallback_cells"].get<int>() >=
+          leg["distance"].get<int>());
+    previous_end = leg["end"].get<double>();
+  }
+  CHECK(j["simulated_completion"].get<double>() == doctest::Approx(previous_end));
+  CHECK(j["predicted_completion"].get<double>() > 0);
+}
+
+TEST_CASE("every scheduler runs on the default scenario") {
+  for (const char* scheduler : {"none", "plan-first", "greedy", "pr1"}) {
+    CAPTURE(scheduler);
+    const Result r = run_courier({"run", kDefault, "--json", "--scheduler", scheduler});
+    REQUIRE(r.status == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["scheduler"] == scheduler);
+    CHECK(j["simulation"]["violations"].empty());
+    for (const auto& leg : j["simulation"]["legs"]) {
+      if (std::string(scheduler) == "none") CHECK(leg["expansions"] == 0);
+      if (std::string(scheduler) != "none" && std::string(scheduler) != "pr1")
+        CHECK(leg["path_complete"] == true);
+    }
   }
 }
 
@@ -198,4 +224,49 @@ TEST_CASE("path rejects cells off the map, blocked cells, bad syntax and unreach
   const Result blocked = run_courier({"path", walled.str(), "--from", "1,0", "--to", "2,2"});
   CHECK(blocked.status == 2);
   CHECK(blocked.err.find("blocked") != std::string::npos);
+}
+
+TEST_CASE("tour prints closed tours whose TSPLIB length is what it reports") {
+  const std::string data = std::string(COURIER_DATA_DIR) + "/tsplib/";
+  auto measured = [](const courier::TsplibInstance& inst, const nlohmann::json& tour) {
+    std::int64_t length = 0;
+    const int n = static_cast<int>(tour.size());
+    for (int i = 0; i < n; ++i) length += inst.distance(tour[i], tour[(i + 1) % n]);
+    return length;
+  };
+  struct Case {
+    const char* name;
+    std::int64_t optimum;
+  };
+  for (const Case c : {Case{"burma14", 3323}, Case{"ulysses16", 6859}, Case{"berlin52", 7542},
+                       Case{"att48", 10628}}) {
+    CAPTURE(c.name);
+    const courier::TsplibInstance inst = courier::read_tsplib(data + c.name + ".tsp");
+    for (const char* method : {"two-opt", "or-opt", "exact"}) {
+      CAPTURE(method);
+      const Result r = run_courier({"tour", data + c.name + ".tsp", "--method", method, "--json"});
+      if (std::string(method) == "exact" && inst.size() > 16) {
+        CHECK(r.status == 2);
+        continue;
+      }
+      REQUIRE(r.status == 0);
+      const auto j = nlohmann::json::parse(r.out);
+      std::vector<int> sorted = j["tour"].get<std::vector<int>>();
+      std::sort(sorted.begin(), sorted.end());
+      for (int i = 0; i < inst.size(); ++i) CHECK(sorted[i] == i);  // a permutation of 0..n-1
+      CHECK(j["length"].get<std::int64_t>() == measured(inst, j["tour"]));
+      CHECK(j["length"].get<std::int64_t>() >= c.optimum);  // never below the published optimum
+      if (std::string(method) == "exact") CHECK(j["length"].get<std::int64_t>() == c.optimum);
+    }
+  }
+}
+
+TEST_CASE("tour rejects missing and malformed files and unknown methods") {
+  CHECK(run_courier({"tour", "/no/such.tsp"}).status == 2);
+  TempFile bad("NAME: bad\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 x 1\n", "bad.tsp");
+  const Result r = run_courier({"tour", bad.str()});
+  CHECK(r.status == 2);
+  CHECK(r.err.find(bad.str() + ":7") != std::string::npos);
+  const std::string burma = std::string(COURIER_DATA_DIR) + "/tsplib/burma14.tsp";
+  CHECK(run_courier({"tour", burma, "--method", "simulated-annealing"}).status == 2);
 }

@@ -1,0 +1,76 @@
+#include "tools/planning.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "scheduling/scheduler.hpp"
+#include "scheduling/sched1.hpp"
+#include "sim/input_error.hpp"
+#include "tools/default_profile.hpp"
+
+namespace courier {
+
+scheduling::PathProfile scenario_profile(const Scenario& s) {
+  if (s.profile) return *s.profile;
+  if (s.abstract())
+    throw InputError(s.file, 0, 0, "an abstract scenario needs a 'profile' (paper or breakpoints form)");
+  return default_path_profile(s.expansion_cost, s.speed);
+}
+
+std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour) {
+  std::vector<double> legs;
+  Cell from = start;
+  for (Cell to : tour) {
+    legs.push_back(manhattan(from, to));
+    from = to;
+  }
+  return legs;
+}
+
+scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& legs) {
+  const scheduling::PathProfile profile = scenario_profile(s);
+  const bool needs_tour = s.scheduler == "pr2" || s.scheduler == "pr3";
+  if (needs_tour && !s.tour_profile)
+    throw InputError(s.file, 0, 0,
+                     "scheduler " + s.scheduler +
+                         " needs a 'tour_profile' {optimal_length, lambda, exchange_time}");
+  try {
+    return scheduling::make_schedule(s.scheduler, profile, legs, s.tour_profile);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(s.file, 0, 0, e.what());
+  }
+}
+
+scheduling::Schedule plan_scenario(const Scenario& s) {
+  if (s.abstract()) return plan_legs(s, s.legs);
+  const World w = build_world(s);
+  return plan_legs(s, leg_distances(w.start, w.deliveries));
+}
+
+DeliberationPlan deliberation_plan(const scheduling::Schedule& schedule) {
+  DeliberationPlan plan;
+  plan.scheduler = schedule.scheduler;
+  plan.tour_improvement = schedule.tour_improvement;
+  plan.predicted_completion = schedule.predicted_completion;
+  const bool full = schedule.scheduler == "plan-first" || schedule.scheduler == "greedy";
+  for (const auto& leg : schedule.legs) {
+    LegAllotment a;
+    // The baselines plan every path to completion, whatever the profile's cap.
+    a.deliberation = full ? kUntilComplete : leg.deliberation;
+    a.predicted_begin = leg.begin;
+    a.predicted_end = leg.end;
+    a.after_arrival = schedule.scheduler == "greedy";
+    plan.legs.push_back(a);
+  }
+  return plan;
+}
+
+Replanner replanner_for(const Scenario& s) {
+  const scheduling::PathProfile profile = scenario_profile(s);
+  return [profile](const std::vector<double>& legs) {
+    scheduling::Schedule schedule = scheduling::sched1(profile, legs);
+    return deliberation_plan(schedule);
+  };
+}
+
+}  // namespace courier

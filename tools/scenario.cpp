@@ -97,7 +97,15 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     factor("wall_following_speed_factor", s.motion.wall_following_speed_factor);
   }
   if (root.has("profile")) s.profile = read_path_profile(root["profile"]);
-  if (root.has("tour_profile")) s.tour_profile = read_tour_profile(root["tour_profile"]);
+  if (root.has("tour_profile")) {
+    s.tour_profile = read_tour_profile(root["tour_profile"]);
+    // One t0: the tour profile's exchange_time is the cost of an exchange.
+    if (root.has("planning") && root["planning"].has("exchange_cost") &&
+        s.exchange_cost != s.tour_profile->exchange_time())
+      root["planning"]["exchange_cost"].fail(
+          "differs from tour_profile.exchange_time; they are the same t0 (give one)");
+    s.exchange_cost = s.tour_profile->exchange_time();
+  }
 
   if (root.has("world") == root.has("legs"))
     root.fail("a scenario needs either 'world' (a grid scenario) or 'legs' (an abstract one)");

@@ -22,7 +22,7 @@ std::unique_ptr<PreparedRun> prepare_run(Scenario scenario) {
   ExecutionConfig config;
   config.speed = s.speed;
   config.expansion_cost = s.expansion_cost;
-  config.exchange_cost = s.tour_profile ? s.tour_profile->exchange_time() : s.exchange_cost;
+  config.exchange_cost = s.exchange_cost;
   config.motion = s.motion;
   config.carry_over = s.carry_over;
   run->execution = std::make_unique<Execution>(run->world, deliberation_plan(run->schedule),

@@ -46,6 +46,13 @@ struct TempFile {
   std::string str() const { return path.string(); }
 };
 
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 const std::string kDefault = std::string(COURIER_SOURCE_DIR) + "/scenarios/default.yaml";
 
 }  // namespace
@@ -269,4 +276,62 @@ TEST_CASE("tour rejects missing and malformed files and unknown methods") {
   CHECK(r.err.find(bad.str() + ":7") != std::string::npos);
   const std::string burma = std::string(COURIER_DATA_DIR) + "/tsplib/burma14.tsp";
   CHECK(run_courier({"tour", burma, "--method", "simulated-annealing"}).status == 2);
+}
+
+TEST_CASE("plan reproduces DESIGN.md's worked example exactly") {
+  const std::string example = std::string(COURIER_SOURCE_DIR) + "/scenarios/examples/abstract.yaml";
+  const Result r = run_courier({"plan", example, "--json"});
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["scheduler"] == "pr1");
+  CHECK(j["predicted_completion"].get<double>() == 26.0);
+  CHECK(j["tour_improvement"]["time"].get<double>() == 0.0);
+  const double want[3][4] = {{10, 5, 5, 15}, {4, 2, 15, 19}, {7, 3.5, 19, 26}};
+  REQUIRE(j["legs"].size() == 3);
+  for (int i = 0; i < 3; ++i) {
+    CHECK(j["legs"][i]["distance"].get<double>() == want[i][0]);
+    CHECK(j["legs"][i]["deliberation"].get<double>() == want[i][1]);
+    CHECK(j["legs"][i]["begin"].get<double>() == want[i][2]);
+    CHECK(j["legs"][i]["end"].get<double>() == want[i][3]);
+  }
+  const Result text = run_courier({"plan", example});
+  CHECK(text.status == 0);
+  CHECK(text.out.find("predicted completion 26") != std::string::npos);
+  CHECK(text.out.find("leg 3 |") != std::string::npos);  // the Gantt chart
+}
+
+TEST_CASE("plan gives every scheduler a schedule for abstract and grid scenarios") {
+  TempFile f("scheduler: pr1\nprofile: {breakpoints: [[0, 2.9], [0.3, 2.0], [3, 1.1]]}\n"
+             "legs: [10, 4, 7, 12, 9, 30]\n"
+             "tour_profile: {optimal_length: 40.0, lambda: 0.25, exchange_time: 0.2}\n");
+  for (const char* scheduler : {"none", "plan-first", "greedy", "pr1", "pr2", "pr3"}) {
+    CAPTURE(scheduler);
+    TempFile g(std::string(read_text(f.path)).replace(11, 3, scheduler));
+    const Result r = run_courier({"plan", g.str(), "--json"});
+    REQUIRE(r.status == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["scheduler"] == scheduler);
+    CHECK(j["legs"].size() == 6);
+  }
+  CHECK(run_courier({"plan", kDefault, "--json"}).status == 0);
+}
+
+TEST_CASE("plan rejects bad abstract scenarios naming the file, line and key") {
+  auto fails_at = [](const std::string& text, const std::string& where, const std::string& what) {
+    TempFile f(text);
+    const Result r = run_courier({"plan", f.str()});
+    CHECK(r.status == 2);
+    CHECK_MESSAGE(r.err.find(f.str() + where) != std::string::npos, r.err);
+    CHECK_MESSAGE(r.err.find(what) != std::string::npos, r.err);
+  };
+  const std::string profile = "profile: {speed: 1.0, a: 1.0, b: 3.0, tau_pt: 0.5}\n";
+  fails_at("scheduler: pr1\nlegs: [10, 4]\n", ":", "profile");
+  fails_at("scheduler: pr1\n" + profile + "legs: [10, -4]\n", ":3:", "non-negative");
+  fails_at("scheduler: pr1\nprofile: {speed: 1.0, a: 1.0, b: 3.0, tau_pt: 0}\nlegs: [1]\n", ":2:",
+           "tau_pt");
+  fails_at("scheduler: pr7\n" + profile + "legs: [1]\n", ":1:12:", "unknown scheduler");
+  fails_at("scheduler: pr2\n" + profile + "legs: [1, 2]\n", ":", "tour_profile");
+  fails_at("scheduler: pr1\nprofile: {breakpoints: [[0, 2], [1, 1.5], [2, 0.5]]}\nlegs: [1]\n",
+           ":2:", "convex");
+  fails_at("scheduler: pr1\n" + profile + "legs: [1]\nlegz: [2]\n", ":4:1:", "unknown key");
 }

@@ -131,10 +131,12 @@ void Execution::start_slice(int i) {
   if (allot.after_arrival && (moving_ || leg_ != i)) return;
   LegRecord& leg = legs_[i];
   const double start = sim_.now();
-  const double until_deadline = std::max(0.0, deadline_[i] - start);
-  leg.realised_allotment = std::isinf(deadline_[i]) ? kUntilComplete
-                           : config_.carry_over  ? until_deadline
-                                                 : std::min(allot.deliberation, until_deadline);
+  // Its own allotment, exactly (an earlier until-complete leg or a start
+  // after D_{i-1}, as for after-arrival legs, must not cut it); with
+  // carry-over also what earlier slices left, up to D_i (infinite after an
+  // until-complete leg).
+  leg.realised_allotment =
+      config_.carry_over ? std::max(allot.deliberation, deadline_[i] - start) : allot.deliberation;
   AStar<GridEnvironment> search(env_, leg.from, leg.to);
   search.step(units(leg.realised_allotment, config_.expansion_cost));
   if (search.outcome() == Outcome::exhausted || search.outcome() == Outcome::invalid)
@@ -165,6 +167,7 @@ void Execution::end_slice(int i) {
 
 void Execution::try_depart() {
   if (moving_ || done() || leg_ >= static_cast<int>(order_.size()) || !deliberated_[leg_]) return;
+  if (plan_.plan_all_first && next_slice_ < static_cast<int>(order_.size())) return;
   moving_ = true;  // committed: the depart event is pending
   sim_.schedule_at(sim_.now(), static_cast<int>(EventKind::depart), [this](Simulation&) { depart(); });
 }

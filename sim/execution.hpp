@@ -14,7 +14,8 @@
 //              the next keeps its own allotment (the prediction stays
 //              unbiased); with `carry_over` it also inherits the unused
 //              time, up to the scheduled cumulative deadline
-//              D_i = T0 + delta_1 + ... + delta_i (faster tours, but the
+//              D_i = T0 + delta_1 + ... + delta_i, and never less than its
+//              own: max(delta_i, D_i - start) (faster tours, but the
 //              prediction no longer accounts for them: it becomes
 //              pessimistic, about +9% on standard worlds).
 //   robot      starts leg i as soon as it has arrived at l_{i-1} and leg
@@ -75,6 +76,9 @@ struct DeliberationPlan {
   // for the expected improved tour, replaced by the Replanner's.
   std::vector<LegAllotment> legs;
   double predicted_completion = 0;
+  // The robot stays at l_0 until every leg's deliberation has ended (the
+  // plan-first baseline).
+  bool plan_all_first = false;
 };
 
 // Plans the legs after the prefix as they stand after tour improvement (leg
@@ -143,7 +147,9 @@ class Execution {
   // The planned path of the leg being travelled (empty when none).
   const std::vector<Cell>& planned_path() const { return path_; }
   std::uint64_t tour_exchanges() const { return tour_exchanges_; }
-  double simulated_completion() const { return done() ? legs_.back().end : sim_.now(); }
+  double simulated_completion() const {
+    return !done() ? sim_.now() : legs_.empty() ? 0.0 : legs_.back().end;
+  }
   const std::vector<std::string>& violations() const { return violations_; }
 
  private:

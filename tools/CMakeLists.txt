@@ -18,6 +18,8 @@ add_library(courier_cli
   calibrate_command.cpp
   simulation_setup.cpp
   run_command.cpp
+  step_command.cpp
+  debug_break.cpp
   path_command.cpp
   tour_command.cpp
   world_source.cpp

@@ -22,6 +22,7 @@ int courier_main(const std::vector<std::string>& args, std::ostream& out, std::o
   add_plan_command(app, io);
   add_tour_command(app, io);
   add_calibrate_command(app, io);
+  add_step_command(app, io);
 
   std::vector<std::string> reversed(args.rbegin(), args.rend() - (args.empty() ? 0 : 1));
   try {

@@ -4,6 +4,8 @@
 #include <limits>
 
 #include "planners/astar.hpp"
+#include "planners/held_karp.hpp"
+#include "planners/two_opt.hpp"
 #include "sim/grid_environment.hpp"
 #include "sim/world_generator.hpp"
 
@@ -95,6 +97,78 @@ scheduling::PathProfile convex_profile(const PathCalibration& c, double expansio
 scheduling::PathProfile paper_profile(const PathCalibration& c, double expansion_cost, double speed) {
   return scheduling::PathProfile::paper(c.planned_ratio, c.unplanned_ratio,
                                         c.expansions_ratio * expansion_cost, speed);
+}
+
+}  // namespace courier
+
+namespace courier {
+
+namespace {
+
+// Least-squares lambda of F(k) = 1 - e^{-lambda k} over the pooled curve,
+// by golden-section search (the squared error is unimodal in lambda).
+double fit_lambda(const std::vector<double>& fraction) {
+  auto error = [&](double lambda) {
+    double e = 0;
+    for (std::size_t k = 0; k < fraction.size(); ++k) {
+      const double r = fraction[k] - (1 - std::exp(-lambda * static_cast<double>(k)));
+      e += r * r;
+    }
+    return e;
+  };
+  double lo = 1e-4, hi = 5.0;
+  for (int it = 0; it < 200; ++it) {
+    const double m1 = lo + (hi - lo) * 0.381966, m2 = hi - (hi - lo) * 0.381966;
+    if (error(m1) < error(m2)) hi = m2;
+    else lo = m1;
+  }
+  return (lo + hi) / 2;
+}
+
+}  // namespace
+
+std::vector<TourCalibrationRow> calibrate_tour_profile(const TourCalibrationOptions& o) {
+  std::vector<TourCalibrationRow> rows;
+  const double area = static_cast<double>(o.width) * o.height;
+  for (int n = o.min_locations; n <= o.max_locations; ++n) {
+    double optimal = 0, local = 0, exchanges = 0, possible = 0;
+    std::vector<std::vector<double>> curves;  // per trial: length after 0, 1, ... exchanges
+    for (int t = 0; t < o.trials; ++t) {
+      const World w = random_world(o.width, o.height, o.density, n - 1,
+                                   o.seed * 7919 + static_cast<std::uint64_t>(n) * 100003 + t);
+      auto city = [&](int i) { return i == 0 ? w.start : w.deliveries[i - 1]; };
+      const DistanceMatrix d =
+          DistanceMatrix::from(n, [&](int i, int j) { return manhattan(city(i), city(j)); });
+      Tour initial(n);
+      for (int i = 0; i < n; ++i) initial[i] = i;  // the random draw order is the random tour
+      const double best = held_karp(d, TourKind::open).length;
+      TwoOpt<DistanceMatrix> search(d, initial, TourKind::open);
+      std::vector<double> lengths{search.best_length()};
+      for (;;) {
+        const std::uint64_t before = search.work_done();
+        const Outcome outcome = search.step(1);
+        if (search.work_done() > before) lengths.push_back(search.best_length());
+        if (outcome == Outcome::complete) break;
+      }
+      optimal += best;
+      local += lengths.back();
+      exchanges += static_cast<double>(lengths.size() - 1);
+      possible += lengths.front() - best;
+      curves.push_back(std::move(lengths));
+    }
+    // F(k) pooled over trials (ratio of means), a finished trial staying at
+    // its local optimum, for k up to twice the mean number of exchanges.
+    const auto horizon = static_cast<std::size_t>(2 * exchanges / o.trials) + 2;
+    std::vector<double> fraction(horizon, 0.0);
+    for (std::size_t k = 0; k < horizon; ++k) {
+      double gained = 0;
+      for (const auto& c : curves) gained += c.front() - c[std::min(k, c.size() - 1)];
+      fraction[k] = possible > 0 ? gained / possible : 0;
+    }
+    rows.push_back({n, optimal / o.trials / std::sqrt(n * area), fit_lambda(fraction),
+                    local / optimal, exchanges / o.trials});
+  }
+  return rows;
 }
 
 }  // namespace courier

@@ -60,3 +60,37 @@ scheduling::PathProfile convex_profile(const PathCalibration& c, double expansio
 scheduling::PathProfile paper_profile(const PathCalibration& c, double expansion_cost, double speed);
 
 }  // namespace courier
+
+namespace courier {
+
+// Calibration of the tour-improvement profile, on the paper's terms: random
+// locations of standard worlds (start + deliveries), Manhattan d_ij, open
+// tours from the start, 2-opt from the random initial order. For each number
+// of locations n it measures
+//   kappa(n)   the expected optimal (Held-Karp) length / sqrt(n W H), so that
+//              D*(n) = kappa(n) sqrt(n W H) (Beardwood-Halton-Hammersley scaling);
+//   lambda(n)  the least-squares fit of F(k) = 1 - e^{-lambda k}, F(k) the
+//              pooled improvement after k exchanges as a fraction of the
+//              largest possible, sum(L_0 - L_k) / sum(L_0 - D*);
+//   the 2-opt local optimum's ratio to the optimum and the exchanges it took.
+struct TourCalibrationOptions {
+  int width = 64;
+  int height = 64;
+  double density = 0.2;
+  int trials = 300;
+  std::uint64_t seed = 1;
+  int min_locations = 4;
+  int max_locations = 16;  // Held-Karp's reach
+};
+
+struct TourCalibrationRow {
+  int locations = 0;
+  double kappa = 0;
+  double lambda = 0;
+  double two_opt_ratio = 0;  // mean local optimum / optimum
+  double exchanges = 0;      // mean exchanges to the local optimum
+};
+
+std::vector<TourCalibrationRow> calibrate_tour_profile(const TourCalibrationOptions& options);
+
+}  // namespace courier

@@ -17,5 +17,6 @@ void add_plan_command(CLI::App& app, Streams io);
 void add_path_command(CLI::App& app, Streams io);
 void add_tour_command(CLI::App& app, Streams io);
 void add_calibrate_command(CLI::App& app, Streams io);
+void add_step_command(CLI::App& app, Streams io);
 
 }  // namespace courier

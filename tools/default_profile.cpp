@@ -1,12 +1,48 @@
 #include "tools/default_profile.hpp"
 
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
 #include "tools/profile_yaml.hpp"
 
 namespace courier {
 
+namespace {
+
+ProfileFile builtin() {
+  return parse_profile_file(std::string(default_profile_text()),
+                            "scenarios/profiles/standard.yaml (built in)");
+}
+
+}  // namespace
+
+scheduling::TourProfile default_tour_profile(int locations, int width, int height,
+                                             double exchange_cost) {
+  const ProfileFile file = builtin();
+  const auto& kappa = file.kappa;
+  if (kappa.empty() || locations < kappa.front().first || locations > kappa.back().first)
+    throw std::invalid_argument(
+        "no calibrated optimal tour length for " + std::to_string(locations) +
+        " locations" +
+        (kappa.empty() ? std::string()
+                       : ": calibrated for " + std::to_string(kappa.front().first) + ".." +
+                             std::to_string(kappa.back().first)) +
+        "; give a tour_profile");
+  double k = kappa.front().second;
+  for (std::size_t i = 0; i + 1 < kappa.size(); ++i)
+    if (kappa[i].first <= locations && locations <= kappa[i + 1].first) {
+      const double t = static_cast<double>(locations - kappa[i].first) /
+                       static_cast<double>(kappa[i + 1].first - kappa[i].first);
+      k = kappa[i].second + t * (kappa[i + 1].second - kappa[i].second);
+      break;
+    }
+  const double optimal = k * std::sqrt(static_cast<double>(locations) * width * height);
+  return scheduling::TourProfile(optimal, file.lambda, exchange_cost);
+}
+
 scheduling::PathProfile default_path_profile(double expansion_cost, double speed) {
-  const ProfileFile file = parse_profile_file(std::string(default_profile_text()),
-                                              "scenarios/profiles/standard.yaml (built in)");
+  const ProfileFile file = builtin();
   const double cost_scale = expansion_cost / file.expansion_cost.value_or(expansion_cost);
   const double time_scale = file.speed.value_or(speed) / speed;
   std::vector<scheduling::Breakpoint> points;

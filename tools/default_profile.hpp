@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "scheduling/path_profile.hpp"
+#include "scheduling/tour_profile.hpp"
 
 namespace courier {
 
@@ -15,5 +16,12 @@ std::string_view default_profile_text();
 // Its path profile rescaled to another expansion cost and speed: deliberation
 // per cell scales with the cost of an expansion, travel per cell with 1/v.
 scheduling::PathProfile default_path_profile(double expansion_cost, double speed);
+
+// The default tour profile for `locations` locations (start included) on a
+// W x H world: D* = kappa(n) sqrt(n W H) and lambda(n) from the calibrated
+// tables, t0 = exchange_cost. Throws std::invalid_argument outside the
+// calibrated range of n (it never extrapolates).
+scheduling::TourProfile default_tour_profile(int locations, int width, int height,
+                                             double exchange_cost);
 
 }  // namespace courier

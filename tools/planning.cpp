@@ -27,15 +27,31 @@ std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour) {
   return legs;
 }
 
-scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& legs) {
-  const scheduling::PathProfile profile = scenario_profile(s);
-  const bool needs_tour = s.scheduler == "pr2" || s.scheduler == "pr3";
-  if (needs_tour && !s.tour_profile)
+std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, std::size_t legs) {
+  if (s.tour_profile || (s.scheduler != "pr2" && s.scheduler != "pr3")) return s.tour_profile;
+  if (s.abstract())
     throw InputError(s.file, 0, 0,
                      "scheduler " + s.scheduler +
                          " needs a 'tour_profile' {optimal_length, lambda, exchange_time}");
+  // Grid scenarios: the calibrated model for the world's size.
+  int width = s.world->width, height = s.world->height;
+  if (!s.world->map_file.empty()) {
+    const Grid grid = build_world(s).grid;
+    width = grid.width();
+    height = grid.height();
+  }
   try {
-    return scheduling::make_schedule(s.scheduler, profile, legs, s.tour_profile);
+    return default_tour_profile(static_cast<int>(legs) + 1, width, height, s.exchange_cost);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(s.file, 0, 0, e.what());
+  }
+}
+
+scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& legs) {
+  const scheduling::PathProfile profile = scenario_profile(s);
+  const std::optional<scheduling::TourProfile> tour = scenario_tour_profile(s, legs.size());
+  try {
+    return scheduling::make_schedule(s.scheduler, profile, legs, tour);
   } catch (const std::invalid_argument& e) {
     throw InputError(s.file, 0, 0, e.what());
   }
@@ -52,6 +68,8 @@ DeliberationPlan deliberation_plan(const scheduling::Schedule& schedule) {
   plan.scheduler = schedule.scheduler;
   plan.tour_improvement = schedule.tour_improvement;
   plan.predicted_completion = schedule.predicted_completion;
+  plan.prefix = schedule.prefix;
+  plan.plan_all_first = schedule.scheduler == "plan-first";
   const bool full = schedule.scheduler == "plan-first" || schedule.scheduler == "greedy";
   for (const auto& leg : schedule.legs) {
     LegAllotment a;

@@ -2,6 +2,7 @@
 // default), its scheduler, its legs. Shared by `plan`, `run` and `step`.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "scheduling/path_profile.hpp"
@@ -15,6 +16,10 @@ namespace courier {
 // The path profile a scenario plans with: its own, or the calibrated default
 // for standard worlds rescaled to the scenario's expansion cost and speed.
 scheduling::PathProfile scenario_profile(const Scenario& s);
+
+// The tour profile pr2 and pr3 plan with: the scenario's, or for grid
+// scenarios the calibrated model for `legs` + 1 locations on its world.
+std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, std::size_t legs);
 
 // Leg distances d_i (Manhattan) of a tour from `start` through `tour`.
 std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour);

@@ -69,8 +69,25 @@ scheduling::TourProfile read_tour_profile(const YamlReader& node) {
 
 ProfileFile parse_profile_file(const std::string& text, const std::string& name) {
   const YamlReader root = YamlReader::parse(text, name);
-  root.allow_only({"profile", "tour_profile", "calibration"});
-  ProfileFile file{read_path_profile(root["profile"]), std::nullopt, std::nullopt, std::nullopt};
+  root.allow_only({"profile", "tour_profile", "tour_model", "calibration"});
+  ProfileFile file{read_path_profile(root["profile"]), std::nullopt, std::nullopt, std::nullopt, {}, {}};
+  if (root.has("tour_model")) {
+    const YamlReader model = root["tour_model"];
+    model.allow_only({"kappa", "lambda"});
+    for (const char* key : {"kappa", "lambda"}) {
+      const YamlReader table = model[key];
+      table.expect_sequence();
+      for (std::size_t i = 0; i < table.size(); ++i) {
+        const YamlReader row = table.at(i);
+        row.expect_sequence();
+        if (row.size() != 2) row.fail("expected [n, value]");
+        const int n = static_cast<int>(row.at(0).as_int(1, 1000000));
+        const double value = row.at(1).as_double(1e-12, 1e12);
+        if (std::string(key) == "kappa") file.kappa.emplace_back(n, value);
+        else file.lambda.push_back({static_cast<std::size_t>(n), value});
+      }
+    }
+  }
   if (root.has("tour_profile")) file.tour_profile = read_tour_profile(root["tour_profile"]);
   if (root.has("calibration")) {
     const YamlReader calibration = root["calibration"];

@@ -32,6 +32,10 @@ struct ProfileFile {
   // profile's seconds were measured at, so it can be rescaled to others.
   std::optional<double> expansion_cost;
   std::optional<double> speed;
+  // From `tour_model`: kappa(n) and lambda(n) tables for n locations, and the
+  // world they were measured on (D*(n) = kappa(n) sqrt(n W H)).
+  std::vector<std::pair<int, double>> kappa;
+  std::vector<scheduling::LambdaPoint> lambda;
 };
 ProfileFile load_profile_file(const std::string& path);
 ProfileFile parse_profile_file(const std::string& text, const std::string& name);

@@ -5,6 +5,7 @@
 
 #include "sim/input_error.hpp"
 #include "tools/commands.hpp"
+#include "tools/debug_break.hpp"
 #include "tools/json_output.hpp"
 #include "tools/scenario.hpp"
 #include "tools/simulation_setup.hpp"
@@ -18,6 +19,7 @@ struct RunOptions {
   std::string trace;
   std::optional<std::uint64_t> seed;
   std::string scheduler;
+  DebugBreakAt break_at;
 };
 
 std::string trace_line(const TraceEntry& t) {
@@ -42,16 +44,22 @@ void add_run_command(CLI::App& app, Streams io) {
   run->add_option("--seed", o->seed, "Override the scenario's seed");
   run->add_option("--scheduler", o->scheduler, "Override the scenario's scheduler")
       ->check(CLI::IsMember({"none", "plan-first", "greedy", "pr1", "pr2", "pr3"}));
+  add_debug_break_options(*run, o->break_at);
   run->callback([o, io] {
     Scenario s = load_scenario(o->scenario);
     if (o->seed) s.seed = *o->seed;
     if (!o->scheduler.empty()) s.scheduler = o->scheduler;
     const auto prepared = prepare_run(std::move(s));
     std::ostringstream trace;
-    if (!o->trace.empty())
-      prepared->execution->set_trace([&trace](const TraceEntry& t) { trace << trace_line(t) << '\n'; });
+    TraceSink sink;
+    if (!o->trace.empty()) sink = [&trace](const TraceEntry& t) { trace << trace_line(t) << '\n'; };
+    DebugBreak debug(o->break_at, *prepared->execution, &prepared->schedule);
+    if (o->break_at.any()) sink = debug.wrap(std::move(sink));
+    if (sink) prepared->execution->set_trace(std::move(sink));
     prepared->execution->run();
     if (!o->trace.empty()) write_file_atomically(o->trace, trace.str());
+    if (const std::string missed = debug.unreached(); !missed.empty())
+      io.err << "courier: never reached " << missed << '\n';
     if (o->json)
       io.out << run_json(*prepared).dump() << '\n';
     else

@@ -1,5 +1,6 @@
 #include "sim/execution.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <stdexcept>
 
@@ -15,6 +16,13 @@ std::uint64_t units(double seconds, double cost) {
   if (std::isinf(seconds)) return std::numeric_limits<std::uint64_t>::max();
   if (!(seconds > 0)) return 0;
   return static_cast<std::uint64_t>(std::floor(seconds / cost * (1 + 1e-12) + 1e-9));
+}
+
+// Seconds in the shortest form that reads back to the same double.
+std::string fmt_seconds(double t) {
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, t);
+  return ec == std::errc() ? std::string(buffer, end) : std::to_string(t);
 }
 
 std::string cell_text(Cell c) { return "(" + std::to_string(c.x) + "," + std::to_string(c.y) + ")"; }
@@ -158,9 +166,14 @@ void Execution::end_slice(int i) {
   deliberated_[i] = true;
   next_slice_ = i + 1;
   const LegRecord& leg = legs_[i];
-  emit(EventKind::slice_end, "leg " + std::to_string(i + 1) + " planned: expansions=" +
-                                 std::to_string(leg.expansions) +
-                                 (leg.path_complete ? " complete" : " partial"));
+  // Both allotments: what the schedule gave and what the processor could give.
+  auto seconds = [](double t) { return std::isinf(t) ? std::string("full") : fmt_seconds(t); };
+  emit(EventKind::slice_end,
+       "leg " + std::to_string(i + 1) + " planned: scheduled=" + seconds(leg.scheduled_allotment) +
+           " realised=" + seconds(leg.realised_allotment) +
+           " used=" + fmt_seconds(leg.deliberation_end - leg.deliberation_start) +
+           " expansions=" + std::to_string(leg.expansions) +
+           (leg.path_complete ? " complete" : " partial"));
   start_slice(next_slice_);
   try_depart();
 }

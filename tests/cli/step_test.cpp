@@ -9,7 +9,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -73,16 +72,25 @@ struct EventLine {
   std::string detail;
 };
 
-// Event lines are the ones that start with the event number.
+// A cell written "(x,y)".
+bool parse_cell(const std::string& word, int& x, int& y) {
+  char close = 0;
+  return std::sscanf(word.c_str(), "(%d,%d%c", &x, &y, &close) == 3 && close == ')';
+}
+
+// Event lines are the ones that read: number, time, kind, "leg", leg, (x,y), detail.
+// (No std::regex: g++ 12 warns falsely inside it under the sanitizers.)
 std::vector<EventLine> events_of(const std::string& text) {
-  static const std::regex pattern(
-      R"(^\s*(\d+)\s+(\S+)\s+(\S+)\s+leg\s+(\d+)\s+\((\d+),(\d+)\)\s+(.*)$)");
   std::vector<EventLine> events;
   for (const std::string& line : lines_of(text)) {
-    std::smatch m;
-    if (std::regex_match(line, m, pattern))
-      events.push_back({std::stol(m[1]), std::stod(m[2]), m[3], std::stoi(m[4]), std::stoi(m[5]),
-                        std::stoi(m[6]), m[7]});
+    std::istringstream words(line);
+    EventLine e{};
+    std::string leg_word, cell;
+    if (!(words >> e.number >> e.time >> e.kind >> leg_word >> e.leg >> cell) ||
+        leg_word != "leg" || !parse_cell(cell, e.x, e.y))
+      continue;
+    std::getline(words >> std::ws, e.detail);
+    events.push_back(e);
   }
   return events;
 }
@@ -99,10 +107,12 @@ struct RobotCell {
 };
 
 RobotCell robot_in_state(const std::string& text) {
-  static const std::regex pattern(R"(\nrobot \((\d+),(\d+)\)\n)");
-  std::smatch m;
-  REQUIRE_MESSAGE(std::regex_search(text, m, pattern), "no robot line in:\n" << text);
-  return {std::stoi(m[1]), std::stoi(m[2])};
+  const std::size_t at = text.find("\nrobot (");
+  REQUIRE_MESSAGE(at != std::string::npos, "no robot line in:\n" << text);
+  RobotCell c{};
+  const std::string rest = text.substr(at + 7, text.find('\n', at + 1) - at - 7);
+  REQUIRE(parse_cell(rest, c.x, c.y));
+  return c;
 }
 
 }  // namespace
@@ -238,11 +248,13 @@ TEST_CASE("map shows a 64 x 64 window around the robot on worlds bigger than 64"
     CAPTURE(commands);
     const Result r = step(commands, {}, big.str());
     REQUIRE(r.status == 0);
-    static const std::regex header(R"(columns (\d+)\.\.(\d+), rows (\d+)\.\.(\d+) of 150 x 90)");
-    std::smatch m;
-    REQUIRE(std::regex_search(r.out, m, header));
-    const int x0 = std::stoi(m[1]), x1 = std::stoi(m[2]), y0 = std::stoi(m[3]),
-              y1 = std::stoi(m[4]);
+    const std::size_t at = r.out.find("\ncolumns ");
+    REQUIRE(at != std::string::npos);
+    int x0 = 0, x1 = 0, y0 = 0, y1 = 0, w = 0, h = 0;
+    REQUIRE(std::sscanf(r.out.c_str() + at + 1, "columns %d..%d, rows %d..%d of %d x %d", &x0, &x1,
+                        &y0, &y1, &w, &h) == 6);
+    CHECK(w == 150);
+    CHECK(h == 90);
     CHECK(x1 - x0 == 63);
     CHECK(y1 - y0 == 63);
     CHECK(x0 >= 0);

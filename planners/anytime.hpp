@@ -30,10 +30,14 @@ enum class Outcome {
 
 constexpr std::string_view to_string(Outcome o) {
   switch (o) {
-    case Outcome::interrupted: return "interrupted";
-    case Outcome::complete: return "complete";
-    case Outcome::exhausted: return "exhausted";
-    case Outcome::invalid: return "invalid";
+    case Outcome::interrupted:
+      return "interrupted";
+    case Outcome::complete:
+      return "complete";
+    case Outcome::exhausted:
+      return "exhausted";
+    case Outcome::invalid:
+      return "invalid";
   }
   return "?";
 }

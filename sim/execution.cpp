@@ -25,15 +25,20 @@ std::string fmt_seconds(double t) {
   return ec == std::errc() ? std::string(buffer, end) : std::to_string(t);
 }
 
-std::string cell_text(Cell c) { return "(" + std::to_string(c.x) + "," + std::to_string(c.y) + ")"; }
+std::string cell_text(Cell c) {
+  return "(" + std::to_string(c.x) + "," + std::to_string(c.y) + ")";
+}
 
 }  // namespace
 
 const char* to_string(EventKind kind) {
   switch (kind) {
-    case EventKind::slice_end: return "slice_end";
-    case EventKind::depart: return "depart";
-    case EventKind::move: return "move";
+    case EventKind::slice_end:
+      return "slice_end";
+    case EventKind::depart:
+      return "depart";
+    case EventKind::move:
+      return "move";
   }
   return "?";
 }
@@ -63,7 +68,8 @@ Execution::Execution(const World& world, DeliberationPlan plan, ExecutionConfig 
   try_depart();
 }
 
-void Execution::set_legs(std::size_t first, const std::vector<LegAllotment>& allotments, double t0) {
+void Execution::set_legs(std::size_t first, const std::vector<LegAllotment>& allotments,
+                         double t0) {
   double cumulative = t0;
   Cell from = first == 0 ? world_->start : order_[first - 1];
   for (std::size_t i = first; i < order_.size(); ++i) {
@@ -114,7 +120,8 @@ void Execution::finish_tour_improvement(std::vector<Cell> improved) {
     distances.push_back(manhattan(from, order_[i]));
     from = order_[i];
   }
-  std::vector<LegAllotment> rest(plan_.legs.begin() + static_cast<std::ptrdiff_t>(first), plan_.legs.end());
+  std::vector<LegAllotment> rest(plan_.legs.begin() + static_cast<std::ptrdiff_t>(first),
+                                 plan_.legs.end());
   if (replanner_) {
     DeliberationPlan replanned = replanner_(distances);
     if (replanned.legs.size() != distances.size())
@@ -171,9 +178,8 @@ void Execution::end_slice(int i) {
   emit(EventKind::slice_end,
        "leg " + std::to_string(i + 1) + " planned: scheduled=" + seconds(leg.scheduled_allotment) +
            " realised=" + seconds(leg.realised_allotment) +
-           " used=" + fmt_seconds(leg.deliberation_end - leg.deliberation_start) +
-           " expansions=" + std::to_string(leg.expansions) +
-           (leg.path_complete ? " complete" : " partial"));
+           " used=" + fmt_seconds(leg.deliberation_end - leg.deliberation_start) + " expansions=" +
+           std::to_string(leg.expansions) + (leg.path_complete ? " complete" : " partial"));
   start_slice(next_slice_);
   try_depart();
 }
@@ -182,7 +188,8 @@ void Execution::try_depart() {
   if (moving_ || done() || leg_ >= static_cast<int>(order_.size()) || !deliberated_[leg_]) return;
   if (plan_.plan_all_first && next_slice_ < static_cast<int>(order_.size())) return;
   moving_ = true;  // committed: the depart event is pending
-  sim_.schedule_at(sim_.now(), static_cast<int>(EventKind::depart), [this](Simulation&) { depart(); });
+  sim_.schedule_at(sim_.now(), static_cast<int>(EventKind::depart),
+                   [this](Simulation&) { depart(); });
 }
 
 void Execution::depart() {
@@ -229,7 +236,8 @@ void Execution::move() {
     if (!navigator_) navigator_.emplace(world_->grid, robot_, leg.to, config_.navigator);
     const std::optional<Cell> step = navigator_->next();
     if (!step) {
-      violation("leg " + std::to_string(leg_) + ": the fallback navigator is stuck at " + cell_text(robot_));
+      violation("leg " + std::to_string(leg_) + ": the fallback navigator is stuck at " +
+                cell_text(robot_));
       moving_ = false;
       return;
     }
@@ -237,8 +245,10 @@ void Execution::move() {
     dt = config_.motion.unplanned_time(1, navigator_->wall_following() ? 1 : 0, config_.speed);
   }
   sim_.schedule_in(dt, static_cast<int>(EventKind::move), [this, next, planned](Simulation&) {
-    if (manhattan(robot_, next) != 1) violation("the robot jumped from " + cell_text(robot_) + " to " + cell_text(next));
-    if (world_->grid.blocked(next)) violation("the robot entered the blocked cell " + cell_text(next));
+    if (manhattan(robot_, next) != 1)
+      violation("the robot jumped from " + cell_text(robot_) + " to " + cell_text(next));
+    if (world_->grid.blocked(next))
+      violation("the robot entered the blocked cell " + cell_text(next));
     robot_ = next;
     LegRecord& current = legs_[leg_ - 1];
     (planned ? current.planned_cells : current.fallback_cells) += 1;
@@ -266,7 +276,9 @@ bool Execution::step() {
 void Execution::run() {
   while (step()) {
   }
-  if (!done()) violation("the run ended with " + std::to_string(order_.size() - delivered_) + " deliveries left");
+  if (!done())
+    violation("the run ended with " + std::to_string(order_.size() - delivered_) +
+              " deliveries left");
 }
 
 }  // namespace courier

@@ -87,27 +87,27 @@ struct DeliberationPlan {
 using Replanner = std::function<DeliberationPlan(const std::vector<double>& leg_distances)>;
 
 struct ExecutionConfig {
-  double speed = 1.0;              // v, cells per second on a planned path
-  double expansion_cost = 0.01;    // seconds per A* expansion
-  double exchange_cost = 0.05;     // seconds per 2-opt exchange (t0)
-  MotionModel motion;              // unplanned travel
+  double speed = 1.0;            // v, cells per second on a planned path
+  double expansion_cost = 0.01;  // seconds per A* expansion
+  double exchange_cost = 0.05;   // seconds per 2-opt exchange (t0)
+  MotionModel motion;            // unplanned travel
   NavigatorOptions navigator;
-  bool carry_over = false;         // unused deliberation enlarges the next leg's allotment
+  bool carry_over = false;  // unused deliberation enlarges the next leg's allotment
 };
 
 // Everything measured about one leg.
 struct LegRecord {
   Cell from, to;
-  int distance = 0;                  // Manhattan d
-  double scheduled_allotment = 0;    // what the plan gave
-  double realised_allotment = 0;     // what the processor could give (work-conserving)
+  int distance = 0;                // Manhattan d
+  double scheduled_allotment = 0;  // what the plan gave
+  double realised_allotment = 0;   // what the processor could give (work-conserving)
   double deliberation_start = 0, deliberation_end = 0;
   std::uint64_t expansions = 0;
   bool path_complete = false;
-  int planned_cells = 0;             // moves along the planned prefix
-  int fallback_cells = 0;            // moves by the navigator
+  int planned_cells = 0;   // moves along the planned prefix
+  int fallback_cells = 0;  // moves by the navigator
   double predicted_begin = 0, predicted_end = 0;
-  double begin = 0, end = 0;         // simulated
+  double begin = 0, end = 0;  // simulated
   bool started = false, finished = false;
 };
 
@@ -116,9 +116,9 @@ struct TraceEntry {
   std::uint64_t number = 0;
   double time = 0;
   EventKind kind = EventKind::move;
-  int leg = 0;              // 1-based leg index
-  Cell cell;                // robot position after the event
-  std::string detail;       // e.g. "planned", "fallback", "expansions=37 complete"
+  int leg = 0;         // 1-based leg index
+  Cell cell;           // robot position after the event
+  std::string detail;  // e.g. "planned", "fallback", "expansions=37 complete"
 };
 
 class Execution {
@@ -140,7 +140,7 @@ class Execution {
   const Simulation& simulation() const { return sim_; }
   double now() const { return sim_.now(); }
   Cell robot() const { return robot_; }
-  int current_leg() const { return leg_; }      // 1-based; 0 before the first departure
+  int current_leg() const { return leg_; }  // 1-based; 0 before the first departure
   const std::vector<Cell>& tour() const { return order_; }
   const std::vector<LegRecord>& legs() const { return legs_; }
   const DeliberationPlan& plan() const { return plan_; }
@@ -174,21 +174,21 @@ class Execution {
   Simulation sim_;
   std::function<void(const TraceEntry&)> trace_;
 
-  std::vector<Cell> order_;         // deliveries in tour order
+  std::vector<Cell> order_;  // deliveries in tour order
   std::vector<LegRecord> legs_;
-  std::vector<double> deadline_;    // cumulative processor deadlines D_i
+  std::vector<double> deadline_;            // cumulative processor deadlines D_i
   std::vector<std::vector<Cell>> planned_;  // per leg, once its slice has ended
   std::vector<bool> deliberated_;
-  int next_slice_ = 0;              // next leg the processor will take
+  int next_slice_ = 0;  // next leg the processor will take
   bool processor_busy_ = false;
   std::uint64_t tour_exchanges_ = 0;
   bool improvement_pending_ = false;
 
   Cell robot_;
-  int leg_ = 0;                     // 1-based current leg; 0 = at l_0
+  int leg_ = 0;  // 1-based current leg; 0 = at l_0
   bool moving_ = false;
   int delivered_ = 0;
-  std::vector<Cell> path_;          // planned prefix of the current leg
+  std::vector<Cell> path_;  // planned prefix of the current leg
   std::size_t path_index_ = 0;
   std::optional<Navigator> navigator_;
   std::vector<bool> visited_;

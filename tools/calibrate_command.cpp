@@ -71,21 +71,23 @@ void run_calibrate(const CalibrateOptions& o, Streams io) {
                           c.expansions_per_cell[j] * o.expansion_cost, c.travel_per_cell[j],
                           100 * c.complete_fraction[j]);
   io.out << fmt::format("\n{:<44} {:>10} {:>10}\n", "quantity", "ours", "paper");
-  io.out << fmt::format("{:<44} {:>10.3f} {:>10}\n", "a: optimal path / d", c.planned_ratio, "1.07");
+  io.out << fmt::format("{:<44} {:>10.3f} {:>10}\n", "a: optimal path / d", c.planned_ratio,
+                        "1.07");
   io.out << fmt::format("{:<44} {:>10.3f} {:>10}\n", "expansions / d (ratio of means)",
                         c.expansions_ratio, "1.1");
-  io.out << fmt::format("{:<44} {:>10.3f} {:>10}\n", "b: fallback time / (d / v)", c.unplanned_ratio,
-                        "about 3");
-  io.out << fmt::format("{:<44} {:>10.3f} {:>10}\n", "fallback length / d", c.unplanned_length_ratio,
+  io.out << fmt::format("{:<44} {:>10.3f} {:>10}\n", "b: fallback time / (d / v)",
+                        c.unplanned_ratio, "about 3");
+  io.out << fmt::format("{:<44} {:>10.3f} {:>10}\n", "fallback length / d",
+                        c.unplanned_length_ratio, "-");
+  io.out << fmt::format("{:<44} {:>10.3f} {:>10}\n", "CV of expansions per cell", c.expansions_cv,
                         "-");
-  io.out << fmt::format("{:<44} {:>10.3f} {:>10}\n", "CV of expansions per cell", c.expansions_cv, "-");
   io.out << "\nconvex profile breakpoints [x, y]:";
   for (const auto& p : convex.breakpoints()) io.out << fmt::format(" [{:.4g}, {:.4g}]", p.x, p.y);
   io.out << '\n';
-  io.out << fmt::format("\ntour improvement ({} trials per n; open tours, Manhattan, 2-opt from "
-                        "a random order):\n{:>4} {:>8} {:>8} {:>14} {:>10} {:>14}\n",
-                        o.tour.trials, "n", "kappa", "lambda", "2-opt/optimum", "exchanges",
-                        "(0.61n-2)^1.1");
+  io.out << fmt::format(
+      "\ntour improvement ({} trials per n; open tours, Manhattan, 2-opt from "
+      "a random order):\n{:>4} {:>8} {:>8} {:>14} {:>10} {:>14}\n",
+      o.tour.trials, "n", "kappa", "lambda", "2-opt/optimum", "exchanges", "(0.61n-2)^1.1");
   for (const auto& r : tour)
     io.out << fmt::format("{:>4} {:>8.4f} {:>8.4f} {:>14.4f} {:>10.2f} {:>14.2f}\n", r.locations,
                           r.kappa, r.lambda, r.two_opt_ratio, r.exchanges,

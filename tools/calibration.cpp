@@ -83,8 +83,10 @@ scheduling::PathProfile convex_profile(const PathCalibration& c, double expansio
       const auto& a = hull[hull.size() - 2];
       const auto& b = hull.back();
       const double cross = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
-      if (cross <= 0) hull.pop_back();
-      else break;
+      if (cross <= 0)
+        hull.pop_back();
+      else
+        break;
     }
     hull.push_back(p);
   }
@@ -94,7 +96,8 @@ scheduling::PathProfile convex_profile(const PathCalibration& c, double expansio
   return scheduling::PathProfile::piecewise(falling);
 }
 
-scheduling::PathProfile paper_profile(const PathCalibration& c, double expansion_cost, double speed) {
+scheduling::PathProfile paper_profile(const PathCalibration& c, double expansion_cost,
+                                      double speed) {
   return scheduling::PathProfile::paper(c.planned_ratio, c.unplanned_ratio,
                                         c.expansions_ratio * expansion_cost, speed);
 }
@@ -119,8 +122,10 @@ double fit_lambda(const std::vector<double>& fraction) {
   double lo = 1e-4, hi = 5.0;
   for (int it = 0; it < 200; ++it) {
     const double m1 = lo + (hi - lo) * 0.381966, m2 = hi - (hi - lo) * 0.381966;
-    if (error(m1) < error(m2)) hi = m2;
-    else lo = m1;
+    if (error(m1) < error(m2))
+      hi = m2;
+    else
+      lo = m1;
   }
   return (lo + hi) / 2;
 }

@@ -26,16 +26,16 @@ struct PathCalibrationOptions {
   int width = 64;
   int height = 64;
   double density = 0.2;
-  int legs = 2400;                 // at least 2,000: expansions per cell are heavy-tailed
-  int locations_per_world = 13;    // start + 12 deliveries: 12 legs per world
+  int legs = 2400;               // at least 2,000: expansions per cell are heavy-tailed
+  int locations_per_world = 13;  // start + 12 deliveries: 12 legs per world
   std::uint64_t seed = 1;
   double speed = 1.0;
   MotionModel motion;
   NavigatorOptions navigator;
   // Budgets in expansions per cell of Manhattan distance, increasing; the
   // last should complete nearly every leg (reported: `complete_fraction`).
-  std::vector<double> expansions_per_cell{0,  0.25, 0.5, 0.75, 1,  1.5, 2,  2.5, 3,  4,
-                                          5,  6,    8,   10,   12, 16,  20, 24,  32, 48, 64};
+  std::vector<double> expansions_per_cell{0, 0.25, 0.5, 0.75, 1,  1.5, 2,  2.5, 3,  4, 5,
+                                          6, 8,    10,  12,   16, 20,  24, 32,  48, 64};
 };
 
 struct PathCalibration {
@@ -44,11 +44,11 @@ struct PathCalibration {
   std::vector<double> complete_fraction;    // legs whose path was complete at e
   double total_distance = 0;                // sum of d over legs
   int legs = 0;
-  double planned_ratio = 0;       // a: optimal path length / d (ratio of means)
-  double unplanned_ratio = 0;     // b: fallback time / (d / v)
+  double planned_ratio = 0;           // a: optimal path length / d (ratio of means)
+  double unplanned_ratio = 0;         // b: fallback time / (d / v)
   double unplanned_length_ratio = 0;  // fallback cells / d
-  double expansions_ratio = 0;    // full A* expansions / d (ratio of means)
-  double expansions_cv = 0;       // spread of full expansions per cell
+  double expansions_ratio = 0;        // full A* expansions / d (ratio of means)
+  double expansions_cv = 0;           // spread of full expansions per cell
 };
 
 PathCalibration calibrate_path_profile(const PathCalibrationOptions& options);
@@ -57,7 +57,8 @@ PathCalibration calibrate_path_profile(const PathCalibrationOptions& options);
 // strictly falling (flat tails dropped).
 scheduling::PathProfile convex_profile(const PathCalibration& c, double expansion_cost);
 // The paper's one-slope profile from the same measurements.
-scheduling::PathProfile paper_profile(const PathCalibration& c, double expansion_cost, double speed);
+scheduling::PathProfile paper_profile(const PathCalibration& c, double expansion_cost,
+                                      double speed);
 
 }  // namespace courier
 

@@ -23,8 +23,7 @@ scheduling::TourProfile default_tour_profile(int locations, int width, int heigh
   const auto& kappa = file.kappa;
   if (kappa.empty() || locations < kappa.front().first || locations > kappa.back().first)
     throw std::invalid_argument(
-        "no calibrated optimal tour length for " + std::to_string(locations) +
-        " locations" +
+        "no calibrated optimal tour length for " + std::to_string(locations) + " locations" +
         (kappa.empty() ? std::string()
                        : ": calibrated for " + std::to_string(kappa.front().first) + ".." +
                              std::to_string(kappa.back().first)) +

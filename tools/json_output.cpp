@@ -1,11 +1,11 @@
 #include "tools/json_output.hpp"
 
+#include <unistd.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "sim/input_error.hpp"
 
@@ -15,7 +15,8 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   const std::string temp = path + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, 0, 0, "cannot write file: " + std::string(std::strerror(errno)));
+    if (!out)
+      throw InputError(path, 0, 0, "cannot write file: " + std::string(std::strerror(errno)));
     out << content;
     out.flush();
     if (!out) {

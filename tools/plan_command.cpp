@@ -34,7 +34,8 @@ std::string gantt(const scheduling::Schedule& s, int width) {
     std::string row(width, ' ');
     for (const auto& slice : s.processor)
       if (slice.kind == scheduling::SliceKind::tour)
-        for (int c = column(slice.start); c < std::max(column(slice.end), column(slice.start) + 1) && c < width; ++c)
+        for (int c = column(slice.start);
+             c < std::max(column(slice.end), column(slice.start) + 1) && c < width; ++c)
           row[c] = '~';
     out += fmt::format("{:>8} |{}|\n", "tour", row);
   }
@@ -44,7 +45,8 @@ std::string gantt(const scheduling::Schedule& s, int width) {
     for (int c = column(leg.begin); c < column(leg.end) && c < width; ++c) row[c] = '-';
     for (const auto& slice : s.processor)
       if (slice.kind == scheduling::SliceKind::path && slice.leg == i && slice.end > slice.start)
-        for (int c = column(slice.start); c < std::max(column(slice.end), column(slice.start) + 1) && c < width; ++c)
+        for (int c = column(slice.start);
+             c < std::max(column(slice.end), column(slice.start) + 1) && c < width; ++c)
           row[c] = '#';
     out += fmt::format("{:>8} |{}|\n", fmt::format("leg {}", i + 1), row);
   }
@@ -54,10 +56,12 @@ std::string gantt(const scheduling::Schedule& s, int width) {
 }
 
 void print_plan(std::ostream& out, const scheduling::Schedule& s, int width) {
-  out << fmt::format("scheduler {}: predicted completion {:g}\n", s.scheduler, s.predicted_completion);
+  out << fmt::format("scheduler {}: predicted completion {:g}\n", s.scheduler,
+                     s.predicted_completion);
   if (s.tour_improvement > 0)
     out << fmt::format("tour improvement {:g} s before path planning\n", s.tour_improvement);
-  if (s.prefix > 0) out << fmt::format("prefix of {} legs planned before tour improvement\n", s.prefix);
+  if (s.prefix > 0)
+    out << fmt::format("prefix of {} legs planned before tour improvement\n", s.prefix);
   out << fmt::format("{:>5} {:>10} {:>12} {:>10} {:>10}{}\n", "leg", "distance", "deliberation",
                      "begin", "end", "");
   for (std::size_t i = 0; i < s.legs.size(); ++i) {
@@ -102,8 +106,9 @@ void add_plan_command(CLI::App& app, Streams io) {
       "plan", "Compute a deliberation schedule from the profiles, without simulating it");
   cmd->add_option("scenario", o->scenario, "Scenario YAML (abstract: legs; or a grid scenario)")
       ->required();
-  cmd->add_flag("--json", o->json,
-                "Print {scheduler, predicted_completion, tour_improvement, legs, processor} as JSON");
+  cmd->add_flag(
+      "--json", o->json,
+      "Print {scheduler, predicted_completion, tour_improvement, legs, processor} as JSON");
   cmd->add_option("--width", o->width, "Columns of the text Gantt chart")
       ->check(CLI::Range(10, 1000));
   cmd->callback([o, io] {

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "scheduling/scheduler.hpp"
 #include "scheduling/sched1.hpp"
+#include "scheduling/scheduler.hpp"
 #include "sim/input_error.hpp"
 #include "tools/default_profile.hpp"
 
@@ -13,7 +13,8 @@ namespace courier {
 scheduling::PathProfile scenario_profile(const Scenario& s) {
   if (s.profile) return *s.profile;
   if (s.abstract())
-    throw InputError(s.file, 0, 0, "an abstract scenario needs a 'profile' (paper or breakpoints form)");
+    throw InputError(s.file, 0, 0,
+                     "an abstract scenario needs a 'profile' (paper or breakpoints form)");
   return default_path_profile(s.expansion_cost, s.speed);
 }
 

@@ -55,7 +55,8 @@ scheduling::TourProfile read_tour_profile(const YamlReader& node) {
   const double exchange = node["exchange_time"].as_double();
   const YamlReader lambda = node["lambda"];
   if (lambda.is_scalar())
-    return located(node, [&] { return scheduling::TourProfile(optimal, lambda.as_double(), exchange); });
+    return located(node,
+                   [&] { return scheduling::TourProfile(optimal, lambda.as_double(), exchange); });
   lambda.expect_sequence();
   std::vector<scheduling::LambdaPoint> table;
   for (std::size_t i = 0; i < lambda.size(); ++i) {
@@ -70,7 +71,8 @@ scheduling::TourProfile read_tour_profile(const YamlReader& node) {
 ProfileFile parse_profile_file(const std::string& text, const std::string& name) {
   const YamlReader root = YamlReader::parse(text, name);
   root.allow_only({"profile", "tour_profile", "tour_model", "calibration"});
-  ProfileFile file{read_path_profile(root["profile"]), std::nullopt, std::nullopt, std::nullopt, {}, {}};
+  ProfileFile file{
+      read_path_profile(root["profile"]), std::nullopt, std::nullopt, std::nullopt, {}, {}};
   if (root.has("tour_model")) {
     const YamlReader model = root["tour_model"];
     model.allow_only({"kappa", "lambda"});
@@ -83,8 +85,10 @@ ProfileFile parse_profile_file(const std::string& text, const std::string& name)
         if (row.size() != 2) row.fail("expected [n, value]");
         const int n = static_cast<int>(row.at(0).as_int(1, 1000000));
         const double value = row.at(1).as_double(1e-12, 1e12);
-        if (std::string(key) == "kappa") file.kappa.emplace_back(n, value);
-        else file.lambda.push_back({static_cast<std::size_t>(n), value});
+        if (std::string(key) == "kappa")
+          file.kappa.emplace_back(n, value);
+        else
+          file.lambda.push_back({static_cast<std::size_t>(n), value});
       }
     }
   }

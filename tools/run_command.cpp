@@ -23,13 +23,9 @@ struct RunOptions {
 };
 
 std::string trace_line(const TraceEntry& t) {
-  return Json{{"event", t.number},
-              {"time", t.time},
-              {"kind", to_string(t.kind)},
-              {"leg", t.leg},
-              {"robot", to_json(t.cell)},
-              {"detail", t.detail}}
-             .dump();
+  return Json{{"event", t.number}, {"time", t.time},           {"kind", to_string(t.kind)},
+              {"leg", t.leg},      {"robot", to_json(t.cell)}, {"detail", t.detail}}
+      .dump();
 }
 
 }  // namespace
@@ -37,7 +33,8 @@ std::string trace_line(const TraceEntry& t) {
 void add_run_command(CLI::App& app, Streams io) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* run = app.add_subcommand(
-      "run", "Schedule deliberation for a scenario, simulate it, and compare predicted with simulated");
+      "run",
+      "Schedule deliberation for a scenario, simulate it, and compare predicted with simulated");
   run->add_option("scenario", o->scenario, "Grid scenario YAML file")->required();
   run->add_flag("--json", o->json, "Print one JSON object (the plan plus the simulated figures)");
   run->add_option("--trace", o->trace, "Write every event to FILE.jsonl, one JSON object a line");

@@ -54,13 +54,13 @@ WorldSpec read_world(const YamlReader& node, const std::string& scenario_file) {
 Scenario parse_scenario(const std::string& text, const std::string& file) {
   const YamlReader root = YamlReader::parse(text, file);
   if (!root.is_map()) root.fail("a scenario must be a mapping of keys (name, seed, world, ...)");
-  root.allow_only({"name", "seed", "world", "robot", "deliveries", "legs", "scheduler",
-                   "planning", "motion", "profile", "tour_profile"});
+  root.allow_only({"name", "seed", "world", "robot", "deliveries", "legs", "scheduler", "planning",
+                   "motion", "profile", "tour_profile"});
 
   Scenario s;
   s.file = file;
-  s.name = root.has("name") ? root["name"].as_string()
-                            : std::filesystem::path(file).stem().string();
+  s.name =
+      root.has("name") ? root["name"].as_string() : std::filesystem::path(file).stem().string();
   if (root.has("seed")) s.seed = root["seed"].as_uint64();
   if (root.has("scheduler")) {
     const YamlReader scheduler = root["scheduler"];
@@ -91,7 +91,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
       if (!motion.has(key)) return;
       const YamlReader v = motion[key];
       value = v.as_double();
-      if (!(value > 0) || value > 1) v.fail("expected a speed factor in (0, 1], got " + v.node().Scalar());
+      if (!(value > 0) || value > 1)
+        v.fail("expected a speed factor in (0, 1], got " + v.node().Scalar());
     };
     factor("unplanned_speed_factor", s.motion.unplanned_speed_factor);
     factor("wall_following_speed_factor", s.motion.wall_following_speed_factor);
@@ -165,8 +166,8 @@ World build_world(const Scenario& s) {
   // Given cells must be on the map, free, distinct and in one component.
   const std::vector<int> labels = component_labels(grid);
   auto check = [&](const Scenario::PlacedCell& c, const std::string& what) {
-    const std::string at = what + " (" + std::to_string(c.cell.x) + ", " +
-                           std::to_string(c.cell.y) + ")";
+    const std::string at =
+        what + " (" + std::to_string(c.cell.x) + ", " + std::to_string(c.cell.y) + ")";
     if (!grid.in_bounds(c.cell))
       throw InputError(s.file, c.line, c.column,
                        at + " is outside the " + std::to_string(grid.width()) + " x " +

@@ -39,10 +39,10 @@ struct Scenario {
     int line = 0;
     int column = 0;
   };
-  std::optional<PlacedCell> start;        // absent: drawn from the free cells
-  double speed = 1.0;                     // cells per simulated second
-  std::vector<PlacedCell> delivery_cells; // given cells, or ...
-  int delivery_count = 0;                 // ... this many drawn at random
+  std::optional<PlacedCell> start;         // absent: drawn from the free cells
+  double speed = 1.0;                      // cells per simulated second
+  std::vector<PlacedCell> delivery_cells;  // given cells, or ...
+  int delivery_count = 0;                  // ... this many drawn at random
 
   // Abstract scenarios: leg distances d_1..d_k.
   std::vector<double> legs;
@@ -52,10 +52,10 @@ struct Scenario {
   // Planning costs in simulated seconds per unit of work.
   // Defaults put standard worlds where planning pays: the calibrated
   // profile's first slope c is about 3.5 (paper-form mean slope about 2).
-  double expansion_cost = 0.3;   // one A* expansion
-  double exchange_cost = 0.05;   // one 2-opt exchange (the tour profile's t0)
-  bool carry_over = false;       // unused deliberation enlarges the next leg's allotment
-  MotionModel motion;            // unplanned travel (sim/motion_model.hpp)
+  double expansion_cost = 0.3;  // one A* expansion
+  double exchange_cost = 0.05;  // one 2-opt exchange (the tour profile's t0)
+  bool carry_over = false;      // unused deliberation enlarges the next leg's allotment
+  MotionModel motion;           // unplanned travel (sim/motion_model.hpp)
 
   // Absent: the calibrated default (grid scenarios) or an error (abstract).
   std::optional<scheduling::PathProfile> profile;

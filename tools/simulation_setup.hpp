@@ -16,7 +16,7 @@ namespace courier {
 struct PreparedRun {
   Scenario scenario;
   World world;
-  scheduling::Schedule schedule;       // the prediction
+  scheduling::Schedule schedule;         // the prediction
   std::unique_ptr<Execution> execution;  // refers to `world`: keep them together
 };
 

@@ -10,11 +10,16 @@ namespace {
 
 std::string describe(const YAML::Node& node) {
   switch (node.Type()) {
-    case YAML::NodeType::Map: return "a mapping";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
-    case YAML::NodeType::Null: return "nothing";
-    default: return "an undefined value";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Scalar:
+      return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Null:
+      return "nothing";
+    default:
+      return "an undefined value";
   }
 }
 
@@ -31,7 +36,8 @@ YamlReader YamlReader::parse(const std::string& text, const std::string& file) {
 
 std::string YamlReader::read_file(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, 0, "is a directory, not a file");
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, 0, 0, "is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, 0, "cannot open file for reading");
   std::ostringstream text;
@@ -123,8 +129,8 @@ long long YamlReader::as_int(long long min, long long max) const {
     fail("expected an integer, got " + describe(node_));
   }
   if (value < min || value > max) {
-    fail("expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) +
-         "], got " + node_.Scalar());
+    fail("expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " +
+         node_.Scalar());
   }
   return value;
 }

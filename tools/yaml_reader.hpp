@@ -46,7 +46,7 @@ class YamlReader {
   void allow_only(std::initializer_list<std::string_view> allowed) const;
   bool has(std::string_view key) const;
   YamlReader operator[](std::string_view key) const;  // required: missing -> InputError
-  YamlReader at(std::size_t i) const;                  // sequence element
+  YamlReader at(std::size_t i) const;                 // sequence element
 
   // Scalars; the range checks are inclusive and name the key on failure.
   double as_double() const;

@@ -3,6 +3,8 @@
 // plus a few runs of the real binary for the process exit status.
 #include <doctest/doctest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -10,8 +12,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <vector>
 
 #include "tools/app.hpp"
@@ -38,8 +38,9 @@ struct TempFile {
   std::filesystem::path path;
   explicit TempFile(const std::string& text, const std::string& name = "scenario.yaml") {
     static int counter = 0;
-    path = std::filesystem::temp_directory_path() /
-           ("courier_cli_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + "_" + name);
+    path =
+        std::filesystem::temp_directory_path() / ("courier_cli_test_" + std::to_string(::getpid()) +
+                                                  "_" + std::to_string(counter++) + "_" + name);
     std::ofstream(path) << text;
   }
   ~TempFile() { std::filesystem::remove(path); }
@@ -270,7 +271,10 @@ TEST_CASE("tour prints closed tours whose TSPLIB length is what it reports") {
 
 TEST_CASE("tour rejects missing and malformed files and unknown methods") {
   CHECK(run_courier({"tour", "/no/such.tsp"}).status == 2);
-  TempFile bad("NAME: bad\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 x 1\n", "bad.tsp");
+  TempFile bad(
+      "NAME: bad\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 "
+      "x 1\n",
+      "bad.tsp");
   const Result r = run_courier({"tour", bad.str()});
   CHECK(r.status == 2);
   CHECK(r.err.find(bad.str() + ":7") != std::string::npos);
@@ -301,9 +305,10 @@ TEST_CASE("plan reproduces DESIGN.md's worked example exactly") {
 }
 
 TEST_CASE("plan gives every scheduler a schedule for abstract and grid scenarios") {
-  TempFile f("scheduler: pr1\nprofile: {breakpoints: [[0, 2.9], [0.3, 2.0], [3, 1.1]]}\n"
-             "legs: [10, 4, 7, 12, 9, 30]\n"
-             "tour_profile: {optimal_length: 40.0, lambda: 0.25, exchange_time: 0.2}\n");
+  TempFile f(
+      "scheduler: pr1\nprofile: {breakpoints: [[0, 2.9], [0.3, 2.0], [3, 1.1]]}\n"
+      "legs: [10, 4, 7, 12, 9, 30]\n"
+      "tour_profile: {optimal_length: 40.0, lambda: 0.25, exchange_time: 0.2}\n");
   for (const char* scheduler : {"none", "plan-first", "greedy", "pr1", "pr2", "pr3"}) {
     CAPTURE(scheduler);
     TempFile g(std::string(read_text(f.path)).replace(11, 3, scheduler));
@@ -327,8 +332,8 @@ TEST_CASE("plan rejects bad abstract scenarios naming the file, line and key") {
   const std::string profile = "profile: {speed: 1.0, a: 1.0, b: 3.0, tau_pt: 0.5}\n";
   fails_at("scheduler: pr1\nlegs: [10, 4]\n", ":", "profile");
   fails_at("scheduler: pr1\n" + profile + "legs: [10, -4]\n", ":3:", "non-negative");
-  fails_at("scheduler: pr1\nprofile: {speed: 1.0, a: 1.0, b: 3.0, tau_pt: 0}\nlegs: [1]\n", ":2:",
-           "tau_pt");
+  fails_at("scheduler: pr1\nprofile: {speed: 1.0, a: 1.0, b: 3.0, tau_pt: 0}\nlegs: [1]\n",
+           ":2:", "tau_pt");
   fails_at("scheduler: pr7\n" + profile + "legs: [1]\n", ":1:12:", "unknown scheduler");
   fails_at("scheduler: pr2\n" + profile + "legs: [1, 2]\n", ":", "tour_profile");
   fails_at("scheduler: pr1\nprofile: {breakpoints: [[0, 2], [1, 1.5], [2, 0.5]]}\nlegs: [1]\n",

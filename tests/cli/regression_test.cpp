@@ -4,16 +4,17 @@
 // tools/update-golden and say why in the commit.
 #include <doctest/doctest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "tools/app.hpp"
 
 namespace {
 
-const std::filesystem::path kDir = std::filesystem::path(COURIER_SOURCE_DIR) / "scenarios/regression";
+const std::filesystem::path kDir =
+    std::filesystem::path(COURIER_SOURCE_DIR) / "scenarios/regression";
 
 std::string read(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -2,9 +2,9 @@
 # gdb stops a run at a chosen event, and the pretty-printers show the state
 # the trace records for that event: `courier run --break-at-event N` under
 # tools/gdb/courier.gdb stops in courier_debug_break with event == N; the
-# robot's cell, the TraceEntry, the kernel's EventRecord (in
-# Simulation::step) and the Simulation print as the --trace line of event N
-# says; the schedule prints as `courier plan --json` would count it.
+# robot's cell, the TraceEntry and the Simulation print as the --trace line
+# of event N says, and the kernel's next pending EventKey prints, not
+# earlier than event N; the schedule prints as `courier plan --json` would count it.
 # Usage: gdb_test.sh GDB COURIER SOURCE_DIR
 set -euo pipefail
 gdb=$1 courier=$2 source_dir=$3
@@ -35,13 +35,7 @@ p *context->entry
 p context->execution->sim_
 p *context->schedule
 p context->execution->path_
-python
-f = gdb.newest_frame()
-while f is not None and f.name() != "courier::Simulation::step":
-    f = f.older()
-f.select()
-end
-p record
+p context->next
 kill
 GDB
 timeout 120 "$gdb" -batch -nx -x "$source_dir/tools/gdb/courier.gdb" -x "$work/commands.gdb" \
@@ -57,6 +51,10 @@ has "= event $event: t=$time $kind leg $leg robot ($x, $y) \"$detail\""
 has "= Simulation: now=$time executed=$event pending="
 has "= pr1: $nlegs legs, $nlegs slices, tour improvement 0.0 (prefix 0), predicted completion $predicted"
 grep -qE '= path of [0-9]+ cells: \(' "$out" || fail "expected a printed path"
-grep -qE "= event $event: t=$time kind=[0-9] \\($kind\\) id=#[0-9]+" "$out" ||
-  fail "expected the kernel's EventRecord of event $event"
+# The key of the earliest event pending at the break (the handler of event N
+# may still schedule an earlier one after its trace line).
+next_time=$(grep -oE 'contained value\] = t=[0-9.e+-]+ kind=[0-9] \((slice_end|depart|move)\) id=#[0-9]+' "$out" |
+  sed -E 's/.*t=([0-9.e+-]+) .*/\1/') || fail "expected the kernel's next EventKey"
+python3 -c 'import sys; sys.exit(0 if float(sys.argv[1]) >= float(sys.argv[2]) else 1)' "$next_time" "$time" ||
+  fail "the next event (t=$next_time) is before event $event (t=$time)"
 echo "ok: stopped at event $event, t=$time, robot ($x, $y)"

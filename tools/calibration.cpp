@@ -18,7 +18,8 @@ PathCalibration calibrate_path_profile(const PathCalibrationOptions& o) {
   std::vector<double> time(m, 0.0);
   std::vector<int> complete(m, 0);
   double planned_cells = 0, fallback_time = 0, fallback_cells = 0;
-  double expansions = 0, expansions_sq = 0;
+  double expansions = 0;
+  double ratio_sum = 0, ratio_sq = 0;  // per-leg expansions per cell, for its spread
   const std::size_t step_limit = static_cast<std::size_t>(o.width) * o.height * 64;
 
   for (std::uint64_t world_index = 0; c.legs < o.legs; ++world_index) {
@@ -52,7 +53,9 @@ PathCalibration calibrate_path_profile(const PathCalibrationOptions& o) {
       planned_cells += static_cast<double>(search.best_path().size() - 1);
       const double e = static_cast<double>(search.work_done());
       expansions += e;
-      expansions_sq += e * e / std::max(d, 1.0) / std::max(d, 1.0);
+      const double ratio = e / std::max(d, 1.0);
+      ratio_sum += ratio;
+      ratio_sq += ratio * ratio;
       from = to;
     }
   }
@@ -65,9 +68,9 @@ PathCalibration calibrate_path_profile(const PathCalibrationOptions& o) {
   c.unplanned_ratio = fallback_time / (total / o.speed);
   c.unplanned_length_ratio = fallback_cells / total;
   c.expansions_ratio = expansions / total;
-  const double mean_per_cell_sq = expansions_sq / c.legs;
-  const double mean = c.expansions_ratio;
-  c.expansions_cv = std::sqrt(std::max(0.0, mean_per_cell_sq - mean * mean)) / mean;
+  const double mean_ratio = ratio_sum / c.legs;
+  c.expansions_cv =
+      std::sqrt(std::max(0.0, ratio_sq / c.legs - mean_ratio * mean_ratio)) / mean_ratio;
   return c;
 }
 

@@ -48,7 +48,7 @@ struct PathCalibration {
   double unplanned_ratio = 0;         // b: fallback time / (d / v)
   double unplanned_length_ratio = 0;  // fallback cells / d
   double expansions_ratio = 0;        // full A* expansions / d (ratio of means)
-  double expansions_cv = 0;           // spread of full expansions per cell
+  double expansions_cv = 0;           // CV of per-leg full expansions per cell
 };
 
 PathCalibration calibrate_path_profile(const PathCalibrationOptions& options);

@@ -28,29 +28,26 @@ std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour) {
   return legs;
 }
 
-std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, std::size_t legs) {
+std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, std::size_t legs,
+                                                             const Grid* grid) {
   if (s.tour_profile || (s.scheduler != "pr2" && s.scheduler != "pr3")) return s.tour_profile;
-  if (s.abstract())
+  if (grid == nullptr)
     throw InputError(s.file, 0, 0,
                      "scheduler " + s.scheduler +
                          " needs a 'tour_profile' {optimal_length, lambda, exchange_time}");
   // Grid scenarios: the calibrated model for the world's size.
-  int width = s.world->width, height = s.world->height;
-  if (!s.world->map_file.empty()) {
-    const Grid grid = build_world(s).grid;
-    width = grid.width();
-    height = grid.height();
-  }
   try {
-    return default_tour_profile(static_cast<int>(legs) + 1, width, height, s.exchange_cost);
+    return default_tour_profile(static_cast<int>(legs) + 1, grid->width(), grid->height(),
+                                s.exchange_cost);
   } catch (const std::invalid_argument& e) {
     throw InputError(s.file, 0, 0, e.what());
   }
 }
 
-scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& legs) {
+scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& legs,
+                               const Grid* grid) {
   const scheduling::PathProfile profile = scenario_profile(s);
-  const std::optional<scheduling::TourProfile> tour = scenario_tour_profile(s, legs.size());
+  const std::optional<scheduling::TourProfile> tour = scenario_tour_profile(s, legs.size(), grid);
   try {
     return scheduling::make_schedule(s.scheduler, profile, legs, tour);
   } catch (const std::invalid_argument& e) {
@@ -59,9 +56,9 @@ scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& leg
 }
 
 scheduling::Schedule plan_scenario(const Scenario& s) {
-  if (s.abstract()) return plan_legs(s, s.legs);
+  if (s.abstract()) return plan_legs(s, s.legs, nullptr);
   const World w = build_world(s);
-  return plan_legs(s, leg_distances(w.start, w.deliveries));
+  return plan_legs(s, leg_distances(w.start, w.deliveries), &w.grid);
 }
 
 DeliberationPlan deliberation_plan(const scheduling::Schedule& schedule) {

@@ -18,8 +18,10 @@ namespace courier {
 scheduling::PathProfile scenario_profile(const Scenario& s);
 
 // The tour profile pr2 and pr3 plan with: the scenario's, or for grid
-// scenarios the calibrated model for `legs` + 1 locations on its world.
-std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, std::size_t legs);
+// scenarios (`grid` is their built world; null for abstract ones) the
+// calibrated model for `legs` + 1 locations on a world of that size.
+std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, std::size_t legs,
+                                                             const Grid* grid);
 
 // Leg distances d_i (Manhattan) of a tour from `start` through `tour`.
 std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour);
@@ -28,7 +30,8 @@ std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour);
 // legs of its world's initial tour). Throws InputError for a missing
 // tour_profile where pr2/pr3 need one, and for lambda outside its table.
 scheduling::Schedule plan_scenario(const Scenario& s);
-scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& legs);
+scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& legs,
+                               const Grid* grid);
 
 // The schedule as the execution replays it, and the re-planner it calls
 // after tour improvement (Sched-1 on the improved tour's actual legs).

@@ -19,7 +19,8 @@ std::unique_ptr<PreparedRun> prepare_run(Scenario scenario) {
   run->scenario = std::move(scenario);
   const Scenario& s = run->scenario;
   run->world = build_world(s);
-  run->schedule = plan_legs(s, leg_distances(run->world.start, run->world.deliveries));
+  run->schedule =
+      plan_legs(s, leg_distances(run->world.start, run->world.deliveries), &run->world.grid);
   ExecutionConfig config;
   config.speed = s.speed;
   config.expansion_cost = s.expansion_cost;

@@ -62,5 +62,5 @@ calibration:
   motion: {unplanned_speed_factor: 0.4465, wall_following_speed_factor: 1}
   paper_form: {a: 1.0438621884853985, b: 2.9296665741059296, tau_pt: 0.9422678709857918, speed: 1}
   expansions_per_cell: 3.1408929032859727
-  expansions_per_cell_cv: 0.5583394686526393
+  expansions_per_cell_cv: 0.7634064263072337
   fallback_length_ratio: 1.3080961253383019

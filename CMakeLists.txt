@@ -16,6 +16,7 @@ endif()
 option(COURIER_WERROR "Treat warnings as errors" ON)
 option(COURIER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(COURIER_BENCHMARKS "Build the Google Benchmark suite" OFF)
+option(COURIER_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see tools/fuzz)" OFF)
 set(COURIER_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
     CACHE PATH "Reference data (TSPLIB, Moving AI maps)")
 
@@ -45,6 +46,9 @@ add_subdirectory(scheduling)
 add_subdirectory(planners)
 add_subdirectory(sim)
 add_subdirectory(tools)
+if(COURIER_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

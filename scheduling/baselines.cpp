@@ -19,9 +19,9 @@ Schedule schedule_plan_first(const PathProfile& profile, std::span<const double>
   // The robot may not move before every path is planned, so the legs' own
   // start times (after their own planning) are not enough: wait for all.
   double total = 0;
-  for (double d : legs) total += profile.max_useful_deliberation(d);
+  for (double d : legs) total += profile.complete_deliberation(d);
   builder.robot_waits_until(total);
-  for (double d : legs) builder.add_leg(d, profile.max_useful_deliberation(d));
+  for (double d : legs) builder.add_complete_leg(d);
   return builder.finish();
 }
 
@@ -30,7 +30,7 @@ Schedule schedule_greedy(const PathProfile& profile, std::span<const double> leg
   TimelineBuilder builder(profile, "greedy");
   for (double d : legs) {
     builder.processor_waits_for_robot();
-    builder.add_leg(d, profile.max_useful_deliberation(d));
+    builder.add_complete_leg(d);
   }
   return builder.finish();
 }

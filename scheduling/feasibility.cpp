@@ -29,7 +29,13 @@ std::optional<std::string> check_feasible(const Schedule& s, const PathProfile& 
   for (std::size_t i = 0; i < s.legs.size(); ++i) {
     const LegPlan& leg = s.legs[i];
     if (!(leg.distance >= 0)) return describe("leg ", i, ": negative distance ", leg.distance);
-    const double cap = profile.max_useful_deliberation(leg.distance);
+    const double cap = leg.until_complete ? profile.complete_deliberation(leg.distance)
+                                          : profile.max_useful_deliberation(leg.distance);
+    if (leg.until_complete && !leg.segment_deliberation.empty())
+      return describe("leg ", i, ": planned until complete but split over segments");
+    if (leg.until_complete && std::abs(leg.deliberation - cap) > tol)
+      return describe("leg ", i, ": planned until complete with ", leg.deliberation,
+                      " s, the profile's expected cost is ", cap);
     if (!(leg.deliberation >= -tol && leg.deliberation <= cap + tol))
       return describe("leg ", i, ": deliberation ", leg.deliberation, " outside [0, ", cap, "]");
     if (!leg.segment_deliberation.empty()) {
@@ -50,7 +56,9 @@ std::optional<std::string> check_feasible(const Schedule& s, const PathProfile& 
     if (!(leg.begin >= previous_end - tol))
       return describe("leg ", i, ": begins at ", leg.begin, ", before the previous leg ends (",
                       previous_end, ")");
-    const double want_end = leg.begin + profile.travel_time(leg.distance, leg.deliberation);
+    const double want_end =
+        leg.begin + (leg.until_complete ? profile.planned_travel(leg.distance)
+                                        : profile.travel_time(leg.distance, leg.deliberation));
     if (std::abs(leg.end - want_end) > tol)
       return describe("leg ", i, ": ends at ", leg.end, ", the profile says ", want_end);
     if (leg.expected) first_expected_begin = std::min(first_expected_begin, leg.begin);

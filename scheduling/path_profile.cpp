@@ -69,6 +69,13 @@ PathProfile PathProfile::piecewise(std::vector<Breakpoint> points) {
   return profile;
 }
 
+PathProfile PathProfile::with_complete_at(double x) const {
+  require(std::isfinite(x) && x >= 0, "complete_at: must be a finite number >= 0, got " + num(x));
+  PathProfile profile = *this;
+  profile.complete_at_ = x;
+  return profile;
+}
+
 double PathProfile::per_cell_travel(double x) const {
   for (std::size_t j = 0; j + 1 < points_.size(); ++j)
     if (x < points_[j + 1].x) return points_[j].y - slopes_[j] * (x - points_[j].x);

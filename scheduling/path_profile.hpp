@@ -22,6 +22,14 @@
 // s_j = (y_{j-1} - y_j) / (x_j - x_{j-1}) non-increasing (equal slopes, i.e.
 // collinear points, are allowed). A single breakpoint is a profile where
 // planning never helps; the paper's form with a == b maps to it.
+//
+// Planning to completion is not a point on the curve: the curve is expected
+// travel for a fixed deliberation, while a complete plan costs a random
+// amount. complete_at() is its expected cost per cell (measured: about 3
+// expansions per cell on standard worlds, far below x_m, where the heavy tail
+// of slow legs has finished too); the baselines that plan until complete
+// (plan-first, greedy) are predicted with it and y_m. Default: x_m, which is
+// the paper's tau_pt for its form.
 #pragma once
 
 #include <cstddef>
@@ -68,11 +76,19 @@ class PathProfile {
   double unplanned_travel(double distance) const { return distance * points_.front().y; }
   double planned_travel(double distance) const { return distance * points_.back().y; }
 
+  // Expected deliberation seconds per cell of a plan run to completion.
+  double complete_at() const { return complete_at_.value_or(points_.back().x); }
+  bool has_complete_at() const { return complete_at_.has_value(); }
+  double complete_deliberation(double distance) const { return distance * complete_at(); }
+  // A copy with complete_at() = x. Requires finite x >= 0 (std::invalid_argument).
+  PathProfile with_complete_at(double x) const;
+
  private:
   PathProfile() = default;
   std::vector<Breakpoint> points_;
   std::vector<double> slopes_;
   std::optional<PaperParameters> paper_;
+  std::optional<double> complete_at_;
 };
 
 }  // namespace courier::scheduling

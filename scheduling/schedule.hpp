@@ -24,6 +24,10 @@ struct LegPlan {
   double begin = 0;  // B_i
   double end = 0;    // E_i = B_i + T(d_i, delta_i)
   bool expected = false;
+  // Planned until complete (plan-first, greedy): deliberation is the expected
+  // cost of a complete plan, d * complete_at(), and the travel the fully
+  // planned d * y_m; not a point on the profile curve. No segment split.
+  bool until_complete = false;
 };
 
 enum class SliceKind { path, tour };

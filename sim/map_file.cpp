@@ -1,7 +1,9 @@
 #include "sim/map_file.hpp"
 
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -138,8 +140,21 @@ std::string read_file(const std::string& path, const char* what) {
                          " (limit " + std::to_string(kMaxBytes) + ")");
   }
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, 0, std::string("cannot open ") + what + " for reading");
-  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (!in) {
+    throw InputError(path, 0, 0,
+                     std::string("cannot open ") + what + " for reading: " + std::strerror(errno));
+  }
+  // Capped too: a device or pipe (/dev/zero) has no size to check above.
+  std::string text;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxBytes) {
+      throw InputError(path, 0, 0,
+                       std::string(what) + " exceeds the limit of " + std::to_string(kMaxBytes) +
+                           " bytes");
+    }
+  }
   if (in.bad()) throw InputError(path, 0, 0, std::string("cannot read ") + what);
   return text;
 }

@@ -1,13 +1,18 @@
-// courier calibrate: Monte Carlo over standard worlds -> a profile YAML.
+// courier calibrate: Monte Carlo over standard worlds -> a profile YAML, a
+// table against the paper's figures, and the profile plots.
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 #include <ostream>
 #include <sstream>
 
+#include "sim/input_error.hpp"
+#include "tools/batch_flags.hpp"
 #include "tools/calibration.hpp"
 #include "tools/commands.hpp"
 #include "tools/json_output.hpp"
+#include "tools/plot.hpp"
 
 namespace courier {
 namespace {
@@ -17,7 +22,22 @@ struct CalibrateOptions {
   TourCalibrationOptions tour;
   double expansion_cost = 0.3;  // the scenarios' default
   std::string out;
+  std::string plots;
+  BatchFlags batch;
 };
+
+// What determines the records (not the expansion cost: records hold
+// expansions, and seconds of travel only).
+std::string fingerprint(const CalibrateOptions& o) {
+  std::string budgets;
+  for (double e : o.path.expansions_per_cell) budgets += fmt::format("{},", e);
+  return fmt::format(
+      "calibrate v1 world={}x{} density={} legs={} seed={} speed={} motion={},{} budgets={} "
+      "tour_trials={} locations={}..{}",
+      o.path.width, o.path.height, o.path.density, o.path.legs, o.path.seed, o.path.speed,
+      o.path.motion.unplanned_speed_factor, o.path.motion.wall_following_speed_factor, budgets,
+      o.tour.trials, o.tour.min_locations, o.tour.max_locations);
+}
 
 std::string profile_yaml(const CalibrateOptions& o, const PathCalibration& c,
                          const scheduling::PathProfile& convex,
@@ -26,14 +46,18 @@ std::string profile_yaml(const CalibrateOptions& o, const PathCalibration& c,
   std::ostringstream y;
   y << "# Path-planning profile calibrated by `courier calibrate` (do not edit by hand).\n"
     << "# Expected travel seconds per cell y against deliberation seconds per cell x:\n"
-    << "# the lower convex hull of the pooled sum(T_i) / sum(d_i) over " << c.legs << " legs.\n";
+    << "# the lower convex hull of the pooled sum(T_i) / sum(d_i) over " << c.legs << " legs;\n"
+    << "# complete_at: the mean deliberation per cell of a plan run to completion.\n";
   y << "profile:\n  breakpoints:\n";
   for (const auto& p : convex.breakpoints()) y << fmt::format("    - [{}, {}]\n", p.x, p.y);
+  y << fmt::format("  complete_at: {}\n", convex.complete_at());
   const auto& pp = *paper.paper_parameters();
   y << "# Tour improvement: D*(n) = kappa(n) sqrt(n W H) for n locations (start\n"
     << "# included), and lambda(n) of the pooled 2-opt improvement 1 - e^{-lambda k}.\n"
+    << fmt::format("# kappa: Held-Karp optima up to n = {}, the best of local searches beyond.\n",
+                   kExactTourMaxLocations)
     << "tour_model:\n  kappa:\n";
-  for (const auto& r : tour) y << fmt::format("    - [{}, {}]\n", r.locations, r.kappa);
+  for (const auto& r : tour) y << fmt::format("    - [{}, {}]\n", r.locations, r.kappa.value);
   y << "  lambda:\n";
   for (const auto& r : tour) y << fmt::format("    - [{}, {}]\n", r.locations, r.lambda);
   y << "calibration:\n"
@@ -45,58 +69,170 @@ std::string profile_yaml(const CalibrateOptions& o, const PathCalibration& c,
                    o.path.motion.unplanned_speed_factor, o.path.motion.wall_following_speed_factor)
     << fmt::format("  paper_form: {{a: {}, b: {}, tau_pt: {}, speed: {}}}\n", pp.a, pp.b, pp.tau_pt,
                    pp.speed)
-    << fmt::format("  expansions_per_cell: {}\n  expansions_per_cell_cv: {}\n", c.expansions_ratio,
-                   c.expansions_cv)
-    << fmt::format("  fallback_length_ratio: {}\n", c.unplanned_length_ratio);
+    << fmt::format("  expansions_per_cell: {}\n  expansions_per_cell_cv: {}\n",
+                   c.expansions_ratio.value, c.expansions_cv)
+    << fmt::format("  fallback_length_ratio: {}\n", c.unplanned_length_ratio.value)
+    << fmt::format("  tour_trials: {}\n", o.tour.trials);
   return y.str();
 }
 
-void run_calibrate(const CalibrateOptions& o, Streams io) {
-  const PathCalibration c = calibrate_path_profile(o.path);
+std::string ci(const Estimate& e, int digits = 3) {
+  return fmt::format("{:.{}f} +- {:.{}f}", e.value, digits, e.half_width, digits);
+}
+
+void print_tables(const CalibrateOptions& o, const PathCalibration& c,
+                  const scheduling::PathProfile& convex,
+                  const std::vector<TourCalibrationRow>& tour, std::ostream& out) {
+  out << fmt::format(
+      "{} legs on {} worlds of {} x {}, density {}, seed {}; 95% confidence "
+      "intervals over worlds\n\n",
+      c.legs, c.worlds, o.path.width, o.path.height, o.path.density, o.path.seed);
+  out << fmt::format("{:>12} {:>10} {:>20} {:>10}\n", "expansions/d", "x (s/cell)",
+                     "travel/cell (s)", "complete");
+  for (std::size_t j = 0; j < c.expansions_per_cell.size(); ++j)
+    out << fmt::format("{:>12g} {:>10.4g} {:>20} {:>9.1f}%\n", c.expansions_per_cell[j],
+                       c.expansions_per_cell[j] * o.expansion_cost, ci(c.travel_per_cell[j], 4),
+                       100 * c.complete_fraction[j]);
+  out << fmt::format("\n{:<36} {:>16} {:>10}  {}\n", "quantity", "ours", "paper",
+                     "why ours differ");
+  auto row = [&](const std::string& q, const std::string& ours, const std::string& paper,
+                 const std::string& why) {
+    out << fmt::format("{:<36} {:>16} {:>10}  {}\n", q, ours, paper, why);
+  };
+  row("a: optimal path / d", ci(c.planned_ratio), "1.07", "agrees");
+  row("expansions / d (ratio of means)", ci(c.expansions_ratio), "1.1",
+      "Manhattan A*, 4-connected, p = 0.2, ties toward larger g: obstacles make");
+  row("", "", "", "  f-ties and detours; 1.1 is below what any tie rule gave (FINDINGS 2.9-3.4)");
+  row("  spread: CV of per-leg expansions/d", fmt::format("{:.3f}", c.expansions_cv), "-",
+      "heavy right tail: why a mean alone mispredicts");
+  row("b: fallback time / (d / v)", ci(c.unplanned_ratio), "about 3",
+      "the motion model was chosen to give 3 (sim/motion_model.hpp)");
+  row("  fallback length / d", ci(c.unplanned_length_ratio), "-", "");
+  row("tau_pt = expansions/d * cost (s/cell)",
+      fmt::format("{:.3f}", c.expansions_ratio.value * o.expansion_cost), "-",
+      "complete_at of the convex profile");
+  row("t0: seconds per 2-opt exchange", fmt::format("{}", "cost model"), "-",
+      "every exchange is charged exchange_cost (scenario)");
+  out << "\nconvex profile breakpoints [x, y]:";
+  for (const auto& p : convex.breakpoints()) out << fmt::format(" [{:.4g}, {:.4g}]", p.x, p.y);
+  out << fmt::format("\ncomplete_at {:.4g} s/cell\n", convex.complete_at());
+  out << fmt::format(
+      "\ntour improvement ({} trials per n; open tours, Manhattan, 2-opt from a random order;\n"
+      "optimum by Held-Karp up to n = {}, beyond it the best of 8 Or-opt searches, marked *):\n"
+      "{:>4} {:>18} {:>8} {:>18} {:>16} {:>14}\n",
+      o.tour.trials, kExactTourMaxLocations, "n", "kappa", "lambda", "2-opt / optimum", "exchanges",
+      "(0.61n-2)^1.1");
+  for (const auto& r : tour)
+    out << fmt::format("{:>3}{} {:>18} {:>8.4f} {:>18} {:>16} {:>14.2f}\n", r.locations,
+                       r.exact ? ' ' : '*', ci(r.kappa, 4), r.lambda, ci(r.two_opt_ratio, 4),
+                       ci(r.exchanges, 2), std::pow(std::max(0.0, 0.61 * r.locations - 2), 1.1));
+  out << "paper: 2-opt within 2% of optimal for n = 10..15 (ours: rows above, open Manhattan\n"
+         "tours on a grid); exchanges (0.61n - 2)^1.1; lambda = 0.29 at n = 24 (ours is lambda\n"
+         "relative to the optimum from a random order: a slower curve, as more exchanges\n"
+         "are needed than the paper's formula says).\n";
+}
+
+void write_plots(const CalibrateOptions& o, const PathCalibration& c,
+                 const scheduling::PathProfile& convex, const scheduling::PathProfile& paper,
+                 const std::vector<TourCalibrationRow>& tour, std::ostream& out) {
+  std::filesystem::create_directories(o.plots);
+  std::vector<std::vector<double>> measured, hull, one_slope;
+  for (std::size_t j = 0; j < c.expansions_per_cell.size(); ++j)
+    measured.push_back({c.expansions_per_cell[j] * o.expansion_cost, c.travel_per_cell[j].value,
+                        c.travel_per_cell[j].half_width});
+  for (const auto& p : convex.breakpoints()) hull.push_back({p.x, p.y});
+  const double right = c.expansions_per_cell.back() * o.expansion_cost;
+  hull.push_back({right, convex.breakpoints().back().y});
+  for (const auto& p : paper.breakpoints()) one_slope.push_back({p.x, p.y});
+  one_slope.push_back({right, paper.breakpoints().back().y});
+  const std::string figure1 = o.plots + "/path-profile.svg";
+  write_svg_plot(
+      figure1,
+      data_block("measured", measured) + data_block("hull", hull) + data_block("paper", one_slope) +
+          fmt::format("set title 'Path planning: expected travel per cell after x s of A* per "
+                      "cell ({} legs)'\n",
+                      c.legs) +
+          "set xlabel 'deliberation x (s per cell)'\nset ylabel 'expected travel (s per cell)'\n"
+          "set logscale x 2\nset grid\nset key top right\n"
+          "plot $measured using ($1 > 0 ? $1 : 0.02):2:3 with yerrorbars pt 7 ps 0.6 "
+          "title 'measured sum(T)/sum(d), 95% CI (x = 0 drawn at 0.02)', "
+          "$hull using ($1 > 0 ? $1 : 0.02):2 with lines lw 2 title 'convex profile (lower hull)', "
+          "$paper using ($1 > 0 ? $1 : 0.02):2 with lines lw 2 dt 2 title 'paper one-slope fit'\n");
+  std::string curves, plots;
+  int color = 0;
+  for (const auto& r : tour) {
+    if (r.locations != 8 && r.locations != 13 && r.locations != 16 && r.locations != 24 &&
+        r.locations != 30)
+      continue;
+    std::vector<std::vector<double>> points;
+    for (std::size_t k = 0; k < r.fraction.size(); ++k)
+      points.push_back({static_cast<double>(k), r.fraction[k]});
+    const std::string name = fmt::format("n{}", r.locations);
+    ++color;
+    curves += data_block(name, points);
+    plots += fmt::format(
+        "{}${} using 1:2 with points pt 7 ps 0.6 lc {} title 'n = {} measured', "
+        "1 - exp(-{} * x) with lines lc {} notitle",
+        plots.empty() ? "plot " : ", ", name, color, r.locations, r.lambda, color);
+  }
+  const std::string figure2 = o.plots + "/tour-profile.svg";
+  write_svg_plot(figure2, curves +
+                              "set title 'Tour improvement: pooled fraction of the possible "
+                              "gain after k 2-opt exchanges'\n"
+                              "set xlabel 'exchanges k'\nset ylabel 'F(k)'\nset grid\n"
+                              "set key bottom right\nset yrange [0:1.05]\n" +
+                              plots + "\n");
+  out << "wrote " << figure1 << " and " << figure2 << '\n';
+}
+
+void finish(const CalibrateOptions& o, const std::vector<std::string>& records, Streams io) {
+  const std::size_t p = path_units(o.path);
+  const PathCalibration c =
+      reduce_path_units(o.path, {records.begin(), records.begin() + static_cast<long>(p)});
+  const std::vector<TourCalibrationRow> tour =
+      reduce_tour_units(o.tour, {records.begin() + static_cast<long>(p), records.end()});
   const scheduling::PathProfile convex = convex_profile(c, o.expansion_cost);
   const scheduling::PathProfile paper = paper_profile(c, o.expansion_cost, o.path.speed);
-  TourCalibrationOptions tour_options = o.tour;
-  tour_options.width = o.path.width;
-  tour_options.height = o.path.height;
-  tour_options.density = o.path.density;
-  tour_options.seed = o.path.seed;
-  const std::vector<TourCalibrationRow> tour = calibrate_tour_profile(tour_options);
-
-  io.out << fmt::format("{} legs on {} x {} worlds, density {}, seed {}\n\n", c.legs, o.path.width,
-                        o.path.height, o.path.density, o.path.seed);
-  io.out << fmt::format("{:>12} {:>10} {:>14} {:>10}\n", "expansions/d", "x (s/cell)",
-                        "travel/cell", "complete");
-  for (std::size_t j = 0; j < c.expansions_per_cell.size(); ++j)
-    io.out << fmt::format("{:>12g} {:>10.4g} {:>14.5f} {:>9.1f}%\n", c.expansions_per_cell[j],
-                          c.expansions_per_cell[j] * o.expansion_cost, c.travel_per_cell[j],
-                          100 * c.complete_fraction[j]);
-  io.out << fmt::format("\n{:<44} {:>10} {:>10}\n", "quantity", "ours", "paper");
-  io.out << fmt::format("{:<44} {:>10.3f} {:>10}\n", "a: optimal path / d", c.planned_ratio,
-                        "1.07");
-  io.out << fmt::format("{:<44} {:>10.3f} {:>10}\n", "expansions / d (ratio of means)",
-                        c.expansions_ratio, "1.1");
-  io.out << fmt::format("{:<44} {:>10.3f} {:>10}\n", "b: fallback time / (d / v)",
-                        c.unplanned_ratio, "about 3");
-  io.out << fmt::format("{:<44} {:>10.3f} {:>10}\n", "fallback length / d",
-                        c.unplanned_length_ratio, "-");
-  io.out << fmt::format("{:<44} {:>10.3f} {:>10}\n", "CV of expansions per cell", c.expansions_cv,
-                        "-");
-  io.out << "\nconvex profile breakpoints [x, y]:";
-  for (const auto& p : convex.breakpoints()) io.out << fmt::format(" [{:.4g}, {:.4g}]", p.x, p.y);
-  io.out << '\n';
-  io.out << fmt::format(
-      "\ntour improvement ({} trials per n; open tours, Manhattan, 2-opt from "
-      "a random order):\n{:>4} {:>8} {:>8} {:>14} {:>10} {:>14}\n",
-      o.tour.trials, "n", "kappa", "lambda", "2-opt/optimum", "exchanges", "(0.61n-2)^1.1");
-  for (const auto& r : tour)
-    io.out << fmt::format("{:>4} {:>8.4f} {:>8.4f} {:>14.4f} {:>10.2f} {:>14.2f}\n", r.locations,
-                          r.kappa, r.lambda, r.two_opt_ratio, r.exchanges,
-                          std::pow(std::max(0.0, 0.61 * r.locations - 2), 1.1));
-  io.out << "paper: 2-opt within 2% of optimal for n = 10..15; lambda = 0.29 at n = 24\n";
+  print_tables(o, c, convex, tour, io.out);
+  if (!o.plots.empty()) write_plots(o, c, convex, paper, tour, io.out);
   if (!o.out.empty()) {
     write_file_atomically(o.out, profile_yaml(o, c, convex, paper, tour));
     io.out << "wrote " << o.out << '\n';
   }
+}
+
+void run_calibrate(CalibrateOptions o, Streams io) {
+  o.tour.width = o.path.width;
+  o.tour.height = o.path.height;
+  o.tour.density = o.path.density;
+  o.tour.seed = o.path.seed;
+  if (o.tour.min_locations > o.tour.max_locations)
+    throw InputError("--min-locations", 0, 0, "must not exceed --max-locations");
+  const std::size_t p = path_units(o.path);
+  const std::size_t count = p + tour_units(o.tour);
+  const std::string job = fingerprint(o);
+  const BatchOptions batch = batch_options(o.batch, job, o.out, io.err, "units");
+  if (!o.batch.merge.empty()) {
+    finish(o, merge_shards(o.batch.merge, job, count), io);
+    return;
+  }
+  const PathCalibrationOptions& path = o.path;
+  const TourCalibrationOptions& tour = o.tour;
+  const std::vector<std::string> records = run_batch(
+      count,
+      [&](std::size_t u) {
+        return u < p ? measure_path_unit(path, u) : measure_tour_unit(tour, u - p);
+      },
+      batch);
+  if (batch.shard.count > 1) {
+    write_file_atomically(o.out, shard_file_text(job, count, batch.shard, records));
+    const UnitRange r = shard_range(count, batch.shard);
+    io.out << fmt::format("wrote shard {}/{} (units {}..{} of {}) to {}\n", batch.shard.index + 1,
+                          batch.shard.count, r.first, r.last == 0 ? 0 : r.last - 1, count, o.out);
+  } else {
+    finish(o, records, io);
+  }
+  remove_journal(batch.journal);
 }
 
 }  // namespace
@@ -104,7 +240,9 @@ void run_calibrate(const CalibrateOptions& o, Streams io) {
 void add_calibrate_command(CLI::App& app, Streams io) {
   auto o = std::make_shared<CalibrateOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "calibrate", "Measure the path-planning profile by Monte Carlo over standard worlds");
+      "calibrate",
+      "Measure the path-planning and tour-improvement profiles by Monte Carlo over standard "
+      "worlds; write a profile YAML (--out) and plots (--plots)");
   cmd->add_option("--width", o->path.width, "World width")->check(CLI::Range(2, 4096));
   cmd->add_option("--height", o->path.height, "World height")->check(CLI::Range(2, 4096));
   cmd->add_option("--density", o->path.density, "Obstacle density")->check(CLI::Range(0.0, 0.9));
@@ -117,7 +255,18 @@ void add_calibrate_command(CLI::App& app, Streams io) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--tour-trials", o->tour.trials, "Random tours per number of locations")
       ->check(CLI::Range(1, 1000000));
-  cmd->add_option("--out", o->out, "Write the profile YAML here (atomically)");
+  cmd->add_option("--min-locations", o->tour.min_locations,
+                  "Fewest locations (start included) of the tour calibration")
+      ->check(CLI::Range(3, 200));
+  cmd->add_option("--max-locations", o->tour.max_locations,
+                  "Most locations of the tour calibration (exact optimum up to 16)")
+      ->check(CLI::Range(3, 200));
+  cmd->add_option("--out", o->out,
+                  "Write the profile YAML here (atomically; with --shard, the shard file). An "
+                  "interrupted run resumes from OUT.partial");
+  cmd->add_option("--plots", o->plots,
+                  "Write path-profile.svg and tour-profile.svg (the paper's Figures 1 and 2) here");
+  add_batch_flags(*cmd, o->batch, "--out");
   cmd->callback([o, io] { run_calibrate(*o, io); });
 }
 

@@ -1,24 +1,44 @@
-// Calibration of the path-planning profile by Monte Carlo over standard
-// worlds: how long a leg takes, on average, after a given amount of A*.
+// Calibration of the performance profiles by Monte Carlo over standard
+// worlds, as a batch of independent units (tools/batch.hpp): the worlds of
+// the path-planning calibration, then the random tours of the
+// tour-improvement one. Each unit is a pure function of the options and its
+// index and returns a text record; the reduction reads the records in index
+// order. So a calibration is the same for any thread count, and N shards
+// merged are the single-machine run.
 //
-// For each leg (consecutive locations of random standard worlds) and each
-// budget of e expansions per cell, A* runs floor(e d) expansions, the robot
-// follows the planned prefix at speed v and the fallback navigator from its
-// end, exactly as the execution does. The expected travel per cell is pooled
-// over legs as a ratio of means, Y(e) = sum T_i(e) / sum d_i (never a mean of
-// per-leg ratios: per-leg curves are S-shaped and heavy-tailed), and the
-// profile is the lower convex hull of the points (x = e * expansion_cost,
-// Y(e)). The paper's one-slope form is fitted beside it: a = planned path
-// length / d, b = fallback time / (d / v), tau_pt = mean expansions per cell
-// (ratio of means) * expansion_cost.
+// Path planning. For each leg (consecutive locations of a random standard
+// world) and each budget of e expansions per cell, A* runs floor(e d)
+// expansions, the robot follows the planned prefix at speed v and the
+// fallback navigator from its end, exactly as the execution does. The
+// expected travel per cell is pooled as a ratio of means,
+// Y(e) = sum T_i(e) / sum d_i (never a mean of per-leg ratios: per-leg curves
+// are S-shaped and heavy-tailed), and the profile is the lower convex hull of
+// the points (x = e * expansion_cost, Y(e)). The paper's one-slope form is
+// fitted beside it: a = planned path length / d, b = fallback time / (d / v),
+// tau_pt = expansions per cell (ratio of means) * expansion_cost.
+//
+// Tour improvement, on the paper's terms: random locations of standard worlds
+// (start + deliveries), Manhattan d_ij, open tours from the start, 2-opt from
+// the random initial order. For each number of locations n:
+//   kappa(n)   expected optimal length / sqrt(n W H), so D*(n) =
+//              kappa(n) sqrt(n W H) (Beardwood-Halton-Hammersley scaling);
+//              the optimum is Held-Karp's up to n = 16, beyond it the best of
+//              several local searches (a reference, not a proven optimum);
+//   lambda(n)  the least-squares fit of F(k) = 1 - e^{-lambda k}, F(k) the
+//              pooled improvement after k exchanges as a fraction of the
+//              largest possible, sum(L_0 - L_k) / sum(L_0 - D*);
+//   the 2-opt local optimum's ratio to the optimum and the exchanges it took.
+// Every estimate carries a 95% confidence interval over units (estimate.hpp).
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "scheduling/path_profile.hpp"
 #include "sim/motion_model.hpp"
 #include "sim/navigator.hpp"
+#include "tools/estimate.hpp"
 
 namespace courier {
 
@@ -40,40 +60,34 @@ struct PathCalibrationOptions {
 
 struct PathCalibration {
   std::vector<double> expansions_per_cell;  // the budgets e
-  std::vector<double> travel_per_cell;      // pooled Y(e), seconds per cell
+  std::vector<Estimate> travel_per_cell;    // pooled Y(e), seconds per cell
   std::vector<double> complete_fraction;    // legs whose path was complete at e
   double total_distance = 0;                // sum of d over legs
   int legs = 0;
-  double planned_ratio = 0;           // a: optimal path length / d (ratio of means)
-  double unplanned_ratio = 0;         // b: fallback time / (d / v)
-  double unplanned_length_ratio = 0;  // fallback cells / d
-  double expansions_ratio = 0;        // full A* expansions / d (ratio of means)
-  double expansions_cv = 0;           // CV of per-leg full expansions per cell
+  int worlds = 0;
+  Estimate planned_ratio;           // a: optimal path length / d (ratio of means)
+  Estimate unplanned_ratio;         // b: fallback time / (d / v)
+  Estimate unplanned_length_ratio;  // fallback cells / d
+  Estimate expansions_ratio;        // full A* expansions / d (ratio of means)
+  double expansions_cv = 0;         // CV of per-leg full expansions per cell (the spread)
 };
 
+// The batch's path units are its worlds.
+std::size_t path_units(const PathCalibrationOptions& options);
+std::string measure_path_unit(const PathCalibrationOptions& options, std::size_t world);
+PathCalibration reduce_path_units(const PathCalibrationOptions& options,
+                                  const std::vector<std::string>& records);
+// All units in this thread, then the reduction.
 PathCalibration calibrate_path_profile(const PathCalibrationOptions& options);
 
 // The convex profile in seconds: x = e * expansion_cost, lower convex hull,
-// strictly falling (flat tails dropped).
+// strictly falling (flat tails dropped), complete_at = expansions per cell *
+// expansion_cost (the mean cost of a complete plan).
 scheduling::PathProfile convex_profile(const PathCalibration& c, double expansion_cost);
 // The paper's one-slope profile from the same measurements.
 scheduling::PathProfile paper_profile(const PathCalibration& c, double expansion_cost,
                                       double speed);
 
-}  // namespace courier
-
-namespace courier {
-
-// Calibration of the tour-improvement profile, on the paper's terms: random
-// locations of standard worlds (start + deliveries), Manhattan d_ij, open
-// tours from the start, 2-opt from the random initial order. For each number
-// of locations n it measures
-//   kappa(n)   the expected optimal (Held-Karp) length / sqrt(n W H), so that
-//              D*(n) = kappa(n) sqrt(n W H) (Beardwood-Halton-Hammersley scaling);
-//   lambda(n)  the least-squares fit of F(k) = 1 - e^{-lambda k}, F(k) the
-//              pooled improvement after k exchanges as a fraction of the
-//              largest possible, sum(L_0 - L_k) / sum(L_0 - D*);
-//   the 2-opt local optimum's ratio to the optimum and the exchanges it took.
 struct TourCalibrationOptions {
   int width = 64;
   int height = 64;
@@ -81,17 +95,25 @@ struct TourCalibrationOptions {
   int trials = 300;
   std::uint64_t seed = 1;
   int min_locations = 4;
-  int max_locations = 16;  // Held-Karp's reach
+  int max_locations = 30;
 };
+
+inline constexpr int kExactTourMaxLocations = 16;  // Held-Karp's reach here
 
 struct TourCalibrationRow {
   int locations = 0;
-  double kappa = 0;
+  bool exact = true;  // optimum by Held-Karp; else the best-of-local-searches reference
+  Estimate kappa;
   double lambda = 0;
-  double two_opt_ratio = 0;  // mean local optimum / optimum
-  double exchanges = 0;      // mean exchanges to the local optimum
+  Estimate two_opt_ratio;        // local optimum / optimum (ratio of means)
+  Estimate exchanges;            // to the local optimum
+  std::vector<double> fraction;  // pooled F(k), k = 0, 1, ... (the fitted points)
 };
 
+std::size_t tour_units(const TourCalibrationOptions& options);
+std::string measure_tour_unit(const TourCalibrationOptions& options, std::size_t unit);
+std::vector<TourCalibrationRow> reduce_tour_units(const TourCalibrationOptions& options,
+                                                  const std::vector<std::string>& records);
 std::vector<TourCalibrationRow> calibrate_tour_profile(const TourCalibrationOptions& options);
 
 }  // namespace courier

@@ -17,6 +17,7 @@ void add_plan_command(CLI::App& app, Streams io);
 void add_path_command(CLI::App& app, Streams io);
 void add_tour_command(CLI::App& app, Streams io);
 void add_calibrate_command(CLI::App& app, Streams io);
+void add_compare_command(CLI::App& app, Streams io);
 void add_step_command(CLI::App& app, Streams io);
 
 }  // namespace courier

@@ -47,7 +47,23 @@ scheduling::PathProfile default_path_profile(double expansion_cost, double speed
   std::vector<scheduling::Breakpoint> points;
   for (const auto& p : file.profile.breakpoints())
     points.push_back({p.x * cost_scale, p.y * time_scale});
-  return scheduling::PathProfile::piecewise(points);
+  scheduling::PathProfile profile = scheduling::PathProfile::piecewise(points);
+  if (file.profile.has_complete_at())
+    profile = profile.with_complete_at(file.profile.complete_at() * cost_scale);
+  return profile;
+}
+
+}  // namespace courier
+
+namespace courier {
+
+scheduling::PathProfile default_paper_profile(double expansion_cost, double speed) {
+  const ProfileFile file = builtin();
+  if (!file.paper_form || !file.paper_form->paper_parameters())
+    throw std::invalid_argument("the built-in profile records no paper_form");
+  const auto& p = *file.paper_form->paper_parameters();
+  const double cost_scale = expansion_cost / file.expansion_cost.value_or(expansion_cost);
+  return scheduling::PathProfile::paper(p.a, p.b, p.tau_pt * cost_scale, speed);
 }
 
 }  // namespace courier

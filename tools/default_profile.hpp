@@ -16,6 +16,9 @@ std::string_view default_profile_text();
 // Its path profile rescaled to another expansion cost and speed: deliberation
 // per cell scales with the cost of an expansion, travel per cell with 1/v.
 scheduling::PathProfile default_path_profile(double expansion_cost, double speed);
+// The paper's one-slope fit to the same calibration (its `paper_form`),
+// rescaled the same way: the profile the paper's method would plan with.
+scheduling::PathProfile default_paper_profile(double expansion_cost, double speed);
 
 // The default tour profile for `locations` locations (start included) on a
 // W x H world: D* = kappa(n) sqrt(n W H) and lambda(n) from the calibrated

@@ -82,6 +82,7 @@ Json schedule_json(const scheduling::Schedule& s) {
            {"begin", leg.begin},
            {"end", leg.end}};
     if (leg.expected) j["expected"] = true;
+    if (leg.until_complete) j["until_complete"] = true;  // deliberation is the expected cost
     legs.push_back(j);
   }
   Json processor = Json::array();

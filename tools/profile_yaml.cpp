@@ -27,7 +27,7 @@ scheduling::PathProfile read_path_profile(const YamlReader& node) {
     return load_profile_file(file.lexically_normal().string()).profile;
   }
   if (node.is_map() && node.has("breakpoints")) {
-    node.allow_only({"breakpoints"});
+    node.allow_only({"breakpoints", "complete_at"});
     const YamlReader list = node["breakpoints"];
     list.expect_sequence();
     if (list.size() == 0) list.fail("expected at least one breakpoint [x, y]");
@@ -38,7 +38,12 @@ scheduling::PathProfile read_path_profile(const YamlReader& node) {
       if (p.size() != 2) p.fail("expected a breakpoint [x, y]");
       points.push_back({p.at(0).as_double(), p.at(1).as_double()});
     }
-    return located(list, [&] { return scheduling::PathProfile::piecewise(points); });
+    scheduling::PathProfile profile =
+        located(list, [&] { return scheduling::PathProfile::piecewise(points); });
+    if (!node.has("complete_at")) return profile;
+    const YamlReader complete = node["complete_at"];
+    const double x = complete.as_double();
+    return located(complete, [&] { return profile.with_complete_at(x); });
   }
   node.expect_map();
   node.allow_only({"speed", "a", "b", "tau_pt"});
@@ -72,7 +77,8 @@ ProfileFile parse_profile_file(const std::string& text, const std::string& name)
   const YamlReader root = YamlReader::parse(text, name);
   root.allow_only({"profile", "tour_profile", "tour_model", "calibration"});
   ProfileFile file{
-      read_path_profile(root["profile"]), std::nullopt, std::nullopt, std::nullopt, {}, {}};
+      read_path_profile(root["profile"]), std::nullopt, std::nullopt, std::nullopt, {}, {},
+      std::nullopt};
   if (root.has("tour_model")) {
     const YamlReader model = root["tour_model"];
     model.allow_only({"kappa", "lambda"});
@@ -99,6 +105,8 @@ ProfileFile parse_profile_file(const std::string& text, const std::string& name)
     if (calibration.has("expansion_cost"))
       file.expansion_cost = calibration["expansion_cost"].as_double(1e-12, 1e12);
     if (calibration.has("speed")) file.speed = calibration["speed"].as_double(1e-12, 1e12);
+    if (calibration.has("paper_form"))
+      file.paper_form = read_path_profile(calibration["paper_form"]);
   }
   return file;
 }

@@ -3,6 +3,7 @@
 //
 //   profile: {speed: 1.0, a: 1.0, b: 3.0, tau_pt: 0.5}           # the paper's form
 //   profile: {breakpoints: [[0, 2.34], [0.5, 1.96], [17, 1.05]]}  # general convex form
+//   profile: {breakpoints: [...], complete_at: 0.94}  # + mean cost of a complete plan
 //   profile: {file: profiles/standard.yaml}                      # a profile file
 //   tour_profile: {optimal_length: 15.0, lambda: 0.29, exchange_time: 0.2}
 //   tour_profile: {optimal_length: 15.0, lambda: [[10, 0.4], [30, 0.2]], exchange_time: 0.2}
@@ -36,6 +37,9 @@ struct ProfileFile {
   // world they were measured on (D*(n) = kappa(n) sqrt(n W H)).
   std::vector<std::pair<int, double>> kappa;
   std::vector<scheduling::LambdaPoint> lambda;
+  // From `calibration.paper_form`: the paper's one-slope fit to the same
+  // measurements, kept to compare against.
+  std::optional<scheduling::PathProfile> paper_form;
 };
 ProfileFile load_profile_file(const std::string& path);
 ProfileFile parse_profile_file(const std::string& text, const std::string& name);

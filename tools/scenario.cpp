@@ -39,7 +39,8 @@ WorldSpec read_world(const YamlReader& node, const std::string& scenario_file) {
   world.height = static_cast<int>(node["height"].as_int(1, kMaxSide));
   if (static_cast<long long>(world.width) * world.height > kMaxCells)
     node.fail("world of " + std::to_string(world.width) + " x " + std::to_string(world.height) +
-              " cells is too large (at most " + std::to_string(kMaxCells) + " cells)");
+              " cells is too large: it exceeds the limit of " + std::to_string(kMaxCells) +
+              " cells (2^26, e.g. 8192 x 8192)");
   if (node.has("obstacle_density")) {
     const YamlReader p = node["obstacle_density"];
     world.obstacle_density = p.as_double();
@@ -139,6 +140,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     }
   }
   const YamlReader deliveries = root["deliveries"];
+  s.deliveries_line = deliveries.node().Mark().line + 1;
   if (deliveries.is_scalar()) {
     s.delivery_count = static_cast<int>(deliveries.as_int(1, 1000000));
   } else {
@@ -160,8 +162,13 @@ World build_world(const Scenario& s) {
                   ? random_grid(spec.width, spec.height, spec.obstacle_density, s.seed)
                   : load_map(spec.map_file);
   Rng rng(s.seed ^ 0x9e3779b97f4a7c15ULL);  // locations: a stream apart from the grid's
-  if (s.delivery_cells.empty() && !s.start)
-    return place_locations(std::move(grid), s.delivery_count, rng);
+  if (s.delivery_cells.empty() && !s.start) {
+    try {
+      return place_locations(std::move(grid), s.delivery_count, rng);
+    } catch (const InputError& e) {  // it knows no file: locate it at `deliveries`
+      throw InputError(s.file, s.deliveries_line, 0, e.what());
+    }
+  }
 
   // Given cells must be on the map, free, distinct and in one component.
   const std::vector<int> labels = component_labels(grid);
@@ -209,7 +216,7 @@ World build_world(const Scenario& s) {
 
   const std::size_t wanted = s.delivery_cells.empty() ? s.delivery_count : 0;
   if (pool.size() < wanted + (s.start ? 0 : 1))
-    throw InputError(s.file, 0, 0,
+    throw InputError(s.file, s.deliveries_line, 0,
                      "the component holding the given cells has " + std::to_string(pool.size()) +
                          " other free cells; the scenario needs " +
                          std::to_string(wanted + (s.start ? 0 : 1)));

@@ -43,6 +43,7 @@ struct Scenario {
   double speed = 1.0;                      // cells per simulated second
   std::vector<PlacedCell> delivery_cells;  // given cells, or ...
   int delivery_count = 0;                  // ... this many drawn at random
+  int deliveries_line = 0;                 // where `deliveries` was written, for messages
 
   // Abstract scenarios: leg distances d_1..d_k.
   std::vector<double> legs;
@@ -65,7 +66,9 @@ struct Scenario {
 };
 
 // Reads and validates a scenario. Throws InputError (file, line, column, what
-// was expected) on any problem, unknown keys included.
+// was expected) on any problem, unknown keys included. Worlds are limited to
+// kMaxGridCells (2^26 cells, e.g. 8192 x 8192; sim/grid.hpp) and sides to
+// kMaxGridSide, so a huge size is an InputError, never a bad_alloc or an OOM.
 Scenario load_scenario(const std::string& path);
 Scenario parse_scenario(const std::string& text, const std::string& file);
 

@@ -1,6 +1,8 @@
 #include "tools/yaml_reader.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -39,11 +41,19 @@ std::string YamlReader::read_file(const std::string& path) {
   if (std::filesystem::is_directory(path, ec))
     throw InputError(path, 0, 0, "is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, 0, "cannot open file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
+  if (!in) throw InputError(path, 0, 0, std::string("cannot open file for reading: ") + std::strerror(errno));
+  // Capped, so that a device or pipe (/dev/zero, /dev/urandom) cannot read forever.
+  std::string text;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxYamlBytes)
+      throw InputError(path, 0, 0,
+                       "file exceeds the limit of " + std::to_string(kMaxYamlBytes) +
+                           " bytes for a YAML file");
+  }
   if (in.bad()) throw InputError(path, 0, 0, "cannot read file");
-  return text.str();
+  return text;
 }
 
 YamlReader YamlReader::load(const std::string& path) { return parse(read_file(path), path); }

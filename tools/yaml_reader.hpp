@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <initializer_list>
 #include <string>
@@ -16,6 +17,10 @@
 #include "sim/input_error.hpp"
 
 namespace courier {
+
+// Longest YAML file read_file accepts (16 MiB): scenarios and profiles are a
+// few KiB; the cap keeps a mistaken /dev/zero or a huge file from reading forever.
+inline constexpr std::size_t kMaxYamlBytes = std::size_t{1} << 24;
 
 class YamlReader {
  public:

@@ -53,6 +53,23 @@ void TimelineBuilder::add_leg(double distance, double deliberation, bool expecte
   schedule_.legs.push_back(std::move(leg));
 }
 
+void TimelineBuilder::add_complete_leg(double distance) {
+  const double deliberation = profile_.complete_deliberation(distance);
+  const std::size_t index = schedule_.legs.size();
+  if (deliberation > 0) {
+    schedule_.processor.push_back({SliceKind::path, index, processor_, processor_ + deliberation});
+    processor_ += deliberation;
+  }
+  LegPlan leg;
+  leg.distance = distance;
+  leg.deliberation = deliberation;
+  leg.until_complete = true;
+  leg.begin = std::max(robot_, processor_);
+  leg.end = leg.begin + profile_.planned_travel(distance);
+  robot_ = leg.end;
+  schedule_.legs.push_back(std::move(leg));
+}
+
 Schedule TimelineBuilder::finish(std::size_t prefix) {
   schedule_.predicted_completion = robot_;
   schedule_.prefix = prefix;

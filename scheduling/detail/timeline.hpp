@@ -39,6 +39,8 @@ class TimelineBuilder {
   void robot_waits_until(double t) { robot_ = std::max(robot_, t); }
   void add_tour_improvement(double seconds);
   void add_leg(double distance, double deliberation, bool expected = false);
+  // A leg planned until complete (LegPlan::until_complete).
+  void add_complete_leg(double distance);
   Schedule finish(std::size_t prefix = 0);
 
  private:

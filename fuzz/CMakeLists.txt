@@ -1,0 +1,35 @@
+# libFuzzer targets for the loaders of user files (COURIER_FUZZ=ON; run them
+# with tools/fuzz). libFuzzer ships with clang only. Our own libraries get
+# coverage instrumentation and ASan/UBSan here, so a plain
+# `cmake -DCOURIER_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++` build fuzzes well;
+# third-party libraries (yaml-cpp) are used as installed.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "COURIER_FUZZ=ON needs clang (libFuzzer), but CMAKE_CXX_COMPILER is "
+    "${CMAKE_CXX_COMPILER} (${CMAKE_CXX_COMPILER_ID}); configure a separate build dir with "
+    "-DCMAKE_CXX_COMPILER=clang++, e.g. via tools/fuzz")
+endif()
+
+set(courier_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+  -fno-sanitize-recover=all)
+foreach(lib courier_world courier_scheduling courier_planners)
+  target_compile_options(${lib} PRIVATE ${courier_fuzz_flags})
+endforeach()
+
+# The loaders alone, not all of courier_cli: the fuzzers need nothing else,
+# and the rest of the CLI need not compile with clang.
+add_library(courier_fuzz_entries STATIC entries.cpp
+  ${PROJECT_SOURCE_DIR}/tools/yaml_reader.cpp
+  ${PROJECT_SOURCE_DIR}/tools/scenario.cpp
+  ${PROJECT_SOURCE_DIR}/tools/profile_yaml.cpp)
+target_include_directories(courier_fuzz_entries PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(courier_fuzz_entries PUBLIC courier::world courier::scheduling yaml-cpp)
+target_compile_options(courier_fuzz_entries PRIVATE ${courier_fuzz_flags})
+courier_warnings(courier_fuzz_entries)
+
+foreach(target scenario profile map)
+  add_executable(${target}_fuzzer ${target}_fuzzer.cpp)
+  target_link_libraries(${target}_fuzzer PRIVATE courier_fuzz_entries)
+  target_compile_options(${target}_fuzzer PRIVATE ${courier_fuzz_flags})
+  target_link_options(${target}_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+  courier_warnings(${target}_fuzzer)
+endforeach()

@@ -1,0 +1,9 @@
+// libFuzzer target for the map loader; see fuzz/entries.hpp.
+#include <cstddef>
+#include <cstdint>
+
+#include "fuzz/entries.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return courier::fuzz::fuzz_map(data, size);
+}

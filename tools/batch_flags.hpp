@@ -1,0 +1,31 @@
+// The command-line flags of batch commands (calibrate, compare): threads,
+// shards, merging and the progress bar. See tools/batch.hpp.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "tools/batch.hpp"
+
+namespace courier {
+
+struct BatchFlags {
+  unsigned threads = 0;
+  std::string shard;               // "i/N"; empty: the whole batch
+  std::vector<std::string> merge;  // shard files to combine instead of computing
+  bool progress = false;
+  bool no_progress = false;
+};
+
+void add_batch_flags(CLI::App& command, BatchFlags& flags, const std::string& output_flag);
+
+// The batch options for a job; `journal` is the output file's ".partial"
+// sibling (empty: no output file, so no resume). Throws InputError for a bad
+// --shard, for --shard without an output file, and for --shard with --merge.
+BatchOptions batch_options(const BatchFlags& flags, const std::string& fingerprint,
+                           const std::string& output, std::ostream& err,
+                           const std::string& unit_name);
+
+}  // namespace courier

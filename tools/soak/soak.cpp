@@ -1,0 +1,507 @@
+// courier_soak: many random grid scenarios through every scheduler, with the
+// invariants checked (issue 7; not in CI: tools/soak builds and runs it).
+//
+// Each scenario is drawn from its own seed (splitmix of --seed and its
+// index), written as scenario YAML and read back with parse_scenario, then
+// run as `courier run --scheduler S` does (prepare_run, Execution::run) under
+// none, plan-first, greedy, pr1, pr2 and pr3. Checked per run:
+//   execution   the execution's own checks (sim/execution.hpp) found nothing
+//   feasible    scheduling::check_feasible accepts the schedule
+//   tour        the final tour is a permutation of the deliveries, the legs
+//               run through it in order, every leg finished, the robot ends
+//               on the last delivery
+//   moves       every move enters a 4-adjacent free cell, starting at the
+//               start; per leg the moves match planned + fallback cells
+//   time        event times never decrease; legs never overlap
+//   processor   slices never overlap, none exceeds its allotment, and all
+//               deliberation (tour improvement included) fits the
+//               processor's elapsed time
+//   bound       the completion is finite and >= sum of BFS distances of the
+//               final tour / v; a complete path is a shortest one
+//   model       where the model is exact: `none` drives every leg with the
+//               navigator from time 0 (the time of navigate()'s path);
+//               plan-first departs once all planning is done and then drives
+//               shortest paths back to back; predictions of none and
+//               plan-first equal their closed forms
+//   determinism a sample re-run gives byte-identical run_json and trace
+//   exception   no exception other than an expected InputError
+// Expected InputErrors (counted, not violations): a world too small for its
+// deliveries; pr2/pr3 without a tour profile outside the calibrated range.
+// Violating scenarios are written to --out as <index>-<scheduler>.yaml for
+// `courier run --scheduler S FILE`. Results do not depend on --threads.
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "scheduling/feasibility.hpp"
+#include "sim/bfs.hpp"
+#include "sim/input_error.hpp"
+#include "sim/navigator.hpp"
+#include "sim/rng.hpp"
+#include "tools/planning.hpp"
+#include "tools/scenario.hpp"
+#include "tools/simulation_setup.hpp"
+
+namespace courier::soak {
+namespace {
+
+constexpr std::array<const char*, 6> kSchedulers = {"none", "plan-first", "greedy",
+                                                    "pr1",  "pr2",        "pr3"};
+constexpr std::array<const char*, 10> kInvariants = {"execution",   "feasible",  "tour",  "moves",
+                                                     "time",        "processor", "bound", "model",
+                                                     "determinism", "exception"};
+
+std::uint64_t splitmix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+double log_uniform(Rng& rng, double lo, double hi) {
+  return lo * std::exp(rng.uniform() * std::log(hi / lo));
+}
+
+// Doubles in the shortest form that reads back exactly.
+std::string num(double x) { return fmt::format("{}", x); }
+
+// One random grid scenario as YAML (without `scheduler`: each run sets it).
+std::string random_scenario(std::uint64_t index, std::uint64_t seed) {
+  Rng rng(splitmix(seed ^ splitmix(index)));
+  const int width = rng.between(8, 64);
+  const int height = rng.between(8, 64);
+  const double density = 0.35 * rng.uniform();
+  const int deliveries = rng.between(1, 15);
+  const double speed = log_uniform(rng, 0.5, 2.0);
+  // The default profile's first slope c is about 3.5 at 0.3 s per expansion
+  // and scales with 1 / cost: this spans c from ~100 down to ~0.2.
+  const double expansion_cost = log_uniform(rng, 0.01, 5.0);
+  const double exchange_cost = log_uniform(rng, 0.002, 0.5);
+  const bool carry_over = rng.below(2) == 1;
+  // One t0: with a tour_profile its exchange_time is the exchange cost.
+  const bool tour_profile = rng.below(2) == 0;
+  std::string y = fmt::format("name: soak-{}\nseed: {}\n", index, rng.next());
+  y += fmt::format("world: {{width: {}, height: {}, obstacle_density: {}}}\n", width, height,
+                   num(density));
+  y += fmt::format("robot: {{speed: {}}}\ndeliveries: {}\n", num(speed), deliveries);
+  y += fmt::format("planning: {{expansion_cost: {}, carry_over: {}{}}}\n", num(expansion_cost),
+                   carry_over ? "true" : "false",
+                   tour_profile ? "" : ", exchange_cost: " + num(exchange_cost));
+  if (rng.below(4) == 0)
+    y += fmt::format("motion: {{unplanned_speed_factor: {}, wall_following_speed_factor: {}}}\n",
+                     num(0.2 + 0.8 * rng.uniform()), num(0.5 + 0.5 * rng.uniform()));
+  switch (rng.below(6)) {
+    case 0: {  // the paper's one-slope form
+      const double a = 1 + 0.2 * rng.uniform();
+      y += fmt::format("profile: {{speed: {}, a: {}, b: {}, tau_pt: {}}}\n", num(speed), num(a),
+                       num(a + 3 * rng.uniform()), num(log_uniform(rng, 0.01, 5.0)));
+      break;
+    }
+    case 1: {  // a random convex piecewise profile
+      const int points = rng.between(1, 4);
+      double x = 0, yv = (1 + 3 * rng.uniform()) / speed, slope = log_uniform(rng, 0.1, 20.0);
+      y += fmt::format("profile: {{breakpoints: [[0, {}]", num(yv));
+      for (int i = 1; i < points; ++i) {
+        const double dx = log_uniform(rng, 0.01, 2.0);
+        const double dy = std::min(slope * dx, 0.6 * yv);
+        x += dx;
+        yv -= dy;
+        slope = dy / dx * (0.2 + 0.8 * rng.uniform());
+        y += fmt::format(", [{}, {}]", num(x), num(yv));
+      }
+      y += "]}\n";
+      break;
+    }
+    default:  // the calibrated default
+      break;
+  }
+  if (tour_profile) {
+    // D* near 0.7 sqrt(n A), sometimes above the initial tour.
+    const double n = deliveries + 1;
+    const double optimal = 0.7 * std::sqrt(n * width * height) * (0.5 + rng.uniform());
+    y += fmt::format("tour_profile: {{optimal_length: {}, lambda: {}, exchange_time: {}}}\n",
+                     num(optimal), num(log_uniform(rng, 0.02, 1.0)), num(exchange_cost));
+  }
+  return y;
+}
+
+struct Violation {
+  std::string invariant;
+  std::string what;
+};
+
+struct RunResult {
+  std::string json;   // run_json, dumped
+  std::string trace;  // every trace entry, for determinism
+  std::vector<Violation> violations;
+  bool rejected = false;  // an expected InputError
+  std::string rejection;
+};
+
+bool close(double a, double b) {
+  return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b)});
+}
+
+// What runs of one scenario share: the scenario as parsed (each run sets
+// its scheduler, as `courier run --scheduler` does), its path profile, and
+// BFS distances between its locations.
+struct Case {
+  std::string yaml;
+  std::optional<Scenario> scenario;
+  std::string parse_error;
+  std::optional<scheduling::PathProfile> profile;
+  std::map<std::pair<std::size_t, std::size_t>, int> shortest;  // by Grid::index
+
+  int bfs(const Grid& grid, Cell from, Cell to) {
+    const auto key = std::make_pair(grid.index(from), grid.index(to));
+    const auto it = shortest.find(key);
+    if (it != shortest.end()) return it->second;
+    return shortest[key] = bfs_distance(grid, from, to);
+  }
+};
+
+// Runs one scenario under one scheduler and checks everything above;
+// `record` keeps the trace and run_json for the determinism check.
+RunResult run_one(Case& c, const char* scheduler, bool record) {
+  RunResult r;
+  auto fail = [&r](const char* invariant, std::string what) {
+    r.violations.push_back({invariant, std::move(what)});
+  };
+  if (!c.scenario) {
+    fail("exception", "parsing: " + c.parse_error);
+    return r;
+  }
+  std::unique_ptr<PreparedRun> run;
+  try {
+    Scenario s = *c.scenario;
+    s.scheduler = scheduler;
+    run = prepare_run(std::move(s));
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    const bool tour_model = (std::string(scheduler) == "pr2" || std::string(scheduler) == "pr3") &&
+                            m.find("give a tour_profile") != std::string::npos;
+    const bool too_small = m.find("free cells in its largest component") != std::string::npos;
+    if (tour_model || too_small) {
+      r.rejected = true;
+      r.rejection = tour_model ? "no tour model" : "world too small";
+    } else {
+      fail("exception", std::string("InputError: ") + m);
+    }
+    return r;
+  } catch (const std::exception& e) {
+    fail("exception", std::string("preparing: ") + e.what());
+    return r;
+  }
+  const World& w = run->world;
+  const Grid& grid = w.grid;
+  Execution& e = *run->execution;
+  const double v = run->scenario.speed;
+
+  // Moves and time, as they happen.
+  Cell at = w.start;
+  double last_time = 0;
+  std::vector<int> moves(w.deliveries.size() + 1, 0);
+  std::string trace;
+  e.set_trace([&](const TraceEntry& t) {
+    if (record)
+      trace += fmt::format("{} {} {} {} {},{} {}\n", t.number, num(t.time), to_string(t.kind),
+                           t.leg, t.cell.x, t.cell.y, t.detail);
+    if (t.time < last_time)
+      fail("time", fmt::format("event {} at {} < {}", t.number, t.time, last_time));
+    last_time = t.time;
+    if (t.kind == EventKind::move) {
+      if (manhattan(at, t.cell) != 1 || !grid.free(t.cell))
+        fail("moves", fmt::format("move from ({},{}) to ({},{})", at.x, at.y, t.cell.x, t.cell.y));
+      if (t.leg >= 1 && static_cast<std::size_t>(t.leg) < moves.size()) ++moves[t.leg];
+    } else if (t.cell != at) {
+      fail("moves", fmt::format("a {} event moved the robot", to_string(t.kind)));
+    }
+    at = t.cell;
+  });
+  try {
+    e.run();
+  } catch (const std::exception& ex) {
+    fail("exception", std::string("running: ") + ex.what());
+    return r;
+  }
+  r.trace = std::move(trace);
+  if (record) r.json = run_json(*run).dump();
+  for (const std::string& text : e.violations()) fail("execution", text);
+
+  if (!c.profile) c.profile = scenario_profile(run->scenario);
+  const scheduling::PathProfile& profile = *c.profile;
+  if (const auto bad = scheduling::check_feasible(run->schedule, profile)) fail("feasible", *bad);
+
+  // The tour.
+  const std::vector<Cell>& tour = e.tour();
+  const std::vector<LegRecord>& legs = e.legs();
+  {
+    std::vector<Cell> a = tour, b = w.deliveries;
+    auto less = [](Cell p, Cell q) { return p.y != q.y ? p.y < q.y : p.x < q.x; };
+    std::sort(a.begin(), a.end(), less);
+    std::sort(b.begin(), b.end(), less);
+    if (a != b) fail("tour", "the final tour is not a permutation of the deliveries");
+    if (legs.size() != tour.size()) fail("tour", "leg count differs from tour length");
+  }
+  if (!e.done()) fail("tour", "not every delivery was made");
+  if (!tour.empty() && e.robot() != tour.back())
+    fail("tour", "the robot is not on the last delivery");
+  std::vector<int> shortest(legs.size(), 0);
+  double bound = 0;
+  for (std::size_t i = 0; i < legs.size() && i < tour.size(); ++i) {
+    const LegRecord& leg = legs[i];
+    const Cell from = i == 0 ? w.start : tour[i - 1];
+    if (leg.from != from || leg.to != tour[i])
+      fail("tour", fmt::format("leg {} is not tour leg {}", i + 1, i + 1));
+    if (!leg.started || !leg.finished) fail("tour", fmt::format("leg {} never finished", i + 1));
+    if (moves[i + 1] != leg.planned_cells + leg.fallback_cells)
+      fail("moves", fmt::format("leg {}: {} moves but {} planned + {} fallback cells", i + 1,
+                                moves[i + 1], leg.planned_cells, leg.fallback_cells));
+    shortest[i] = c.bfs(grid, leg.from, leg.to);
+    if (shortest[i] < 0) fail("bound", fmt::format("leg {} unreachable", i + 1));
+    bound += shortest[i] / v;
+    if (leg.path_complete && (leg.planned_cells != shortest[i] || leg.fallback_cells != 0))
+      fail("bound", fmt::format("leg {}: complete path of {} + {} cells, shortest {}", i + 1,
+                                leg.planned_cells, leg.fallback_cells, shortest[i]));
+    if (leg.end < leg.begin || (i > 0 && leg.begin < legs[i - 1].end))
+      fail("time", fmt::format("leg {} runs [{}, {}]", i + 1, leg.begin, leg.end));
+  }
+  const double completion = e.simulated_completion();
+  if (!std::isfinite(completion) || completion < bound * (1 - 1e-12))
+    fail("bound", fmt::format("completion {} below the lower bound {}", completion, bound));
+
+  // The processor.
+  const double exchange = run->scenario.exchange_cost;
+  const double improving = static_cast<double>(e.tour_exchanges()) * exchange;
+  double busy = improving, processor_end = 0, previous_end = 0;
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const LegRecord& leg = legs[i];
+    const double used = leg.deliberation_end - leg.deliberation_start;
+    if (leg.deliberation_start < previous_end * (1 - 1e-12) - 1e-12 || used < 0)
+      fail("processor", fmt::format("leg {} slice [{}, {}] overlaps", i + 1, leg.deliberation_start,
+                                    leg.deliberation_end));
+    if (used > leg.realised_allotment * (1 + 1e-9) + 1e-12 ||
+        leg.realised_allotment <
+            std::min(leg.scheduled_allotment, std::numeric_limits<double>::max()) * (1 - 1e-12) -
+                1e-12)
+      fail("processor", fmt::format("leg {}: used {} of realised {} (scheduled {})", i + 1, used,
+                                    leg.realised_allotment, leg.scheduled_allotment));
+    if (!close(used, static_cast<double>(leg.expansions) * run->scenario.expansion_cost))
+      fail("processor", fmt::format("leg {}: {} s for {} expansions", i + 1, used, leg.expansions));
+    if (leg.deliberation_end > leg.begin)
+      fail("processor", fmt::format("leg {} left before its plan", i + 1));
+    busy += used;
+    previous_end = leg.deliberation_end;
+    processor_end = std::max(processor_end, leg.deliberation_end);
+  }
+  if (busy > processor_end * (1 + 1e-9) + 1e-9)
+    fail("processor", fmt::format("{} s of deliberation in {} s", busy, processor_end));
+  if (run->schedule.tour_improvement <= 0 && e.tour_exchanges() != 0)
+    fail("processor", "exchanges without tour improvement");
+
+  // The model, where it is exact.
+  const std::string name = scheduler;
+  std::vector<double> d;
+  for (const LegRecord& leg : legs) d.push_back(leg.distance);
+  if (name == "none") {
+    double predicted = 0, t = 0;
+    for (std::size_t i = 0; i < legs.size(); ++i) {
+      predicted += profile.travel_time(d[i], 0);
+      const LegRecord& leg = legs[i];
+      const NavigatorRun nav = navigate(grid, leg.from, leg.to, {}, 1 << 24);
+      const double expected = run->scenario.motion.unplanned_time(nav.steps, nav.wall_steps, v);
+      if (leg.expansions != 0 || leg.planned_cells != 0 ||
+          leg.fallback_cells != static_cast<int>(nav.steps) || !close(leg.begin, t) ||
+          !close(leg.end - leg.begin, expected))
+        fail("model",
+             fmt::format(
+                 "none leg {}: [{}, {}] with {} fallback cells, navigate(): {} cells in {} s",
+                 i + 1, leg.begin, leg.end, leg.fallback_cells, nav.steps, expected));
+      t = leg.end;
+    }
+    if (!close(predicted, run->schedule.predicted_completion))
+      fail("model", fmt::format("none predicted {}, closed form {}",
+                                run->schedule.predicted_completion, predicted));
+  }
+  if (name == "plan-first") {
+    double predicted = 0, t = processor_end;
+    for (std::size_t i = 0; i < legs.size(); ++i) {
+      predicted += profile.complete_deliberation(d[i]) + profile.planned_travel(d[i]);
+      const LegRecord& leg = legs[i];
+      if (!leg.path_complete || !close(leg.begin, t) ||
+          !close(leg.end - leg.begin, shortest[i] / v))
+        fail(
+            "model",
+            fmt::format("plan-first leg {}: [{}, {}] complete={}, planning done at {}, shortest {}",
+                        i + 1, leg.begin, leg.end, leg.path_complete, processor_end, shortest[i]));
+      t = leg.end;
+    }
+    if (!close(predicted, run->schedule.predicted_completion))
+      fail("model", fmt::format("plan-first predicted {}, closed form {}",
+                                run->schedule.predicted_completion, predicted));
+  }
+  if (name == "greedy")
+    for (std::size_t i = 0; i < legs.size(); ++i)
+      if (!legs[i].path_complete || !close(legs[i].end - legs[i].begin, shortest[i] / v) ||
+          legs[i].deliberation_start < (i == 0 ? 0.0 : legs[i - 1].end))
+        fail("model", fmt::format("greedy leg {} not planned at its start, fully", i + 1));
+  return r;
+}
+
+struct Totals {
+  std::uint64_t scenarios = 0, runs = 0, rejected = 0, redone = 0;
+  std::map<std::string, std::uint64_t> violations;  // per invariant
+  std::map<std::string, std::uint64_t> rejections;  // per reason
+  std::map<std::string, std::uint64_t> by_scheduler;
+  std::vector<std::string> examples;
+
+  void add(const Totals& o) {
+    scenarios += o.scenarios;
+    runs += o.runs;
+    rejected += o.rejected;
+    redone += o.redone;
+    for (const auto& [k, n] : o.violations) violations[k] += n;
+    for (const auto& [k, n] : o.rejections) rejections[k] += n;
+    for (const auto& [k, n] : o.by_scheduler) by_scheduler[k] += n;
+    examples.insert(examples.end(), o.examples.begin(), o.examples.end());
+  }
+};
+
+struct Options {
+  std::uint64_t scenarios = 100000;
+  std::uint64_t seed = 1;
+  unsigned threads = 1;
+  std::uint64_t determinism_every = 50;
+  std::string out = "soak-violations";
+};
+
+void soak_one(std::uint64_t index, const Options& o, Totals& t, std::mutex& io) {
+  Case c;
+  c.yaml = random_scenario(index, o.seed);
+  try {
+    c.scenario = parse_scenario(c.yaml, "soak.yaml");
+  } catch (const std::exception& e) {
+    c.parse_error = e.what();
+  }
+  const std::string& yaml = c.yaml;
+  const bool sampled = o.determinism_every != 0 && index % o.determinism_every == 0;
+  ++t.scenarios;
+  for (const char* scheduler : kSchedulers) {
+    RunResult r = run_one(c, scheduler, sampled);
+    ++t.runs;
+    if (r.rejected) {
+      ++t.rejected;
+      ++t.rejections[std::string(scheduler) + ": " + r.rejection];
+    }
+    if (sampled && !r.rejected) {
+      ++t.redone;
+      Case fresh;  // nothing shared with the first run
+      fresh.scenario = parse_scenario(c.yaml, "soak.yaml");
+      const RunResult again = run_one(fresh, scheduler, true);
+      if (again.json != r.json || again.trace != r.trace)
+        r.violations.push_back({"determinism", "a second run differs"});
+    }
+    if (r.violations.empty()) continue;
+    std::string file = fmt::format("{}/{}-{}.yaml", o.out, index, scheduler);
+    std::string comments;
+    for (const Violation& v : r.violations) {
+      ++t.violations[v.invariant];
+      ++t.by_scheduler[scheduler];
+      comments += "# " + v.invariant + ": " + v.what + "\n";
+    }
+    {
+      std::lock_guard lock(io);
+      std::filesystem::create_directories(o.out);
+      std::ofstream(file) << comments << yaml << "scheduler: " << scheduler << "\n";
+    }
+    if (t.examples.size() < 20)
+      t.examples.push_back(fmt::format("{}: {}: {}", file, r.violations.front().invariant,
+                                       r.violations.front().what));
+  }
+}
+
+int soak(const Options& o) {
+  const auto start = std::chrono::steady_clock::now();
+  const unsigned threads = std::max(1u, o.threads);
+  std::vector<Totals> totals(threads);
+  std::atomic<std::uint64_t> next{0};
+  std::mutex io;
+  auto worker = [&](unsigned w) {
+    for (std::uint64_t i; (i = next.fetch_add(1)) < o.scenarios;) {
+      soak_one(i, o, totals[w], io);
+      if ((i + 1) % 10000 == 0) {
+        const double s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::lock_guard lock(io);
+        std::cerr << fmt::format("courier_soak: {} scenarios started, {:.0f} s\n", i + 1, s);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned w = 0; w < threads; ++w) pool.emplace_back(worker, w);
+  for (std::thread& th : pool) th.join();
+  Totals all;
+  for (const Totals& t : totals) all.add(t);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::uint64_t violations = 0;
+  std::cout << fmt::format(
+      "courier_soak: {} scenarios (seed {}), {} runs ({} rejected as expected, {} re-run for "
+      "determinism), {:.1f} s on {} thread{}\n",
+      all.scenarios, o.seed, all.runs, all.rejected, all.redone, seconds, threads,
+      threads == 1 ? "" : "s");
+  for (const auto& [why, n] : all.rejections)
+    std::cout << fmt::format("  rejected  {:<28} {}\n", why, n);
+  for (const char* inv : kInvariants) {
+    const std::uint64_t n = all.violations[inv];
+    violations += n;
+    std::cout << fmt::format("  invariant {:<12} {} violation{}\n", inv, n, n == 1 ? "" : "s");
+  }
+  for (const auto& [s, n] : all.by_scheduler)
+    std::cout << fmt::format("  scheduler {:<12} {} violations\n", s, n);
+  std::sort(all.examples.begin(), all.examples.end());
+  for (std::size_t i = 0; i < all.examples.size() && i < 20; ++i)
+    std::cout << "  " << all.examples[i] << '\n';
+  if (violations != 0) std::cout << fmt::format("violating scenarios written to {}/\n", o.out);
+  return violations == 0 ? 0 : 1;
+}
+
+}  // namespace
+}  // namespace courier::soak
+
+int main(int argc, char** argv) {
+  courier::soak::Options o;
+  CLI::App app{"courier_soak: random scenarios under every scheduler, invariants checked"};
+  app.add_option("--scenarios", o.scenarios, "How many random scenarios")->capture_default_str();
+  app.add_option("--seed", o.seed, "Seed of the scenario mix")->capture_default_str();
+  app.add_option("--threads", o.threads, "Worker threads (results do not depend on it)")
+      ->capture_default_str();
+  app.add_option("--determinism-every", o.determinism_every,
+                 "Re-run every Nth scenario and compare (0: never)")
+      ->capture_default_str();
+  app.add_option("--out", o.out, "Folder for violating scenarios (YAML, for courier run)")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return courier::soak::soak(o);
+  } catch (const std::exception& e) {
+    std::cerr << "courier_soak: " << e.what() << '\n';
+    return 2;
+  }
+}

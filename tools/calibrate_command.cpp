@@ -53,11 +53,10 @@ std::string profile_yaml(const CalibrateOptions& o, const PathCalibration& c,
   y << fmt::format("  complete_at: {}\n", convex.complete_at());
   const auto& pp = *paper.paper_parameters();
   y << "# Tour improvement: D*(n) = kappa(n) sqrt(n W H) for n locations (start\n"
-    << "# included), and lambda(n) of the pooled 2-opt improvement 1 - e^{-lambda k}.\n"
-    << fmt::format("# kappa: Held-Karp optima up to n = {}, the best of local searches beyond.\n",
-                   kExactTourMaxLocations)
+    << "# included), the length 2-opt converges to (its local optimum), and\n"
+    << "# lambda(n) of the pooled 2-opt improvement 1 - e^{-lambda k}.\n"
     << "tour_model:\n  kappa:\n";
-  for (const auto& r : tour) y << fmt::format("    - [{}, {}]\n", r.locations, r.kappa.value);
+  for (const auto& r : tour) y << fmt::format("    - [{}, {}]\n", r.locations, r.limit_kappa.value);
   y << "  lambda:\n";
   for (const auto& r : tour) y << fmt::format("    - [{}, {}]\n", r.locations, r.lambda);
   y << "calibration:\n"
@@ -72,7 +71,12 @@ std::string profile_yaml(const CalibrateOptions& o, const PathCalibration& c,
     << fmt::format("  expansions_per_cell: {}\n  expansions_per_cell_cv: {}\n",
                    c.expansions_ratio.value, c.expansions_cv)
     << fmt::format("  fallback_length_ratio: {}\n", c.unplanned_length_ratio.value)
-    << fmt::format("  tour_trials: {}\n", o.tour.trials);
+    << fmt::format("  tour_trials: {}\n", o.tour.trials)
+    << fmt::format(
+           "  # optimal length / sqrt(n W H): Held-Karp up to n = {}, best of local "
+           "searches beyond\n  optimal_kappa:\n",
+           kExactTourMaxLocations);
+  for (const auto& r : tour) y << fmt::format("    - [{}, {}]\n", r.locations, r.kappa.value);
   return y.str();
 }
 
@@ -118,18 +122,19 @@ void print_tables(const CalibrateOptions& o, const PathCalibration& c,
   out << fmt::format("\ncomplete_at {:.4g} s/cell\n", convex.complete_at());
   out << fmt::format(
       "\ntour improvement ({} trials per n; open tours, Manhattan, 2-opt from a random order;\n"
-      "optimum by Held-Karp up to n = {}, beyond it the best of 8 Or-opt searches, marked *):\n"
-      "{:>4} {:>18} {:>8} {:>18} {:>16} {:>14}\n",
-      o.tour.trials, kExactTourMaxLocations, "n", "kappa", "lambda", "2-opt / optimum", "exchanges",
-      "(0.61n-2)^1.1");
+      "optimum by Held-Karp up to n = {}, beyond it the best of 8 Or-opt searches, marked *;\n"
+      "kappa: optimal length / sqrt(n W H); D* kappa: 2-opt's local optimum, the profile's D*):\n"
+      "{:>4} {:>18} {:>18} {:>8} {:>18} {:>16} {:>14}\n",
+      o.tour.trials, kExactTourMaxLocations, "n", "kappa", "D* kappa", "lambda", "2-opt / optimum",
+      "exchanges", "(0.61n-2)^1.1");
   for (const auto& r : tour)
-    out << fmt::format("{:>3}{} {:>18} {:>8.4f} {:>18} {:>16} {:>14.2f}\n", r.locations,
-                       r.exact ? ' ' : '*', ci(r.kappa, 4), r.lambda, ci(r.two_opt_ratio, 4),
-                       ci(r.exchanges, 2), std::pow(std::max(0.0, 0.61 * r.locations - 2), 1.1));
+    out << fmt::format("{:>3}{} {:>18} {:>18} {:>8.4f} {:>18} {:>16} {:>14.2f}\n", r.locations,
+                       r.exact ? ' ' : '*', ci(r.kappa, 4), ci(r.limit_kappa, 4), r.lambda,
+                       ci(r.two_opt_ratio, 4), ci(r.exchanges, 2),
+                       std::pow(std::max(0.0, 0.61 * r.locations - 2), 1.1));
   out << "paper: 2-opt within 2% of optimal for n = 10..15 (ours: rows above, open Manhattan\n"
-         "tours on a grid); exchanges (0.61n - 2)^1.1; lambda = 0.29 at n = 24 (ours is lambda\n"
-         "relative to the optimum from a random order: a slower curve, as more exchanges\n"
-         "are needed than the paper's formula says).\n";
+         "tours on a grid); exchanges (0.61n - 2)^1.1 (ours need 10-20% more); lambda = 0.29 at\n"
+         "n = 24 (ours: the fit of the pooled gain towards 2-opt's own local optimum).\n";
 }
 
 void write_plots(const CalibrateOptions& o, const PathCalibration& c,
@@ -171,9 +176,10 @@ void write_plots(const CalibrateOptions& o, const PathCalibration& c,
     ++color;
     curves += data_block(name, points);
     plots += fmt::format(
-        "{}${} using 1:2 with points pt 7 ps 0.6 lc {} title 'n = {} measured', "
+        "{}${} using 1:2 with points pt 7 ps 0.6 lc {} title 'n = {} measured, fit lambda = "
+        "{:.3f}', "
         "1 - exp(-{} * x) with lines lc {} notitle",
-        plots.empty() ? "plot " : ", ", name, color, r.locations, r.lambda, color);
+        plots.empty() ? "plot " : ", ", name, color, r.locations, r.lambda, r.lambda, color);
   }
   const std::string figure2 = o.plots + "/tour-profile.svg";
   write_svg_plot(figure2, curves +

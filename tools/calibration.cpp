@@ -306,7 +306,7 @@ std::vector<TourCalibrationRow> reduce_tour_units(const TourCalibrationOptions& 
       local.push_back(v.back());
       exchanges.push_back(static_cast<double>(v.size() - 3));
       scaled.push_back(std::sqrt(n * area));
-      possible += v[2] - v[1];
+      possible += v[2] - v.back();
       curves.emplace_back(v.begin() + 2, v.end());
     }
     // F(k) pooled over trials (ratio of means), a finished trial staying at
@@ -323,6 +323,7 @@ std::vector<TourCalibrationRow> reduce_tour_units(const TourCalibrationOptions& 
     row.locations = n;
     row.exact = n <= kExactTourMaxLocations;
     row.kappa = ratio_of_means(optimal, scaled);
+    row.limit_kappa = ratio_of_means(local, scaled);
     row.lambda = fit_lambda(fraction);
     row.two_opt_ratio = ratio_of_means(local, optimal);
     row.exchanges = mean_exchanges;

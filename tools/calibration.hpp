@@ -20,13 +20,18 @@
 // Tour improvement, on the paper's terms: random locations of standard worlds
 // (start + deliveries), Manhattan d_ij, open tours from the start, 2-opt from
 // the random initial order. For each number of locations n:
-//   kappa(n)   expected optimal length / sqrt(n W H), so D*(n) =
+//   kappa(n)   expected optimal length / sqrt(n W H), so the optimum is
 //              kappa(n) sqrt(n W H) (Beardwood-Halton-Hammersley scaling);
-//              the optimum is Held-Karp's up to n = 16, beyond it the best of
-//              several local searches (a reference, not a proven optimum);
+//              Held-Karp's up to n = 16, beyond it the best of several local
+//              searches (a reference, not a proven optimum);
+//   limit_kappa(n)  the same for the length 2-opt converges to, its local
+//              optimum: the profile's D*. The paper's g(t) = D* + e^{-lambda
+//              t / t0}(D_S - D*) tends to D*; with the true optimum there, g
+//              promises the 2-4% that 2-opt never gains (and Sched-2's
+//              prediction was 5% short on standard scenarios);
 //   lambda(n)  the least-squares fit of F(k) = 1 - e^{-lambda k}, F(k) the
-//              pooled improvement after k exchanges as a fraction of the
-//              largest possible, sum(L_0 - L_k) / sum(L_0 - D*);
+//              pooled improvement after k exchanges as a fraction of all
+//              there is to gain, sum(L_0 - L_k) / sum(L_0 - L_local);
 //   the 2-opt local optimum's ratio to the optimum and the exchanges it took.
 // Every estimate carries a 95% confidence interval over units (estimate.hpp).
 #pragma once
@@ -102,8 +107,9 @@ inline constexpr int kExactTourMaxLocations = 16;  // Held-Karp's reach here
 
 struct TourCalibrationRow {
   int locations = 0;
-  bool exact = true;  // optimum by Held-Karp; else the best-of-local-searches reference
-  Estimate kappa;
+  bool exact = true;     // optimum by Held-Karp; else the best-of-local-searches reference
+  Estimate kappa;        // optimal length / sqrt(n W H)
+  Estimate limit_kappa;  // 2-opt's local optimum / sqrt(n W H): the profile's D*
   double lambda = 0;
   Estimate two_opt_ratio;        // local optimum / optimum (ratio of means)
   Estimate exchanges;            // to the local optimum

@@ -156,8 +156,7 @@ void write_plots(const CompareOptions& o, const ComparisonSetup& setup, const Co
       gantt,
       data_block("planning", planning) + data_block("tour", tour) + data_block("robot", robot) +
           data_block("simulated", simulated) +
-          fmt::format("set title 'Deliberation schedule, {} on trial 0 (seed {}): predicted {:.1f} "
-                      "s, simulated {:.1f} s'\n",
+          fmt::format("set title '{}, trial 0 (seed {}): predicted {:.1f} s, simulated {:.1f} s'\n",
                       shown.label(), trial_seed(setup, 0), run->schedule.predicted_completion,
                       run->execution->simulated_completion()) +
           "set xlabel 'time (s)'\nset ytics ('simulated robot' 1, 'robot (planned)' 2, "
@@ -169,6 +168,7 @@ void write_plots(const CompareOptions& o, const ComparisonSetup& setup, const Co
           ", $robot " + fmt::format(fmt::runtime(bars), 2, "#2ca02c", "travel (planned)") +
           ", $simulated " + fmt::format(fmt::runtime(bars), 1, "#ff7f0e", "travel (simulated)") +
           ", $robot using (($1+$2)/2):(2):(sprintf('%d', $3)) with labels notitle"
+          ", $simulated using (($1+$2)/2):(1):(sprintf('%d', $3)) with labels notitle"
           ", $planning using (($1+$2)/2):(3):($2 > $1 ? sprintf('%d', $3) : '') with labels "
           "notitle\n");
   out << "wrote " << scatter << " and " << gantt << '\n';

@@ -51,10 +51,10 @@ std::string data_block(const std::string& name, const std::vector<std::vector<do
 void write_svg_plot(const std::string& path, const std::string& script) {
   const std::string stem = path + ".tmp." + std::to_string(::getpid());
   const std::string svg = stem + ".svg", gp = stem + ".gp", log = stem + ".log";
-  write_file_atomically(gp,
-                        "set terminal svg size 800,560 dynamic enhanced font 'Helvetica,13'\n"
-                        "set output " +
-                            quoted(svg) + "\n" + script + "\nunset output\n");
+  const std::string terminal =
+      "set terminal svg size 800,560 dynamic enhanced font 'Helvetica,13'\n";
+  write_file_atomically(
+      gp, terminal + "set output " + quoted(svg) + "\n" + script + "\nunset output\n");
   auto cleanup = [&] {
     std::error_code ec;
     for (const auto& f : {svg, gp, log}) std::filesystem::remove(f, ec);
@@ -84,6 +84,12 @@ void write_svg_plot(const std::string& path, const std::string& script) {
     cleanup();
     throw InputError(path, 0, 0, "gnuplot failed" + (why.empty() ? std::string() : ": " + why));
   }
+  // The script beside the figure, to restyle it or draw it in another format.
+  std::filesystem::path kept = path;
+  kept.replace_extension(".gp");
+  write_file_atomically(kept.string(), terminal + "set output " +
+                                           quoted(std::filesystem::path(path).filename().string()) +
+                                           "\n" + script + "\nunset output\n");
   std::error_code ec;
   std::filesystem::rename(svg, path, ec);
   if (ec) {

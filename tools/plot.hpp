@@ -14,7 +14,9 @@
 namespace courier {
 
 // Draws `script` (gnuplot commands after `set terminal`/`set output`, which
-// this function supplies) into the SVG file `path`.
+// this function supplies) into the SVG file `path`, and keeps the whole
+// script, data included, beside it as FILE.gp: `gnuplot FILE.gp` in that
+// folder redraws it (edit the terminal line for PNG or PDF).
 void write_svg_plot(const std::string& path, const std::string& script);
 
 // An inline gnuplot data block `$name << EOD ... EOD` of rows of numbers.

@@ -1,0 +1,199 @@
+// Batches (tools/batch.hpp) and estimates (tools/estimate.hpp): results in
+// index order whatever the thread count, shards that merge into exactly the
+// single run, journals that resume without redoing or losing a unit, and
+// confidence intervals against hand computation.
+#include <doctest/doctest.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sim/input_error.hpp"
+#include "sim/rng.hpp"
+#include "tools/batch.hpp"
+#include "tools/estimate.hpp"
+
+using namespace courier;
+
+namespace {
+
+// A unit whose record depends on its index only (and takes uneven time).
+std::string unit(std::size_t i) {
+  Rng rng(i);
+  double sum = 0;
+  for (std::uint64_t k = 0, n = rng.below(20000); k < n; ++k) sum += rng.uniform();
+  return std::to_string(i) + " " + std::to_string(sum);
+}
+
+std::filesystem::path scratch(const std::string& name) {
+  return std::filesystem::temp_directory_path() /
+         ("courier_batch_test_" + std::to_string(::getpid()) + "_" + name);
+}
+
+std::string read(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("records come back in index order, the same for 1, 2 and 7 threads") {
+  std::vector<std::string> expected;
+  for (std::size_t i = 0; i < 157; ++i) expected.push_back(unit(i));
+  for (unsigned threads : {1u, 2u, 7u}) {
+    BatchOptions o;
+    o.threads = threads;
+    o.fingerprint = "test";
+    CHECK(run_batch(157, unit, o) == expected);
+  }
+}
+
+TEST_CASE("shard ranges partition the units, contiguous and balanced") {
+  for (std::size_t count : {0u, 1u, 7u, 100u, 101u})
+    for (std::size_t n : {1u, 2u, 3u, 8u, 200u}) {
+      std::size_t next = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const UnitRange r = shard_range(count, {i, n});
+        CHECK(r.first == next);
+        CHECK(r.last - r.first <= count / n + 1);
+        next = r.last;
+      }
+      CHECK(next == count);
+    }
+}
+
+TEST_CASE("N shard files merge into exactly the records of one run") {
+  const std::size_t count = 53;
+  BatchOptions whole;
+  whole.fingerprint = "job A";
+  const std::vector<std::string> single = run_batch(count, unit, whole);
+  std::vector<std::string> files;
+  for (std::size_t i = 0; i < 4; ++i) {
+    BatchOptions o;
+    o.fingerprint = "job A";
+    o.shard = {i, 4};
+    const auto records = run_batch(count, unit, o);
+    const auto path = scratch("shard" + std::to_string(i));
+    std::ofstream(path) << shard_file_text("job A", count, o.shard, records);
+    files.push_back(path.string());
+  }
+  // Any order of the files.
+  CHECK(merge_shards({files[2], files[0], files[3], files[1]}, "job A", count) == single);
+  // A missing shard, a repeated shard, another job: errors naming the file.
+  CHECK_THROWS_AS(merge_shards({files[0], files[1], files[2]}, "job A", count), InputError);
+  CHECK_THROWS_AS(merge_shards({files[0], files[0], files[1], files[2], files[3]}, "job A", count),
+                  InputError);
+  CHECK_THROWS_WITH_AS(merge_shards(files, "job B", count),
+                       doctest::Contains("written by another job"), InputError);
+  CHECK_THROWS_AS(merge_shards(files, "job A", count + 1), InputError);
+  // A truncated shard file is refused, not read as whole.
+  std::string text = read(files[1]);
+  std::ofstream(files[1], std::ios::trunc) << text.substr(0, text.size() - 3);
+  CHECK_THROWS_WITH_AS(merge_shards(files, "job A", count), doctest::Contains("truncated"),
+                       InputError);
+  for (const auto& f : files) std::filesystem::remove(f);
+}
+
+TEST_CASE("an interrupted run resumes from its journal: nothing redone, nothing lost") {
+  const std::size_t count = 40;
+  const auto journal = scratch("journal");
+  std::filesystem::remove(journal);
+  BatchOptions o;
+  o.fingerprint = "resumable";
+  o.journal = journal.string();
+  o.threads = 2;
+  // The first run fails at unit 25: the units finished before are journaled.
+  std::atomic<int> calls{0};
+  auto failing = [&](std::size_t i) {
+    ++calls;
+    if (i == 25) throw std::runtime_error("interrupted");
+    return unit(i);
+  };
+  CHECK_THROWS_AS(run_batch(count, failing, o), std::runtime_error);
+  const int first_calls = calls;
+  // An unfinished last line, as a kill mid-write leaves it, is dropped.
+  std::ofstream(journal, std::ios::app) << "39\tpartial reco";
+  calls = 0;
+  std::vector<std::size_t> redone;
+  auto counting = [&](std::size_t i) {
+    ++calls;
+    redone.push_back(i);  // threads = 1 below: no race
+    return unit(i);
+  };
+  o.threads = 1;
+  std::vector<std::string> expected;
+  for (std::size_t i = 0; i < count; ++i) expected.push_back(unit(i));
+  CHECK(run_batch(count, counting, o) == expected);
+  // Every unit ran exactly once over the two runs, except those in flight
+  // when the first run stopped (at most one per thread, plus the failed one).
+  CHECK(calls + first_calls <= static_cast<int>(count) + 2);
+  CHECK(std::find(redone.begin(), redone.end(), 25) != redone.end());
+  // A journal of another job is refused.
+  o.fingerprint = "another";
+  CHECK_THROWS_WITH_AS(run_batch(count, unit, o), doctest::Contains("written by another job"),
+                       InputError);
+  remove_journal(o.journal);
+  CHECK_FALSE(std::filesystem::exists(journal));
+}
+
+TEST_CASE("a unit's exception stops the batch and reaches the caller") {
+  BatchOptions o;
+  o.threads = 3;
+  auto bad = [](std::size_t i) -> std::string {
+    if (i == 5) throw InputError("f.yaml", 3, 1, "bad");
+    return "x";
+  };
+  CHECK_THROWS_WITH_AS(run_batch(100, bad, o), "f.yaml:3:1: bad", InputError);
+}
+
+TEST_CASE("--shard accepts i/N with 1 <= i <= N only") {
+  CHECK(parse_shard("1/1").index == 0);
+  CHECK(parse_shard("3/8").index == 2);
+  CHECK(parse_shard("3/8").count == 8);
+  for (const char* bad : {"0/4", "5/4", "4", "/4", "1/", "a/b", "-1/4", "1/-4", "1/0", "2/4x"})
+    CHECK_THROWS_AS(parse_shard(bad), std::invalid_argument);
+}
+
+TEST_CASE("the ratio of means and its interval match hand computation") {
+  // Units (y, x): R = 12 / 6 = 2; residuals y - 2x = 1, -1, 0.
+  const std::vector<double> y{3, 3, 6}, x{1, 2, 3};
+  const Estimate r = ratio_of_means(y, x);
+  CHECK(r.value == doctest::Approx(2.0));
+  // se^2 = sum r^2 / (U (U - 1) xbar^2) = 2 / (3 * 2 * 4)
+  CHECK(r.half_width == doctest::Approx(1.959963984540054 * std::sqrt(2.0 / 24.0)));
+  // A mean of ratios would be (3 + 1.5 + 2) / 3 = 2.1667: not what we compute.
+  CHECK(r.value != doctest::Approx(6.5 / 3));
+  const std::vector<double> v{1, 2, 3, 4};
+  const Estimate m = mean_of(v);
+  CHECK(m.value == doctest::Approx(2.5));
+  CHECK(standard_deviation(v) == doctest::Approx(std::sqrt(5.0 / 3.0)));
+  CHECK(m.half_width == doctest::Approx(1.959963984540054 * std::sqrt(5.0 / 3.0) / 2));
+}
+
+TEST_CASE("the interval covers the true ratio about 95% of the time") {
+  // 400 experiments of 200 units with known ratio 1.5.
+  Rng rng(7);
+  int covered = 0;
+  for (int e = 0; e < 400; ++e) {
+    std::vector<double> y, x;
+    for (int u = 0; u < 200; ++u) {
+      const double xi = 1 + 10 * rng.uniform();
+      x.push_back(xi);
+      y.push_back(1.5 * xi + (rng.uniform() - 0.5) * 4);
+    }
+    const Estimate r = ratio_of_means(y, x);
+    covered += std::abs(r.value - 1.5) <= r.half_width;
+  }
+  CHECK(covered >= 360);  // 95% of 400 = 380; binomial sd 4.4
+  CHECK(covered <= 395);
+}

@@ -1,0 +1,262 @@
+// courier compare and courier calibrate as users run them: the CSV and
+// profile they write, the same bytes for any thread count, shards that merge
+// into the single-machine result, interrupted runs that resume from their
+// journal, plots written whole, and bad arguments refused with status 2.
+#include <doctest/doctest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tools/app.hpp"
+#include "tools/profile_yaml.hpp"
+
+namespace {
+
+struct Result {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+Result run_courier(std::vector<std::string> args) {
+  args.insert(args.begin(), "courier");
+  std::ostringstream out, err;
+  const int status = courier::courier_main(args, out, err);
+  return {status, out.str(), err.str()};
+}
+
+std::string read(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A scratch folder that removes itself.
+struct Scratch {
+  std::filesystem::path dir;
+  Scratch() {
+    static int n = 0;
+    dir = std::filesystem::temp_directory_path() /
+          ("courier_compare_test_" + std::to_string(::getpid()) + "_" + std::to_string(n++));
+    std::filesystem::create_directories(dir);
+  }
+  ~Scratch() { std::filesystem::remove_all(dir); }
+  std::string operator/(const std::string& name) const { return (dir / name).string(); }
+};
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> v;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) v.push_back(l);
+  return v;
+}
+
+const std::vector<std::string> kCompare{"compare",
+                                        "--trials",
+                                        "6",
+                                        "--seed",
+                                        "11",
+                                        "--schedulers",
+                                        "none,plan-first,pr1,pr2,pr1:paper"};
+
+std::vector<std::string> with(std::vector<std::string> base, std::vector<std::string> more) {
+  base.insert(base.end(), more.begin(), more.end());
+  return base;
+}
+
+}  // namespace
+
+TEST_CASE("compare writes one CSV row per trial and scheduler, predicted and simulated") {
+  Scratch s;
+  const Result r = run_courier(with(kCompare, {"--csv", s / "out.csv"}));
+  REQUIRE(r.status == 0);
+  const auto rows = lines(read(s / "out.csv"));
+  REQUIRE(rows.size() == 1 + 6 * 5);
+  CHECK(rows[0] == "trial,scenario,seed,scheduler,predicted,simulated");
+  CHECK(rows[1].rfind("0,standard,11,none,", 0) == 0);
+  CHECK(rows[5].rfind("0,standard,11,pr1:paper,", 0) == 0);
+  CHECK(rows[30].rfind("5,standard,16,pr1:paper,", 0) == 0);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const std::string row = rows[i];
+    const auto sim = std::stod(row.substr(row.rfind(',') + 1));
+    const std::string rest = row.substr(0, row.rfind(','));
+    const auto pred = std::stod(rest.substr(rest.rfind(',') + 1));
+    CHECK(sim > 0);
+    CHECK(pred > 0);
+  }
+  CHECK(r.out.find("pr1 vs none") != std::string::npos);
+  CHECK(r.out.find("pr2 vs pr1") != std::string::npos);
+  CHECK(r.out.find("pr1 vs pr1:paper") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(s / "out.csv.partial"));  // the journal is gone
+}
+
+TEST_CASE("compare gives the same bytes on 1 and 3 threads") {
+  Scratch s;
+  const Result one = run_courier(with(kCompare, {"--threads", "1", "--csv", s / "1.csv"}));
+  const Result three = run_courier(with(kCompare, {"--threads", "3", "--csv", s / "3.csv"}));
+  REQUIRE(one.status == 0);
+  REQUIRE(three.status == 0);
+  CHECK(read(s / "1.csv") == read(s / "3.csv"));
+  CHECK(lines(one.out).size() == lines(three.out).size());
+  CHECK(lines(one.out).front() == lines(three.out).front());
+}
+
+TEST_CASE("three compare shards merged equal the single run, byte for byte") {
+  Scratch s;
+  REQUIRE(run_courier(with(kCompare, {"--csv", s / "single.csv"})).status == 0);
+  std::vector<std::string> merge{"--merge"};
+  for (int i = 1; i <= 3; ++i) {
+    const std::string part = s / ("part" + std::to_string(i));
+    const Result r =
+        run_courier(with(kCompare, {"--shard", std::to_string(i) + "/3", "--csv", part}));
+    REQUIRE(r.status == 0);
+    CHECK(r.out.find("wrote shard " + std::to_string(i) + "/3") != std::string::npos);
+    merge.push_back(part);
+  }
+  auto args = with(kCompare, merge);
+  args.push_back("--csv");
+  args.push_back(s / "merged.csv");
+  REQUIRE(run_courier(args).status == 0);
+  CHECK(read(s / "merged.csv") == read(s / "single.csv"));
+  // A missing shard is an error, not a smaller result.
+  args = with(kCompare, {"--merge", s / "part1", s / "part3", "--csv", s / "bad.csv"});
+  const Result missing = run_courier(args);
+  CHECK(missing.status == 2);
+  CHECK(missing.err.find("in no shard") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(s / "bad.csv"));
+  // Shards of another comparison are refused.
+  args = {"compare",
+          "--trials",
+          "6",
+          "--seed",
+          "12",
+          "--schedulers",
+          "none,plan-first,pr1,pr2,pr1:paper",
+          "--merge",
+          s / "part1",
+          s / "part2",
+          s / "part3"};
+  CHECK(run_courier(args).status == 2);
+}
+
+TEST_CASE("an interrupted compare resumes from its journal and recomputes nothing it has") {
+  Scratch s;
+  REQUIRE(run_courier(with(kCompare, {"--csv", s / "full.csv"})).status == 0);
+  // What an interrupted run leaves: the journal of the first trials. Made
+  // from shard 1 of 2, with one value marked so we can see it was reused.
+  REQUIRE(run_courier(with(kCompare, {"--shard", "1/2", "--csv", s / "half"})).status == 0);
+  std::string journal = read(s / "half");
+  journal.replace(journal.find("shard: 1/2"), 10, "shard: 1/1");
+  const std::size_t tab = journal.find("\n0\t") + 3;
+  const std::size_t space = journal.find(' ', tab);
+  const std::string first_value = journal.substr(tab, space - tab);
+  journal.replace(tab, space - tab, "12345.5");
+  std::ofstream(s / "resumed.csv.partial") << journal << "4\tunfinished li";
+  const Result r = run_courier(with(kCompare, {"--csv", s / "resumed.csv"}));
+  REQUIRE(r.status == 0);
+  std::string expected = read(s / "full.csv");
+  const std::size_t at = expected.find(first_value);
+  REQUIRE(at != std::string::npos);
+  expected.replace(at, first_value.size(), "12345.5");
+  CHECK(read(s / "resumed.csv") == expected);  // journaled trials reused, the rest computed
+  CHECK_FALSE(std::filesystem::exists(s / "resumed.csv.partial"));
+}
+
+TEST_CASE("compare's plots are whole SVG files with their gnuplot scripts") {
+  Scratch s;
+  const Result r =
+      run_courier({"compare", "--trials", "3", "--schedulers", "none,pr1", "--plots", s / "plots"});
+  REQUIRE(r.status == 0);
+  for (const char* name : {"predicted-vs-simulated", "schedule"}) {
+    const std::string svg = read(s / (std::string("plots/") + name + ".svg"));
+    CHECK(svg.rfind("<?xml", 0) == 0);
+    CHECK(svg.find("</svg>") != std::string::npos);
+    CHECK(read(s / (std::string("plots/") + name + ".gp")).find("plot ") != std::string::npos);
+  }
+  for (const auto& f : std::filesystem::directory_iterator(s.dir / "plots"))
+    CHECK(f.path().string().find(".tmp.") == std::string::npos);
+}
+
+TEST_CASE("the baselines' predictions use the mean cost of a complete plan") {
+  // Before complete_at, plan-first was predicted with the profile's cap
+  // (where the slowest legs finish), +430% on standard worlds.
+  const Result r =
+      run_courier({"compare", "--trials", "30", "--schedulers", "none,plan-first,pr1"});
+  REQUIRE(r.status == 0);
+  for (const auto& line : lines(r.out)) {
+    if (line.rfind("paired", 0) == 0) break;  // the summary table ends here
+    if (line.rfind("plan-first ", 0) != 0 && line.rfind("pr1 ", 0) != 0 &&
+        line.rfind("none ", 0) != 0)
+      continue;
+    const std::size_t percent = line.find('%');
+    REQUIRE(percent != std::string::npos);
+    const std::size_t start = line.rfind(' ', percent);
+    const double bias = std::stod(line.substr(start + 1, percent - start - 1));
+    CAPTURE(line);
+    CHECK(std::abs(bias) < 8.0);
+  }
+  CHECK(r.out.find("pr1 vs none") != std::string::npos);
+  CHECK(r.out.find("WORSE") == std::string::npos);  // pr1 beats both baselines
+}
+
+TEST_CASE("compare refuses bad arguments with status 2 and one line") {
+  Scratch s;
+  std::ofstream(s / "abstract.yaml") << "legs: [3, 4]\nprofile: {a: 1, b: 3, tau_pt: 0.5}\n";
+  const std::vector<std::vector<std::string>> bad{
+      {"compare", "--schedulers", "pr1,fastest"},
+      {"compare", "--schedulers", ""},
+      {"compare", "--trials", "0"},
+      {"compare", "--shard", "0/2", "--csv", s / "x"},
+      {"compare", "--shard", "3/2", "--csv", s / "x"},
+      {"compare", "--shard", "1/2"},
+      {"compare", "--merge", s / "missing"},
+      {"compare", "--expansion-cost", "-1"},
+      {"compare", s / "abstract.yaml"},
+      {"compare", s / "no-such.yaml"},
+  };
+  for (const auto& args : bad) {
+    const Result r = run_courier(args);
+    CAPTURE(args.back());
+    CHECK(r.status == 2);
+    CHECK(lines(r.err).size() == 1);
+  }
+}
+
+TEST_CASE("calibrate: same profile for any thread count and for merged shards") {
+  Scratch s;
+  const std::vector<std::string> base{
+      "calibrate", "--legs", "60", "--tour-trials", "4", "--max-locations", "18", "--seed", "3"};
+  REQUIRE(run_courier(with(base, {"--threads", "1", "--out", s / "one.yaml"})).status == 0);
+  const Result two = run_courier(with(base, {"--threads", "2", "--out", s / "two.yaml"}));
+  REQUIRE(two.status == 0);
+  CHECK(read(s / "one.yaml") == read(s / "two.yaml"));
+  CHECK(two.out.find("+-") != std::string::npos);  // intervals in the table
+  for (int i = 1; i <= 2; ++i)
+    REQUIRE(run_courier(with(base, {"--shard", std::to_string(i) + "/2", "--out",
+                                    s / ("p" + std::to_string(i))}))
+                .status == 0);
+  REQUIRE(
+      run_courier(with(base, {"--merge", s / "p2", s / "p1", "--out", s / "merged.yaml"})).status ==
+      0);
+  CHECK(read(s / "merged.yaml") == read(s / "one.yaml"));
+  // The written profile loads, with the mean cost of a complete plan below
+  // the cap and the paper's form recorded beside it.
+  const courier::ProfileFile file = courier::load_profile_file(s / "one.yaml");
+  CHECK(file.profile.has_complete_at());
+  CHECK(file.profile.complete_at() > 0);
+  CHECK(file.profile.complete_at() < file.profile.breakpoints().back().x);
+  REQUIRE(file.paper_form);
+  CHECK(file.paper_form->paper_parameters()->a >= 1.0);  // no path is shorter than d
+  CHECK(file.kappa.size() == 15);                        // n = 4..18
+  // Bad arguments.
+  CHECK(run_courier(with(base, {"--min-locations", "20"})).status == 2);
+  CHECK(run_courier(with(base, {"--shard", "2/1", "--out", s / "x"})).status == 2);
+  CHECK(run_courier(with(base, {"--merge", s / "p1", "--out", s / "x"})).status ==
+        2);  // p2 missing
+}

@@ -33,7 +33,7 @@ std::string fingerprint(const CalibrateOptions& o) {
   for (double e : o.path.expansions_per_cell) budgets += fmt::format("{},", e);
   return fmt::format(
       "calibrate v1 world={}x{} density={} legs={} seed={} speed={} motion={},{} budgets={} "
-      "tour_trials={} locations={}..{}",
+      "tour_trials={} locations={}..{} orders=random,improved",
       o.path.width, o.path.height, o.path.density, o.path.legs, o.path.seed, o.path.speed,
       o.path.motion.unplanned_speed_factor, o.path.motion.wall_following_speed_factor, budgets,
       o.tour.trials, o.tour.min_locations, o.tour.max_locations);
@@ -42,6 +42,7 @@ std::string fingerprint(const CalibrateOptions& o) {
 std::string profile_yaml(const CalibrateOptions& o, const PathCalibration& c,
                          const scheduling::PathProfile& convex,
                          const scheduling::PathProfile& paper,
+                         const scheduling::PathProfile& improved,
                          const std::vector<TourCalibrationRow>& tour) {
   std::ostringstream y;
   y << "# Path-planning profile calibrated by `courier calibrate` (do not edit by hand).\n"
@@ -51,6 +52,12 @@ std::string profile_yaml(const CalibrateOptions& o, const PathCalibration& c,
   y << "profile:\n  breakpoints:\n";
   for (const auto& p : convex.breakpoints()) y << fmt::format("    - [{}, {}]\n", p.x, p.y);
   y << fmt::format("  complete_at: {}\n", convex.complete_at());
+  y << "# The same worlds with the deliveries in 2-opt's improved order: the legs\n"
+    << "# driven after tour improvement (pr2, pr3) are shorter, with longer paths\n"
+    << "# and slower fallback per cell.\n"
+    << "improved_profile:\n  breakpoints:\n";
+  for (const auto& p : improved.breakpoints()) y << fmt::format("    - [{}, {}]\n", p.x, p.y);
+  y << fmt::format("  complete_at: {}\n", improved.complete_at());
   const auto& pp = *paper.paper_parameters();
   y << "# Tour improvement: D*(n) = kappa(n) sqrt(n W H) for n locations (start\n"
     << "# included), the length 2-opt converges to (its local optimum), and\n"
@@ -137,8 +144,21 @@ void print_tables(const CalibrateOptions& o, const PathCalibration& c,
          "n = 24 (ours: the fit of the pooled gain towards 2-opt's own local optimum).\n";
 }
 
+void print_improved(const CalibrateOptions& o, const PathCalibration& c,
+                    const scheduling::PathProfile& improved, std::ostream& out) {
+  out << fmt::format(
+      "\nlegs in 2-opt's improved order (the same worlds; what pr2 and pr3 drive):\n"
+      "  a {}, b {}, expansions / d {}, mean d {:.1f}\n  convex profile:",
+      ci(c.planned_ratio), ci(c.unplanned_ratio), ci(c.expansions_ratio),
+      c.total_distance / c.legs);
+  for (const auto& p : improved.breakpoints()) out << fmt::format(" [{:.4g}, {:.4g}]", p.x, p.y);
+  out << fmt::format("\n  complete_at {:.4g} s/cell (expansion cost {})\n", improved.complete_at(),
+                     o.expansion_cost);
+}
+
 void write_plots(const CalibrateOptions& o, const PathCalibration& c,
                  const scheduling::PathProfile& convex, const scheduling::PathProfile& paper,
+                 const scheduling::PathProfile& improved,
                  const std::vector<TourCalibrationRow>& tour, std::ostream& out) {
   std::filesystem::create_directories(o.plots);
   std::vector<std::vector<double>> measured, hull, one_slope;
@@ -148,12 +168,17 @@ void write_plots(const CalibrateOptions& o, const PathCalibration& c,
   for (const auto& p : convex.breakpoints()) hull.push_back({p.x, p.y});
   const double right = c.expansions_per_cell.back() * o.expansion_cost;
   hull.push_back({right, convex.breakpoints().back().y});
+  std::vector<std::vector<double>> improved_hull;
+  for (const auto& p : improved.breakpoints()) improved_hull.push_back({p.x, p.y});
+  improved_hull.push_back(
+      {c.expansions_per_cell.back() * o.expansion_cost, improved.breakpoints().back().y});
   for (const auto& p : paper.breakpoints()) one_slope.push_back({p.x, p.y});
   one_slope.push_back({right, paper.breakpoints().back().y});
   const std::string figure1 = o.plots + "/path-profile.svg";
   write_svg_plot(
       figure1,
       data_block("measured", measured) + data_block("hull", hull) + data_block("paper", one_slope) +
+          data_block("improved", improved_hull) +
           fmt::format("set title 'Path planning: expected travel per cell after x s of A* per "
                       "cell ({} legs)'\n",
                       c.legs) +
@@ -162,7 +187,9 @@ void write_plots(const CalibrateOptions& o, const PathCalibration& c,
           "plot $measured using ($1 > 0 ? $1 : 0.02):2:3 with yerrorbars pt 7 ps 0.6 "
           "title 'measured sum(T)/sum(d), 95% CI (x = 0 drawn at 0.02)', "
           "$hull using ($1 > 0 ? $1 : 0.02):2 with lines lw 2 title 'convex profile (lower hull)', "
-          "$paper using ($1 > 0 ? $1 : 0.02):2 with lines lw 2 dt 2 title 'paper one-slope fit'\n");
+          "$paper using ($1 > 0 ? $1 : 0.02):2 with lines lw 2 dt 2 title 'paper one-slope fit', "
+          "$improved using ($1 > 0 ? $1 : 0.02):2 with lines lw 1 dt 3 "
+          "title 'convex, legs in 2-opt order (pr2, pr3)'\n");
   std::string curves, plots;
   int color = 0;
   for (const auto& r : tour) {
@@ -191,18 +218,29 @@ void write_plots(const CalibrateOptions& o, const PathCalibration& c,
   out << "wrote " << figure1 << " and " << figure2 << '\n';
 }
 
+// Units: the path worlds in the random order, the same worlds in 2-opt's
+// improved order, then the tours.
+PathCalibrationOptions improved_options(const CalibrateOptions& o) {
+  PathCalibrationOptions improved = o.path;
+  improved.improved_order = true;
+  return improved;
+}
+
 void finish(const CalibrateOptions& o, const std::vector<std::string>& records, Streams io) {
-  const std::size_t p = path_units(o.path);
-  const PathCalibration c =
-      reduce_path_units(o.path, {records.begin(), records.begin() + static_cast<long>(p)});
+  const auto p = static_cast<long>(path_units(o.path));
+  const PathCalibration c = reduce_path_units(o.path, {records.begin(), records.begin() + p});
+  const PathCalibration c2 =
+      reduce_path_units(improved_options(o), {records.begin() + p, records.begin() + 2 * p});
   const std::vector<TourCalibrationRow> tour =
-      reduce_tour_units(o.tour, {records.begin() + static_cast<long>(p), records.end()});
+      reduce_tour_units(o.tour, {records.begin() + 2 * p, records.end()});
   const scheduling::PathProfile convex = convex_profile(c, o.expansion_cost);
+  const scheduling::PathProfile improved = convex_profile(c2, o.expansion_cost);
   const scheduling::PathProfile paper = paper_profile(c, o.expansion_cost, o.path.speed);
   print_tables(o, c, convex, tour, io.out);
-  if (!o.plots.empty()) write_plots(o, c, convex, paper, tour, io.out);
+  print_improved(o, c2, improved, io.out);
+  if (!o.plots.empty()) write_plots(o, c, convex, paper, improved, tour, io.out);
   if (!o.out.empty()) {
-    write_file_atomically(o.out, profile_yaml(o, c, convex, paper, tour));
+    write_file_atomically(o.out, profile_yaml(o, c, convex, paper, improved, tour));
     io.out << "wrote " << o.out << '\n';
   }
 }
@@ -215,7 +253,7 @@ void run_calibrate(CalibrateOptions o, Streams io) {
   if (o.tour.min_locations > o.tour.max_locations)
     throw InputError("--min-locations", 0, 0, "must not exceed --max-locations");
   const std::size_t p = path_units(o.path);
-  const std::size_t count = p + tour_units(o.tour);
+  const std::size_t count = 2 * p + tour_units(o.tour);
   const std::string job = fingerprint(o);
   const BatchOptions batch = batch_options(o.batch, job, o.out, io.err, "units");
   if (!o.batch.merge.empty()) {
@@ -223,11 +261,14 @@ void run_calibrate(CalibrateOptions o, Streams io) {
     return;
   }
   const PathCalibrationOptions& path = o.path;
+  const PathCalibrationOptions improved = improved_options(o);
   const TourCalibrationOptions& tour = o.tour;
   const std::vector<std::string> records = run_batch(
       count,
       [&](std::size_t u) {
-        return u < p ? measure_path_unit(path, u) : measure_tour_unit(tour, u - p);
+        return u < p       ? measure_path_unit(path, u)
+               : u < 2 * p ? measure_path_unit(improved, u - p)
+                           : measure_tour_unit(tour, u - 2 * p);
       },
       batch);
   if (batch.shard.count > 1) {

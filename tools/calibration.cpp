@@ -67,6 +67,22 @@ struct PathSums {
   }
 };
 
+// The deliveries in the order of 2-opt's local optimum from the random order.
+std::vector<Cell> two_opt_order(Cell start, const std::vector<Cell>& deliveries) {
+  const int n = static_cast<int>(deliveries.size()) + 1;
+  auto city = [&](int i) { return i == 0 ? start : deliveries[static_cast<std::size_t>(i - 1)]; };
+  const DistanceMatrix d =
+      DistanceMatrix::from(n, [&](int i, int j) { return manhattan(city(i), city(j)); });
+  Tour initial(n);
+  for (int i = 0; i < n; ++i) initial[i] = i;
+  TwoOpt<DistanceMatrix> search(d, initial, TourKind::open);
+  search.step(std::numeric_limits<std::uint64_t>::max());
+  std::vector<Cell> order;
+  for (int i : search.best())
+    if (i != 0) order.push_back(city(i));
+  return order;
+}
+
 }  // namespace
 
 std::size_t path_units(const PathCalibrationOptions& o) {
@@ -82,7 +98,8 @@ std::string measure_path_unit(const PathCalibrationOptions& o, std::size_t world
   s.time.assign(m, 0.0);
   s.complete.assign(m, 0.0);
   const std::size_t step_limit = static_cast<std::size_t>(o.width) * o.height * 64;
-  const World w = random_world(o.width, o.height, o.density, per, o.seed * 1000003 + world_index);
+  World w = random_world(o.width, o.height, o.density, per, o.seed * 1000003 + world_index);
+  if (o.improved_order) w.deliveries = two_opt_order(w.start, w.deliveries);
   const GridEnvironment env(w.grid);
   Cell from = w.start;
   for (int leg = 0; leg < legs; ++leg) {

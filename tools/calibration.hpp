@@ -53,6 +53,11 @@ struct PathCalibrationOptions {
   double density = 0.2;
   int legs = 2400;               // at least 2,000: expansions per cell are heavy-tailed
   int locations_per_world = 13;  // start + 12 deliveries: 12 legs per world
+  // Legs in the order 2-opt improves the random tour to (its local optimum,
+  // Manhattan, open from the start) rather than the random order: the legs
+  // the robot drives after tour improvement (pr2, pr3) are shorter, and the
+  // per-cell profile is not quite scale-free.
+  bool improved_order = false;
   std::uint64_t seed = 1;
   double speed = 1.0;
   MotionModel motion;

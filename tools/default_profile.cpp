@@ -40,16 +40,19 @@ scheduling::TourProfile default_tour_profile(int locations, int width, int heigh
   return scheduling::TourProfile(optimal, file.lambda, exchange_cost);
 }
 
-scheduling::PathProfile default_path_profile(double expansion_cost, double speed) {
+scheduling::PathProfile default_path_profile(double expansion_cost, double speed,
+                                             bool improved_tour) {
   const ProfileFile file = builtin();
+  const scheduling::PathProfile& measured =
+      improved_tour && file.improved_profile ? *file.improved_profile : file.profile;
   const double cost_scale = expansion_cost / file.expansion_cost.value_or(expansion_cost);
   const double time_scale = file.speed.value_or(speed) / speed;
   std::vector<scheduling::Breakpoint> points;
-  for (const auto& p : file.profile.breakpoints())
+  for (const auto& p : measured.breakpoints())
     points.push_back({p.x * cost_scale, p.y * time_scale});
   scheduling::PathProfile profile = scheduling::PathProfile::piecewise(points);
-  if (file.profile.has_complete_at())
-    profile = profile.with_complete_at(file.profile.complete_at() * cost_scale);
+  if (measured.has_complete_at())
+    profile = profile.with_complete_at(measured.complete_at() * cost_scale);
   return profile;
 }
 

@@ -15,7 +15,10 @@ std::string_view default_profile_text();
 
 // Its path profile rescaled to another expansion cost and speed: deliberation
 // per cell scales with the cost of an expansion, travel per cell with 1/v.
-scheduling::PathProfile default_path_profile(double expansion_cost, double speed);
+// `improved_tour`: the profile of legs in 2-opt's improved order (shorter
+// legs, more detour and slower fallback per cell), for pr2 and pr3.
+scheduling::PathProfile default_path_profile(double expansion_cost, double speed,
+                                             bool improved_tour = false);
 // The paper's one-slope fit to the same calibration (its `paper_form`),
 // rescaled the same way: the profile the paper's method would plan with.
 scheduling::PathProfile default_paper_profile(double expansion_cost, double speed);

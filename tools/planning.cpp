@@ -15,7 +15,9 @@ scheduling::PathProfile scenario_profile(const Scenario& s) {
   if (s.abstract())
     throw InputError(s.file, 0, 0,
                      "an abstract scenario needs a 'profile' (paper or breakpoints form)");
-  return default_path_profile(s.expansion_cost, s.speed);
+  // pr2 and pr3 drive the improved tour's legs: its profile (default_profile.hpp).
+  return default_path_profile(s.expansion_cost, s.speed,
+                              s.scheduler == "pr2" || s.scheduler == "pr3");
 }
 
 std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour) {

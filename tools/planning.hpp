@@ -14,7 +14,8 @@
 namespace courier {
 
 // The path profile a scenario plans with: its own, or the calibrated default
-// for standard worlds rescaled to the scenario's expansion cost and speed.
+// for standard worlds rescaled to the scenario's expansion cost and speed
+// (for pr2 and pr3, the default measured on legs in 2-opt's improved order).
 scheduling::PathProfile scenario_profile(const Scenario& s);
 
 // The tour profile pr2 and pr3 plan with: the scenario's, or for grid

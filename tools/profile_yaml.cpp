@@ -75,10 +75,10 @@ scheduling::TourProfile read_tour_profile(const YamlReader& node) {
 
 ProfileFile parse_profile_file(const std::string& text, const std::string& name) {
   const YamlReader root = YamlReader::parse(text, name);
-  root.allow_only({"profile", "tour_profile", "tour_model", "calibration"});
+  root.allow_only({"profile", "improved_profile", "tour_profile", "tour_model", "calibration"});
   ProfileFile file{
       read_path_profile(root["profile"]), std::nullopt, std::nullopt, std::nullopt, {}, {},
-      std::nullopt};
+      std::nullopt, std::nullopt};
   if (root.has("tour_model")) {
     const YamlReader model = root["tour_model"];
     model.allow_only({"kappa", "lambda"});
@@ -98,6 +98,8 @@ ProfileFile parse_profile_file(const std::string& text, const std::string& name)
       }
     }
   }
+  if (root.has("improved_profile"))
+    file.improved_profile = read_path_profile(root["improved_profile"]);
   if (root.has("tour_profile")) file.tour_profile = read_tour_profile(root["tour_profile"]);
   if (root.has("calibration")) {
     const YamlReader calibration = root["calibration"];

@@ -40,6 +40,9 @@ struct ProfileFile {
   // From `calibration.paper_form`: the paper's one-slope fit to the same
   // measurements, kept to compare against.
   std::optional<scheduling::PathProfile> paper_form;
+  // `improved_profile`: the same calibration with the legs in 2-opt's
+  // improved order, for the legs driven after tour improvement.
+  std::optional<scheduling::PathProfile> improved_profile;
 };
 ProfileFile load_profile_file(const std::string& path);
 ProfileFile parse_profile_file(const std::string& text, const std::string& name);

@@ -24,6 +24,28 @@ profile:
     - [7.199999999999999, 1.044245777643576]
     - [9.6, 1.0438621884853985]
   complete_at: 0.9422678709857918
+# The same worlds with the deliveries in 2-opt's improved order: the legs
+# driven after tour improvement (pr2, pr3) are shorter, with longer paths
+# and slower fallback per cell.
+improved_profile:
+  breakpoints:
+    - [0, 3.1919419434378105]
+    - [0.15, 2.7101591921344723]
+    - [0.3, 2.233694929229026]
+    - [0.44999999999999996, 1.9760804424503347]
+    - [0.6, 1.7924637525981886]
+    - [0.75, 1.6426897737253048]
+    - [0.8999999999999999, 1.5166947908625807]
+    - [1.2, 1.3448231345236359]
+    - [1.5, 1.2651230086516645]
+    - [1.7999999999999998, 1.1925754574056737]
+    - [2.4, 1.1494846882255838]
+    - [3, 1.125798614629726]
+    - [3.5999999999999996, 1.111378285586429]
+    - [4.8, 1.1038440956483127]
+    - [6, 1.1026584972632767]
+    - [14.399999999999999, 1.0981815245767805]
+  complete_at: 0.706402343294428
 # Tour improvement: D*(n) = kappa(n) sqrt(n W H) for n locations (start
 # included), the length 2-opt converges to (its local optimum), and
 # lambda(n) of the pooled 2-opt improvement 1 - e^{-lambda k}.

@@ -50,12 +50,31 @@ $paper << EOD
 0.9422678709857918 1.0438621884853985
 19.2 1.0438621884853985
 EOD
+$improved << EOD
+0 3.1919419434378105
+0.15 2.7101591921344723
+0.3 2.233694929229026
+0.44999999999999996 1.9760804424503347
+0.6 1.7924637525981886
+0.75 1.6426897737253048
+0.8999999999999999 1.5166947908625807
+1.2 1.3448231345236359
+1.5 1.2651230086516645
+1.7999999999999998 1.1925754574056737
+2.4 1.1494846882255838
+3 1.125798614629726
+3.5999999999999996 1.111378285586429
+4.8 1.1038440956483127
+6 1.1026584972632767
+14.399999999999999 1.0981815245767805
+19.2 1.0981815245767805
+EOD
 set title 'Path planning: expected travel per cell after x s of A* per cell (12000 legs)'
 set xlabel 'deliberation x (s per cell)'
 set ylabel 'expected travel (s per cell)'
 set logscale x 2
 set grid
 set key top right
-plot $measured using ($1 > 0 ? $1 : 0.02):2:3 with yerrorbars pt 7 ps 0.6 title 'measured sum(T)/sum(d), 95% CI (x = 0 drawn at 0.02)', $hull using ($1 > 0 ? $1 : 0.02):2 with lines lw 2 title 'convex profile (lower hull)', $paper using ($1 > 0 ? $1 : 0.02):2 with lines lw 2 dt 2 title 'paper one-slope fit'
+plot $measured using ($1 > 0 ? $1 : 0.02):2:3 with yerrorbars pt 7 ps 0.6 title 'measured sum(T)/sum(d), 95% CI (x = 0 drawn at 0.02)', $hull using ($1 > 0 ? $1 : 0.02):2 with lines lw 2 title 'convex profile (lower hull)', $paper using ($1 > 0 ? $1 : 0.02):2 with lines lw 2 dt 2 title 'paper one-slope fit', $improved using ($1 > 0 ? $1 : 0.02):2 with lines lw 1 dt 3 title 'convex, legs in 2-opt order (pr2, pr3)'
 
 unset output

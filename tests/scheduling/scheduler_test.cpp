@@ -91,6 +91,43 @@ TEST_CASE("baselines: none, plan-first and greedy have their closed forms") {
   CHECK(g.processor[1].start == doctest::Approx(15));
 }
 
+TEST_CASE("plan-first and greedy are predicted with the mean cost of a complete plan") {
+  // The curve reaches its floor at x = 10 s/cell (where the slowest legs
+  // finish); a complete plan costs 2 s/cell on average.
+  const PathProfile curve = PathProfile::piecewise({{0, 3.0}, {1, 1.5}, {10, 1.0}});
+  CHECK(curve.complete_at() == 10);  // default: the last breakpoint
+  CHECK_FALSE(curve.has_complete_at());
+  const PathProfile p = curve.with_complete_at(2.0);
+  CHECK(p.complete_at() == 2.0);
+  CHECK(p.breakpoints().size() == curve.breakpoints().size());
+  CHECK_THROWS_AS(curve.with_complete_at(-1), std::invalid_argument);
+  CHECK_THROWS_AS(curve.with_complete_at(INFINITY), std::invalid_argument);
+  const std::vector<double> legs{10, 20};
+  // plan-first: wait 2 * 30 = 60, then travel 10 * 1.0 and 20 * 1.0.
+  const Schedule first = schedule_plan_first(p, legs);
+  CHECK(first.legs[0].until_complete);
+  CHECK(first.legs[0].deliberation == doctest::Approx(20));
+  CHECK(first.legs[0].begin == doctest::Approx(60));
+  CHECK(first.predicted_completion == doctest::Approx(90));
+  CHECK(check_feasible(first, p) == std::nullopt);
+  // greedy: plan 20, drive 10, plan 40, drive 20.
+  const Schedule greedy = schedule_greedy(p, legs);
+  CHECK(greedy.legs[1].begin == doctest::Approx(70));
+  CHECK(greedy.predicted_completion == doctest::Approx(90));
+  CHECK(check_feasible(greedy, p) == std::nullopt);
+  // The checker holds such legs to the expected cost and the floor's travel.
+  Schedule bad = first;
+  bad.legs[0].deliberation = 5;
+  CHECK(check_feasible(bad, p).has_value());
+  bad = first;
+  bad.legs[1].end += 1;
+  bad.predicted_completion += 1;
+  CHECK(check_feasible(bad, p).has_value());
+  // Sched-1 does not use complete_at: the fixed-deliberation curve is its model.
+  CHECK(sched1(p, legs).predicted_completion ==
+        doctest::Approx(sched1(curve, legs).predicted_completion));
+}
+
 TEST_CASE("Sched-1 is never worse than a baseline, and every output is feasible") {
   Draw draw(0x55);
   for (int n = 0; n < (testing::sanitized() ? 100 : 1000); ++n) {

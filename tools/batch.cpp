@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -266,6 +267,27 @@ std::vector<std::string> merge_shards(const std::vector<std::string>& files,
     out.push_back(std::move(*records[i]));
   }
   return out;
+}
+
+std::string format_numbers(const std::vector<double>& values) {
+  std::string s;
+  for (double v : values) s += (s.empty() ? "" : " ") + fmt::format("{}", v);
+  return s;
+}
+
+std::vector<double> parse_numbers(const std::string& record) {
+  std::vector<double> values;
+  const char* p = record.data();
+  const char* end = p + record.size();
+  while (p < end) {
+    double v = 0;
+    const auto [next, ec] = std::from_chars(p, end, v);
+    if (ec != std::errc()) throw std::invalid_argument("malformed record: " + record);
+    values.push_back(v);
+    p = next;
+    while (p < end && *p == ' ') ++p;
+  }
+  return values;
 }
 
 void remove_journal(const std::string& journal) {

@@ -71,4 +71,9 @@ std::vector<std::string> merge_shards(const std::vector<std::string>& files,
 // Removes a finished run's journal (no error if it is absent).
 void remove_journal(const std::string& journal);
 
+// Records of numbers: space-separated, each in the shortest form that reads
+// back exactly. parse_numbers throws std::invalid_argument for anything else.
+std::string format_numbers(const std::vector<double>& values);
+std::vector<double> parse_numbers(const std::string& record);
+
 }  // namespace courier

@@ -2,9 +2,12 @@
 
 #include <unistd.h>
 
+#include <fmt/format.h>
+
 #include <stdexcept>
 
 #include "sim/input_error.hpp"
+#include "tools/json_output.hpp"
 
 namespace courier {
 
@@ -44,6 +47,22 @@ BatchOptions batch_options(const BatchFlags& f, const std::string& fingerprint,
   const bool show = f.progress || (!f.no_progress && ::isatty(STDERR_FILENO));
   if (show) o.progress = &err;
   return o;
+}
+
+std::optional<std::vector<std::string>> batch_records(
+    const BatchFlags& f, const BatchOptions& o, std::size_t count,
+    const std::function<std::string(std::size_t)>& unit, const std::string& output,
+    std::ostream& out) {
+  if (!f.merge.empty()) return merge_shards(f.merge, o.fingerprint, count);
+  std::vector<std::string> records = run_batch(count, unit, o);
+  if (o.shard.count == 1) return records;
+  write_file_atomically(output, shard_file_text(o.fingerprint, count, o.shard, records));
+  const UnitRange r = shard_range(count, o.shard);
+  out << fmt::format("wrote shard {}/{} ({} {}..{} of {}) to {}\n", o.shard.index + 1,
+                     o.shard.count, o.unit_name, r.first, r.last == 0 ? 0 : r.last - 1, count,
+                     output);
+  remove_journal(o.journal);
+  return std::nullopt;
 }
 
 }  // namespace courier

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <functional>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -27,5 +29,14 @@ void add_batch_flags(CLI::App& command, BatchFlags& flags, const std::string& ou
 BatchOptions batch_options(const BatchFlags& flags, const std::string& fingerprint,
                            const std::string& output, std::ostream& err,
                            const std::string& unit_name);
+
+// The job's records, in index order: merged from the --merge files, or
+// computed. With --shard, the shard's records are written to `output` instead
+// (reported on `out`) and nothing is returned: the caller finishes only a
+// whole job. The journal is removed once its records are safe.
+std::optional<std::vector<std::string>> batch_records(
+    const BatchFlags& flags, const BatchOptions& options, std::size_t count,
+    const std::function<std::string(std::size_t)>& unit, const std::string& output,
+    std::ostream& out);
 
 }  // namespace courier

@@ -256,29 +256,18 @@ void run_calibrate(CalibrateOptions o, Streams io) {
   const std::size_t count = 2 * p + tour_units(o.tour);
   const std::string job = fingerprint(o);
   const BatchOptions batch = batch_options(o.batch, job, o.out, io.err, "units");
-  if (!o.batch.merge.empty()) {
-    finish(o, merge_shards(o.batch.merge, job, count), io);
-    return;
-  }
   const PathCalibrationOptions& path = o.path;
   const PathCalibrationOptions improved = improved_options(o);
   const TourCalibrationOptions& tour = o.tour;
-  const std::vector<std::string> records = run_batch(
-      count,
+  const auto records = batch_records(
+      o.batch, batch, count,
       [&](std::size_t u) {
         return u < p       ? measure_path_unit(path, u)
                : u < 2 * p ? measure_path_unit(improved, u - p)
                            : measure_tour_unit(tour, u - 2 * p);
       },
-      batch);
-  if (batch.shard.count > 1) {
-    write_file_atomically(o.out, shard_file_text(job, count, batch.shard, records));
-    const UnitRange r = shard_range(count, batch.shard);
-    io.out << fmt::format("wrote shard {}/{} (units {}..{} of {}) to {}\n", batch.shard.index + 1,
-                          batch.shard.count, r.first, r.last == 0 ? 0 : r.last - 1, count, o.out);
-  } else {
-    finish(o, records, io);
-  }
+      o.out, io.out);
+  if (records) finish(o, *records, io);
   remove_journal(batch.journal);
 }
 

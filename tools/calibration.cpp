@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -15,30 +14,10 @@
 #include "sim/grid_environment.hpp"
 #include "sim/rng.hpp"
 #include "sim/world_generator.hpp"
+#include "tools/batch.hpp"
 
 namespace courier {
 namespace {
-
-std::string join(const std::vector<double>& values) {
-  std::string s;
-  for (double v : values) s += (s.empty() ? "" : " ") + fmt::format("{}", v);
-  return s;
-}
-
-std::vector<double> split(const std::string& record) {
-  std::vector<double> values;
-  const char* p = record.data();
-  const char* end = p + record.size();
-  while (p < end) {
-    double v = 0;
-    const auto [next, ec] = std::from_chars(p, end, v);
-    if (ec != std::errc()) throw std::invalid_argument("malformed record: " + record);
-    values.push_back(v);
-    p = next;
-    while (p < end && *p == ' ') ++p;
-  }
-  return values;
-}
 
 int legs_per_world(const PathCalibrationOptions& o) { return o.locations_per_world - 1; }
 
@@ -134,14 +113,14 @@ std::string measure_path_unit(const PathCalibrationOptions& o, std::size_t world
     s.ratio_sq += ratio * ratio;
     from = to;
   }
-  return join(s.values());
+  return format_numbers(s.values());
 }
 
 PathCalibration reduce_path_units(const PathCalibrationOptions& o,
                                   const std::vector<std::string>& records) {
   const std::size_t m = o.expansions_per_cell.size();
   std::vector<PathSums> units;
-  for (const auto& r : records) units.push_back(PathSums::from(split(r), m));
+  for (const auto& r : records) units.push_back(PathSums::from(parse_numbers(r), m));
   auto column = [&](auto field) {
     std::vector<double> v;
     for (const auto& u : units) v.push_back(field(u));
@@ -303,7 +282,7 @@ std::string measure_tour_unit(const TourCalibrationOptions& o, std::size_t unit)
                           : reference_length(d, n, lengths.back(), seed ^ 0x5eedULL);
   std::vector<double> record{static_cast<double>(n), best};
   record.insert(record.end(), lengths.begin(), lengths.end());
-  return join(record);
+  return format_numbers(record);
 }
 
 std::vector<TourCalibrationRow> reduce_tour_units(const TourCalibrationOptions& o,
@@ -317,7 +296,7 @@ std::vector<TourCalibrationRow> reduce_tour_units(const TourCalibrationOptions& 
     std::vector<std::vector<double>> curves;  // per trial: length after 0, 1, ... exchanges
     double possible = 0;
     for (std::size_t u = first; u < first + trials; ++u) {
-      std::vector<double> v = split(records[u]);
+      std::vector<double> v = parse_numbers(records[u]);
       if (v.size() < 3 || v[0] != n) throw std::invalid_argument("malformed tour record");
       optimal.push_back(v[1]);
       local.push_back(v.back());

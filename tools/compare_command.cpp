@@ -179,23 +179,10 @@ void run_compare(const CompareOptions& o, Streams io) {
   const std::string job = fingerprint(o, setup);
   const std::size_t count = trial_count(setup);
   const BatchOptions batch = batch_options(o.batch, job, o.csv, io.err, "trials");
-  std::vector<std::string> records;
-  if (!o.batch.merge.empty()) {
-    records = merge_shards(o.batch.merge, job, count);
-  } else {
-    records = run_batch(
-        count, [&](std::size_t t) { return run_trial(setup, t); }, batch);
-    if (batch.shard.count > 1) {
-      write_file_atomically(o.csv, shard_file_text(job, count, batch.shard, records));
-      const UnitRange range = shard_range(count, batch.shard);
-      io.out << fmt::format("wrote shard {}/{} (trials {}..{} of {}) to {}\n",
-                            batch.shard.index + 1, batch.shard.count, range.first,
-                            range.last == 0 ? 0 : range.last - 1, count, o.csv);
-      remove_journal(batch.journal);
-      return;
-    }
-  }
-  const ComparisonResult result = summarise(setup, records);
+  const auto records = batch_records(
+      o.batch, batch, count, [&](std::size_t t) { return run_trial(setup, t); }, o.csv, io.out);
+  if (!records) return;  // a shard, written
+  const ComparisonResult result = summarise(setup, *records);
   print_report(setup, result, io.out);
   if (!o.plots.empty()) write_plots(o, setup, result, io.out);
   if (!o.csv.empty()) {

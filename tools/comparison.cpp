@@ -2,10 +2,10 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <cmath>
 #include <stdexcept>
 
+#include "tools/batch.hpp"
 #include "tools/default_profile.hpp"
 #include "tools/simulation_setup.hpp"
 
@@ -13,21 +13,6 @@ namespace courier {
 namespace {
 
 bool is_baseline(const std::string& s) { return s == "none" || s == "plan-first" || s == "greedy"; }
-
-std::vector<double> split(const std::string& record) {
-  std::vector<double> values;
-  const char* p = record.data();
-  const char* end = p + record.size();
-  while (p < end) {
-    double v = 0;
-    const auto [next, ec] = std::from_chars(p, end, v);
-    if (ec != std::errc()) throw std::invalid_argument("malformed trial record: " + record);
-    values.push_back(v);
-    p = next;
-    while (p < end && *p == ' ') ++p;
-  }
-  return values;
-}
 
 }  // namespace
 
@@ -95,7 +80,7 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
   r.predicted.assign(k, {});
   r.simulated.assign(k, {});
   for (const std::string& record : records) {
-    const std::vector<double> v = split(record);
+    const std::vector<double> v = parse_numbers(record);
     if (v.size() != 2 * k) throw std::invalid_argument("trial record of wrong size: " + record);
     for (std::size_t s = 0; s < k; ++s) {
       r.predicted[s].push_back(v[2 * s]);

@@ -33,39 +33,33 @@ void TimelineBuilder::add_tour_improvement(double seconds) {
 }
 
 void TimelineBuilder::add_leg(double distance, double deliberation, bool expected) {
-  const double cap = profile_.max_useful_deliberation(distance);
-  deliberation = std::clamp(deliberation, 0.0, cap);
-  const std::size_t index = schedule_.legs.size();
-  if (deliberation > 0) {
-    schedule_.processor.push_back({SliceKind::path, index, processor_, processor_ + deliberation});
-    processor_ += deliberation;
-  }
+  deliberation = std::clamp(deliberation, 0.0, profile_.max_useful_deliberation(distance));
   LegPlan leg;
   leg.distance = distance;
   leg.deliberation = deliberation;
   leg.segment_deliberation = split_by_segment(profile_, distance, deliberation);
-  // A tour-improvement slice blocks the robot too: the next location is not
-  // known until it ends, so expected legs wait for the processor.
-  leg.begin = std::max(robot_, processor_);
-  leg.end = leg.begin + profile_.travel_time(distance, deliberation);
   leg.expected = expected;
-  robot_ = leg.end;
-  schedule_.legs.push_back(std::move(leg));
+  place(std::move(leg), profile_.travel_time(distance, deliberation));
 }
 
 void TimelineBuilder::add_complete_leg(double distance) {
-  const double deliberation = profile_.complete_deliberation(distance);
-  const std::size_t index = schedule_.legs.size();
-  if (deliberation > 0) {
-    schedule_.processor.push_back({SliceKind::path, index, processor_, processor_ + deliberation});
-    processor_ += deliberation;
-  }
   LegPlan leg;
   leg.distance = distance;
-  leg.deliberation = deliberation;
+  leg.deliberation = profile_.complete_deliberation(distance);
   leg.until_complete = true;
+  place(std::move(leg), profile_.planned_travel(distance));
+}
+
+void TimelineBuilder::place(LegPlan leg, double travel) {
+  if (leg.deliberation > 0) {
+    schedule_.processor.push_back(
+        {SliceKind::path, schedule_.legs.size(), processor_, processor_ + leg.deliberation});
+    processor_ += leg.deliberation;
+  }
+  // A tour-improvement slice blocks the robot too: the next location is not
+  // known until it ends, so expected legs wait for the processor.
   leg.begin = std::max(robot_, processor_);
-  leg.end = leg.begin + profile_.planned_travel(distance);
+  leg.end = leg.begin + travel;
   robot_ = leg.end;
   schedule_.legs.push_back(std::move(leg));
 }

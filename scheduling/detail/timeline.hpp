@@ -44,6 +44,9 @@ class TimelineBuilder {
   Schedule finish(std::size_t prefix = 0);
 
  private:
+  // Its deliberation as the processor's next slice, then the travel.
+  void place(LegPlan leg, double travel);
+
   const PathProfile& profile_;
   Schedule schedule_;
   double processor_ = 0;

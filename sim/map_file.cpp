@@ -131,6 +131,9 @@ std::string read_file(const std::string& path, const char* what) {
   if (fs::is_directory(status)) {
     throw InputError(path, 0, 0, std::string("is a directory, expected a ") + what);
   }
+  if (fs::is_character_file(status) || fs::is_block_file(status)) {
+    throw InputError(path, 0, 0, std::string("is a device, expected a ") + what);
+  }
   // No valid file comes near this; refuse before reading gigabytes.
   constexpr std::uintmax_t kMaxBytes = 2 * kMaxGridCells;
   const std::uintmax_t size = fs::file_size(path, ec);
@@ -150,9 +153,9 @@ std::string read_file(const std::string& path, const char* what) {
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
     text.append(buffer, static_cast<std::size_t>(in.gcount()));
     if (text.size() > kMaxBytes) {
-      throw InputError(path, 0, 0,
-                       std::string(what) + " exceeds the limit of " + std::to_string(kMaxBytes) +
-                           " bytes");
+      throw InputError(
+          path, 0, 0,
+          std::string(what) + " exceeds the limit of " + std::to_string(kMaxBytes) + " bytes");
     }
   }
   if (in.bad()) throw InputError(path, 0, 0, std::string("cannot read ") + what);

@@ -1,6 +1,8 @@
 #include "tools/app.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstdlib>
 #include <exception>
 #include <ostream>
 #include <string>
@@ -32,13 +34,18 @@ std::string one_line(std::string_view text) {
 }
 
 // CLI11 2.1 reads unsigned options with strtoull, which turns "-1" into
-// 2^64 - 1 silently: every unsigned option of every subcommand refuses a sign.
+// 2^64 - 1 and 2^70 into 2^64 - 1 silently: every unsigned option of every
+// subcommand refuses a sign and an overflow.
 void refuse_negative_unsigned(CLI::App& app) {
   const CLI::Validator unsigned_only(
       [](std::string& value) {
-        return value.find('-') == std::string::npos
-                   ? std::string()
-                   : "expected a non-negative integer, got '" + value + "'";
+        if (value.empty() || value.find('-') != std::string::npos)
+          return "expected a non-negative integer, got '" + value + "'";
+        errno = 0;
+        char* end = nullptr;
+        std::strtoull(value.c_str(), &end, 0);
+        if (errno == ERANGE) return "expected an integer below 2^64, got '" + value + "'";
+        return std::string();
       },
       "");
   for (CLI::App* sub : app.get_subcommands({}))

@@ -286,9 +286,9 @@ void add_calibrate_command(CLI::App& app, Streams io) {
       ->check(CLI::Range(1, 100000000));
   cmd->add_option("--seed", o->path.seed, "Seed of the first world");
   cmd->add_option("--expansion-cost", o->expansion_cost, "Seconds per A* expansion")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--speed", o->path.speed, "Robot speed v, cells per second")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--tour-trials", o->tour.trials, "Random tours per number of locations")
       ->check(CLI::Range(1, 1000000));
   cmd->add_option("--min-locations", o->tour.min_locations,

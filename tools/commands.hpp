@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 #include <iosfwd>
+#include <stdexcept>
+#include <string>
 
 namespace courier {
 
@@ -11,6 +13,22 @@ struct Streams {
   std::ostream& out;
   std::ostream& err;
 };
+
+// A finite number > 0, with a message that says so (CLI11's PositiveNumber
+// prints the whole double range).
+inline CLI::Validator positive_number() {
+  return CLI::Validator(
+      [](std::string& text) {
+        try {
+          std::size_t used = 0;
+          const double v = std::stod(text, &used);
+          if (used == text.size() && v > 0 && v < 1e300) return std::string();
+        } catch (const std::exception&) {
+        }
+        return "expected a positive number, got '" + text + "'";
+      },
+      "POSITIVE");
+}
 
 void add_run_command(CLI::App& app, Streams io);
 void add_plan_command(CLI::App& app, Streams io);

@@ -214,7 +214,7 @@ void add_compare_command(CLI::App& app, Streams io) {
       ->capture_default_str();
   cmd->add_option("--expansion-cost", o->expansion_cost,
                   "Seconds per A* expansion for every trial (the planning-cost regime)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--csv", o->csv,
                   "Write every trial here: trial,scenario,seed,scheduler,predicted,simulated "
                   "(atomically; with --shard, the shard file). An interrupted run resumes from "

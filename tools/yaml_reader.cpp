@@ -40,17 +40,21 @@ std::string YamlReader::read_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError(path, 0, 0, "is a directory, not a file");
+  if (std::filesystem::is_character_file(path, ec) || std::filesystem::is_block_file(path, ec))
+    throw InputError(path, 0, 0, "is a device, not a file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, 0, std::string("cannot open file for reading: ") + std::strerror(errno));
+  if (!in)
+    throw InputError(path, 0, 0,
+                     std::string("cannot open file for reading: ") + std::strerror(errno));
   // Capped, so that a device or pipe (/dev/zero, /dev/urandom) cannot read forever.
   std::string text;
   char buffer[1 << 16];
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
     text.append(buffer, static_cast<std::size_t>(in.gcount()));
     if (text.size() > kMaxYamlBytes)
-      throw InputError(path, 0, 0,
-                       "file exceeds the limit of " + std::to_string(kMaxYamlBytes) +
-                           " bytes for a YAML file");
+      throw InputError(
+          path, 0, 0,
+          "file exceeds the limit of " + std::to_string(kMaxYamlBytes) + " bytes for a YAML file");
   }
   if (in.bad()) throw InputError(path, 0, 0, "cannot read file");
   return text;

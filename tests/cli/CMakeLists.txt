@@ -1,6 +1,7 @@
 courier_test(cli_test courier::cli)
 courier_test(regression_test courier::cli)
 courier_test(step_test courier::cli)
+courier_test(error_test courier::cli)
 # gdb stops at --break-at-event and the pretty-printers show that event's
 # state: only in builds with debug info, and only where gdb is installed.
 find_program(COURIER_GDB gdb)

@@ -75,7 +75,7 @@ TEST_CASE("every profile regression and every YAML seed loads or fails with an I
 TEST_CASE("every map regression and every map and scen seed parses or fails with an InputError") {
   replay(courier::fuzz::fuzz_map, files_under(kSource / "fuzz/regressions/map"));
   CHECK(replay(courier::fuzz::fuzz_map, files_under(kSource / "scenarios/maps", {".map"})) >= 1);
-  // The Moving AI data, maps and problem lists alike: every one must parse.
+  // The Moving AI data, maps and problem lists alike (each also fed to the other parser).
   CHECK(replay(courier::fuzz::fuzz_map, files_under(kData / "movingai", {".map", ".scen"})) >= 10);
 }
 

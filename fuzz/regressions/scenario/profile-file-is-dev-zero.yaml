@@ -1,0 +1,2 @@
+legs: [1]
+profile: {file: /dev/zero}

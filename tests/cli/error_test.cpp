@@ -1,0 +1,452 @@
+// Every error path of the real `courier` binary, as a user meets it: bad
+// files (missing, unreadable, a directory, empty, malformed, wrong types,
+// values out of range, impossible worlds, huge worlds) and bad command lines
+// (unknown options and subcommands, missing arguments, bad option values)
+// for every subcommand. Each one exits with status exactly 2, no signal,
+// writes exactly one line on stderr naming the file:line (file inputs) or the
+// option (arguments), and writes nothing on stdout. Under the sanitizer build
+// the binary is instrumented too, so a leak on an error path fails here.
+// (cli_test.cpp checks a few of these in-process; this is the full matrix.)
+#include <doctest/doctest.h>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Run {
+  bool signaled = false;
+  int status = -1;  // exit status when !signaled
+  std::string out;
+  std::string err;
+};
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A scratch directory, removed with everything in it.
+struct ScratchDir {
+  fs::path path;
+  ScratchDir() {
+    std::string pattern = (fs::temp_directory_path() / "courier_error_test_XXXXXX").string();
+    REQUIRE(::mkdtemp(pattern.data()) != nullptr);
+    path = pattern;
+    fs::permissions(path, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                              fs::perms::others_read | fs::perms::others_exec);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    for (const auto& e : fs::recursive_directory_iterator(path, ec))
+      fs::permissions(e.path(), fs::perms::owner_all, fs::perm_options::add, ec);
+    fs::remove_all(path, ec);
+  }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(path / name, std::ios::binary) << text;
+    return (path / name).string();
+  }
+  std::string str() const { return path.string(); }
+};
+
+// Runs the binary with `args`, stdin from /dev/null, stdout and stderr to
+// files. as_nobody: drop root to uid/gid 65534 first (so that a chmod 000
+// file is unreadable even when the tests run as root).
+Run run_courier(const std::vector<std::string>& args, bool as_nobody = false) {
+  const ScratchDir io;
+  const std::string out = (io.path / "stdout").string();
+  const std::string err = (io.path / "stderr").string();
+  std::vector<std::string> argv_text{COURIER_BINARY};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    const int in_fd = ::open("/dev/null", O_RDONLY);
+    const int out_fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
+    const int err_fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
+    if (in_fd < 0 || out_fd < 0 || err_fd < 0) ::_exit(120);
+    ::dup2(in_fd, 0);
+    ::dup2(out_fd, 1);
+    ::dup2(err_fd, 2);
+    if (as_nobody && (::setgid(65534) != 0 || ::setuid(65534) != 0)) ::_exit(121);
+    ::alarm(120);  // an error path that runs on instead (a whole calibration, say) fails, not hangs
+    ::execv(argv[0], argv.data());
+    ::_exit(122);
+  }
+  int raw = 0;
+  REQUIRE(::waitpid(pid, &raw, 0) == pid);
+  Run r;
+  r.signaled = WIFSIGNALED(raw);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = read_text(out);
+  r.err = read_text(err);
+  return r;
+}
+
+// The error contract: status 2, no signal, one line on stderr containing
+// `where` (file:line:, or the option) and `what`, nothing on stdout.
+void expect_error(const std::vector<std::string>& args, const std::string& where,
+                  const std::string& what = "", bool as_nobody = false) {
+  std::string command = "courier";
+  for (const auto& a : args) command += " " + a;
+  CAPTURE(command);
+  const Run r = run_courier(args, as_nobody);
+  CAPTURE(r.err);
+  CHECK_FALSE(r.signaled);
+  CHECK(r.status == 2);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK((!r.err.empty() && r.err.back() == '\n'));
+  CHECK(r.err.rfind("courier: ", 0) == 0);
+  CHECK(r.err.find(where) != std::string::npos);
+  CHECK(r.err.find(what) != std::string::npos);
+  CHECK(r.out.empty());
+}
+
+const std::string kMap = std::string(COURIER_DATA_DIR) + "/movingai/mapf/random-32-32-20.map";
+const std::string kTsp = std::string(COURIER_DATA_DIR) + "/tsplib/burma14.tsp";
+const std::string kDefault = std::string(COURIER_SOURCE_DIR) + "/scenarios/default.yaml";
+
+// A 5 x 3 map: a wall in column 2 cuts off the right two columns; (2, 0) blocked.
+const std::string kWalledMap = "type octile\nheight 3\nwidth 5\nmap\n..@..\n..@..\n..@..\n";
+
+struct BadScenario {
+  const char* name;
+  const char* yaml;
+  const char* where;  // appended to the file name: ":line:" or ":line:column:"
+  const char* what;
+};
+
+// Grid scenarios every world-reading subcommand (run, step, plan, path)
+// must refuse. `walled.map` is kWalledMap next to the scenario.
+const BadScenario kBadScenarios[] = {
+    {"malformed YAML: an unclosed bracket", "world: [1, 2\ndeliveries: 2\n", ":", "malformed YAML"},
+    {"malformed YAML: a tab indentation", "world:\n\twidth: 8\n\theight: 8\ndeliveries: 2\n",
+     ":2:", "malformed YAML"},
+    {"a missing key in a flow mapping", "world: {width: 8,, height: 8}\ndeliveries: 2\n",
+     ":1:18:", "expected a key name"},
+    {"not a mapping", "- 1\n- 2\n", ":1:1:", "mapping"},
+    {"a string for width", "world: {width: eight, height: 8}\ndeliveries: 2\n",
+     ":1:16:", "world.width: expected an integer"},
+    {"a fraction for width", "world: {width: 8.5, height: 8}\ndeliveries: 2\n",
+     ":1:16:", "expected an integer"},
+    {"a list for seed", "seed: [1, 2]\nworld: {width: 8, height: 8}\ndeliveries: 2\n",
+     ":1:7:", "seed: expected a non-negative integer"},
+    {"a negative seed", "seed: -1\nworld: {width: 8, height: 8}\ndeliveries: 2\n", ":1:7:", "seed"},
+    {"a mapping for deliveries", "world: {width: 8, height: 8}\ndeliveries: {n: 2}\n",
+     ":2:13:", "deliveries"},
+    {"a string for density",
+     "world: {width: 8, height: 8, obstacle_density: lots}\ndeliveries: 2\n",
+     ":1:48:", "expected a number"},
+    {"a negative width", "world: {width: -8, height: 8}\ndeliveries: 2\n", ":1:16:", "world.width"},
+    {"a zero height", "world: {width: 8, height: 0}\ndeliveries: 2\n", ":1:27:", "world.height"},
+    {"a negative height", "world:\n  width: 8\n  height: -3\ndeliveries: 2\n",
+     ":3:11:", "world.height"},
+    {"a density below 0", "world: {width: 8, height: 8, obstacle_density: -0.1}\ndeliveries: 2\n",
+     ":1:48:", "[0, 1)"},
+    {"a density of 1", "world: {width: 8, height: 8, obstacle_density: 1}\ndeliveries: 2\n",
+     ":1:48:", "[0, 1)"},
+    {"a density above 1", "world: {width: 8, height: 8, obstacle_density: 1.5}\ndeliveries: 2\n",
+     ":1:48:", "[0, 1)"},
+    {"a density of NaN", "world: {width: 8, height: 8, obstacle_density: .nan}\ndeliveries: 2\n",
+     ":1:48:", "finite"},
+    {"a zero speed", "world: {width: 8, height: 8}\nrobot: {speed: 0}\ndeliveries: 2\n",
+     ":2:16:", "speed must be positive"},
+    {"a negative speed", "world: {width: 8, height: 8}\nrobot: {speed: -2}\ndeliveries: 2\n",
+     ":2:16:", "speed must be positive"},
+    {"an infinite speed", "world: {width: 8, height: 8}\nrobot: {speed: .inf}\ndeliveries: 2\n",
+     ":2:16:", "finite"},
+    {"a negative expansion cost",
+     "world: {width: 8, height: 8}\nplanning: {expansion_cost: -0.3}\ndeliveries: 2\n",
+     ":2:28:", "planning.expansion_cost"},
+    {"a zero expansion cost",
+     "world: {width: 8, height: 8}\nplanning: {expansion_cost: 0}\ndeliveries: 2\n",
+     ":2:28:", "planning.expansion_cost"},
+    {"zero deliveries", "world: {width: 8, height: 8}\ndeliveries: 0\n", ":2:13:", "deliveries"},
+    {"an empty delivery list", "world: {width: 8, height: 8}\ndeliveries: []\n",
+     ":2:13:", "at least one delivery"},
+    {"a delivery that is not a cell", "world: {width: 8, height: 8}\ndeliveries: [[1, 2, 3]]\n",
+     ":2:14:", "[x, y]"},
+    {"more deliveries than free cells",
+     "world: {width: 3, height: 3, obstacle_density: 0.0}\ndeliveries: 9\n", ":2:", "free cells"},
+    {"more deliveries than cells of the start's component",
+     "world: {map: walled.map}\nrobot: {start: [0, 0]}\ndeliveries: 6\n", ":3:", "free cells"},
+    {"more deliveries than free cells on a full world",
+     "world: {width: 4, height: 4, obstacle_density: 0.99}\ndeliveries: 3\n", ":2:", "free cells"},
+    {"deliveries in a walled-off region",
+     "world: {map: walled.map}\nrobot: {start: [0, 0]}\ndeliveries: [[1, 1], [4, 2]]\n",
+     ":3:22:", "cannot be reached"},
+    {"deliveries walled off from each other",
+     "world: {map: walled.map}\ndeliveries: [[0, 0], [3, 1]]\n", ":2:22:", "cannot be reached"},
+    {"a start on a blocked cell",
+     "world: {map: walled.map}\nrobot:\n  start: [2, 0]\ndeliveries: [[0, 0]]\n",
+     ":3:10:", "blocked"},
+    {"a start off the map", "world: {map: walled.map}\nrobot: {start: [5, 0]}\ndeliveries: 1\n",
+     ":2:16:", "outside the 5 x 3 world"},
+    {"a start off a random world",
+     "world: {width: 8, height: 8}\nrobot: {start: [3, 8]}\ndeliveries: 1\n",
+     ":2:16:", "outside the 8 x 8 world"},
+    {"a negative start", "world: {width: 8, height: 8}\nrobot: {start: [-1, 0]}\ndeliveries: 1\n",
+     ":2:17:", "robot.start[0]"},
+    {"a delivery given twice",
+     "world: {width: 8, height: 8, obstacle_density: 0}\n"
+     "deliveries: [[1, 1], [1, 1]]\n",
+     ":2:22:", "given twice"},
+    {"a width of 1e9", "world: {width: 1e9, height: 8}\ndeliveries: 2\n", ":1:16:", "world.width"},
+    {"a world of 100000 x 100000", "world: {width: 100000, height: 100000}\ndeliveries: 2\n",
+     ":1:16:", "65536"},
+    {"a world of 65536 x 65536", "world: {width: 65536, height: 65536}\ndeliveries: 2\n",
+     ":1:8:", "exceeds the limit of 67108864 cells"},
+    {"a world of 8193 x 8193", "world: {width: 8193, height: 8193}\ndeliveries: 2\n",
+     ":1:8:", "exceeds the limit of 67108864 cells"},
+    {"an unknown top-level key", "world: {width: 8, height: 8}\ndeliveries: 2\nspeed: 3\n",
+     ":3:1:", "unknown key 'speed'"},
+    {"an unknown world key",
+     "world:\n  width: 8\n  height: 8\n  obstacle_densty: 0.2\ndeliveries: 2\n",
+     ":4:3:", "unknown key 'obstacle_densty'"},
+    {"an unknown robot key", "world: {width: 8, height: 8}\nrobot: {sped: 1}\ndeliveries: 2\n",
+     ":2:9:", "unknown key 'sped'"},
+    {"an unknown planning key",
+     "world: {width: 8, height: 8}\nplanning: {cost: 1}\ndeliveries: 2\n",
+     ":2:12:", "unknown key 'cost'"},
+    {"an unknown scheduler", "scheduler: pr9\nworld: {width: 8, height: 8}\ndeliveries: 2\n",
+     ":1:12:", "unknown scheduler 'pr9'"},
+    {"a missing world and legs", "deliveries: 2\n", ":", "either 'world'"},
+    {"missing deliveries", "world: {width: 8, height: 8}\n",
+     ":1:1:", "missing required key 'deliveries'"},
+    {"both a map and a size", "world: {map: walled.map, width: 8}\ndeliveries: 2\n",
+     ":1:8:", "not both"},
+    {"a missing map file", "world: {map: no-such.map}\ndeliveries: 2\n", "no-such.map",
+     "no such map file"},
+    {"a malformed map file", "world: {map: bad.map}\ndeliveries: 2\n",
+     "bad.map:5:2:", "unexpected byte 0x09"},
+    {"a map file declaring an absurd size", "world: {map: huge.map}\ndeliveries: 2\n",
+     "huge.map:3:", "too large (limit 67108864 cells)"},
+    {"a map file declaring a side beyond the limit", "world: {map: wide.map}\ndeliveries: 2\n",
+     "wide.map:3:", "width must be an integer in 1..65536"},
+    {"a map file that is a device", "world: {map: /dev/zero}\ndeliveries: 2\n", "/dev/zero",
+     "is a device"},
+    {"a missing profile file",
+     "world: {width: 8, height: 8}\nprofile: {file: no-such.yaml}\n"
+     "deliveries: 2\n",
+     "no-such.yaml", "cannot open"},
+    {"a malformed profile file",
+     "world: {width: 8, height: 8}\nprofile: {file: bad-profile.yaml}\n"
+     "deliveries: 2\n",
+     "bad-profile.yaml:2:", "profile"},
+    {"a non-convex profile",
+     "world: {width: 8, height: 8}\n"
+     "profile: {breakpoints: [[0, 2], [1, 1.5], [2, 0.5]]}\ndeliveries: 2\n",
+     ":2:", "convex"},
+    {"a profile of the wrong type", "world: {width: 8, height: 8}\nprofile: fast\ndeliveries: 2\n",
+     ":2:10:", "expected a mapping"},
+};
+
+// The files the scenarios above refer to, next to them.
+void write_side_files(const ScratchDir& dir) {
+  dir.write("walled.map", kWalledMap);
+  dir.write("bad.map", "type octile\nheight 2\nwidth 3\nmap\n.\t.\n...\n");
+  dir.write("huge.map", "type octile\nheight 65536\nwidth 65536\nmap\n");
+  dir.write("wide.map", "type octile\nheight 10\nwidth 1000000000\nmap\n");
+  dir.write("bad-profile.yaml", "profile:\n  a: one\n  b: 3\n  tau_pt: 0.5\n");
+}
+
+}  // namespace
+
+TEST_CASE("a bad grid scenario is one located line and status 2 from run, step, plan and path") {
+  const ScratchDir dir;
+  write_side_files(dir);
+  const char* env = std::getenv("COURIER_SANITIZED");
+  const bool sanitized = env != nullptr && std::string(env) == "1";
+  int i = 0;
+  for (const BadScenario& c : kBadScenarios) {
+    const std::string name = c.name;
+    CAPTURE(name);
+    const std::string file = dir.write("case" + std::to_string(i++) + ".yaml", c.yaml);
+    const std::string where = std::string(c.where).find(".map") != std::string::npos ||
+                                      std::string(c.where).find("/dev/") == 0 ||
+                                      std::string(c.where).find(".yaml") != std::string::npos
+                                  ? c.where
+                                  : file + c.where;
+    // Each through run and, in turn, one of the other three (one loader, four
+    // callers); under the sanitizers (slow process start) through one of the four.
+    const int k = sanitized ? i % 4 : 1 + i % 3;
+    if (!sanitized || k == 0) expect_error({"run", file}, where, c.what);
+    if (k == 1) expect_error({"step", file}, where, c.what);
+    if (k == 2) expect_error({"plan", file}, where, c.what);
+    if (k == 3) expect_error({"path", file, "--from", "0,0", "--to", "1,0"}, where, c.what);
+  }
+}
+
+TEST_CASE("a file that cannot be read is one line naming it and status 2") {
+  const ScratchDir dir;
+  SUBCASE("missing") {
+    const std::string missing = dir.str() + "/no-such.yaml";
+    expect_error({"run", missing}, missing);
+    expect_error({"step", missing}, missing);
+    expect_error({"plan", missing}, missing);
+    expect_error({"path", dir.str() + "/no-such.map", "--from", "0,0", "--to", "1,1"},
+                 "no-such.map", "no such map file");
+    expect_error({"tour", dir.str() + "/no-such.tsp"}, "no-such.tsp");
+  }
+  SUBCASE("a directory") {
+    expect_error({"run", dir.str()}, dir.str(), "directory");
+    expect_error({"plan", dir.str()}, dir.str(), "directory");
+    const std::string map_dir = dir.str() + "/maps.map";
+    fs::create_directory(map_dir);
+    expect_error({"path", map_dir, "--from", "0,0", "--to", "1,1"}, map_dir, "directory");
+  }
+  SUBCASE("empty") {
+    const std::string empty = dir.write("empty.yaml", "");
+    expect_error({"run", empty}, empty, "mapping");
+    const std::string empty_map = dir.write("empty.map", "");
+    expect_error({"path", empty_map, "--from", "0,0", "--to", "1,1"}, empty_map + ":1:", "empty");
+  }
+  SUBCASE("a device") {
+    expect_error({"run", "/dev/zero"}, "/dev/zero", "is a device");
+    expect_error({"plan", "/dev/null"}, "/dev/null", "is a device");
+  }
+  SUBCASE("unreadable (chmod 000)") {
+    const std::string locked =
+        dir.write("locked.yaml", "world: {width: 8, height: 8}\ndeliveries: 2\n");
+    fs::permissions(locked, fs::perms::none);
+    // Root reads anything: drop to nobody for this run (skipped if that fails).
+    const bool root = ::geteuid() == 0;
+    const Run probe = run_courier({"--version"}, root);
+    if (probe.status != 0) {
+      MESSAGE("skipped: cannot run the binary as an unprivileged user");
+      return;
+    }
+    expect_error({"run", locked}, locked, "Permission denied", root);
+    const std::string locked_map = dir.write("locked.map", kWalledMap);
+    fs::permissions(locked_map, fs::perms::none);
+    expect_error({"path", locked_map, "--from", "0,0", "--to", "1,1"}, locked_map,
+                 "Permission denied", root);
+  }
+}
+
+TEST_CASE("a bad abstract scenario is one located line and status 2 from plan") {
+  const ScratchDir dir;
+  auto plan_fails = [&](const std::string& yaml, const std::string& where,
+                        const std::string& what) {
+    const std::string file = dir.write("abstract.yaml", yaml);
+    expect_error({"plan", file}, file + where, what);
+  };
+  const std::string profile = "profile: {speed: 1.0, a: 1.0, b: 3.0, tau_pt: 0.5}\n";
+  plan_fails(profile + "legs: []\n", ":2:7:", "at least one leg");
+  plan_fails(profile + "legs: [1, x]\n", ":2:11:", "expected a number");
+  plan_fails(profile + "legs: 3\n", ":2:7:", "expected a list");
+  plan_fails(profile + "legs: [1]\nrobot: {speed: 1}\n", ":3:", "no 'robot'");
+  plan_fails(profile + "legs: [1]\nworld: {width: 8, height: 8}\n", ":1:", "either 'world'");
+  plan_fails("profile: {speed: 0, a: 1.0, b: 3.0, tau_pt: 0.5}\nlegs: [1]\n", ":1:", "speed");
+  plan_fails("tour_profile: {optimal_length: -1, lambda: 0.3, exchange_time: 0.2}\n" + profile +
+                 "legs: [1]\n",
+             ":1:", "");
+  // Abstract scenarios cannot be run or stepped: they have no world.
+  const std::string file = dir.write("ok.yaml", profile + "legs: [1, 2]\n");
+  expect_error({"run", file}, file, "");
+  expect_error({"path", file, "--from", "0,0", "--to", "1,1"}, file, "no world");
+}
+
+TEST_CASE("a bad command line is one line naming the option or argument and status 2") {
+  const ScratchDir dir;
+  SUBCASE("no subcommand, an unknown one, an unknown option") {
+    expect_error({}, "subcommand");
+    expect_error({"frobnicate"}, "unknown subcommand 'frobnicate'");
+    expect_error({"--frobnicate"}, "--frobnicate");
+    for (const char* sub : {"run", "step", "plan"})
+      expect_error({sub, kDefault, "--no-such-option"}, "--no-such-option");
+    expect_error({"path", kMap, "--from", "0,0", "--to", "1,1", "--no-such-option"},
+                 "--no-such-option");
+    expect_error({"tour", kTsp, "--no-such-option"}, "--no-such-option");
+    expect_error({"calibrate", "--no-such-option"}, "--no-such-option");
+    expect_error({"run", kDefault, "extra-argument"}, "extra-argument");
+  }
+  SUBCASE("a missing required argument") {
+    expect_error({"run"}, "scenario is required");
+    expect_error({"step"}, "scenario is required");
+    expect_error({"plan"}, "scenario is required");
+    expect_error({"tour"}, "file is required");
+    expect_error({"path", kMap, "--from", "0,0"}, "--to is required");
+    expect_error({"path", kMap, "--to", "0,0"}, "--from is required");
+    expect_error({"path", "--from", "0,0", "--to", "1,1"}, "world is required");
+    expect_error({"run", kDefault, "--seed"}, "--seed");
+  }
+  SUBCASE("bad --seed values, for every subcommand that takes one") {
+    for (const char* value : {"abc", "-1", "1.5", "99999999999999999999999", ""}) {
+      CAPTURE(value);
+      expect_error({"run", kDefault, "--seed", value}, "--seed");
+      expect_error({"step", kDefault, "--seed", value}, "--seed");
+      expect_error({"tour", kTsp, "--seed", value}, "--seed");
+      expect_error({"calibrate", "--seed", value}, "--seed");
+    }
+  }
+  SUBCASE("run and step: bad --scheduler, an unwritable --trace") {
+    expect_error({"run", kDefault, "--scheduler", "pr9"}, "--scheduler");
+    expect_error({"step", kDefault, "--scheduler", "fastest"}, "--scheduler");
+    const std::string trace = dir.str() + "/no-such-dir/trace.jsonl";
+    expect_error({"run", kDefault, "--trace", trace}, trace, "cannot write");
+    expect_error({"step", kDefault, "--commands", dir.str() + "/no-such-commands"},
+                 "no-such-commands");
+  }
+  SUBCASE("plan: a bad --width") {
+    expect_error({"plan", kDefault, "--width", "5"}, "--width");
+    expect_error({"plan", kDefault, "--width", "wide"}, "--width");
+  }
+  SUBCASE("path: bad cells and options") {
+    expect_error({"path", kMap, "--from", "a,b", "--to", "1,1"}, "--from");
+    expect_error({"path", kMap, "--from", "0,0", "--to", "3;4"}, "--to");
+    expect_error({"path", kMap, "--from", "0,0", "--to", "32,0"}, "--to", "off the 32 x 32 map");
+    expect_error({"path", kMap, "--from", "-1,0", "--to", "1,1"}, "--from", "off the");
+    expect_error({"path", kMap, "--from", "0,0", "--to", "1,1", "--expansions", "-1"},
+                 "--expansions");
+    expect_error({"path", kMap, "--from", "0,0", "--to", "1,1", "--expansions", "many"},
+                 "--expansions");
+    expect_error({"path", kMap, "--from", "0,0", "--to", "1,1", "--ties", "random"}, "--ties");
+    const std::string walled = dir.write("walled.map", kWalledMap);
+    expect_error({"path", walled, "--from", "2,0", "--to", "0,0"}, "--from", "blocked");
+    expect_error({"path", walled, "--from", "0,0", "--to", "4,2"}, walled, "unreachable");
+  }
+  SUBCASE("tour: bad --method, malformed files") {
+    expect_error({"tour", kTsp, "--method", "annealing"}, "--method");
+    const std::string bad = dir.write("bad.tsp", "NAME: bad\nTYPE: TSP\nDIMENSION: x\n");
+    expect_error({"tour", bad}, bad + ":3");
+  }
+  SUBCASE("calibrate: bad option values") {
+    expect_error({"calibrate", "--width", "1"}, "--width");
+    expect_error({"calibrate", "--width", "wide"}, "--width");
+    expect_error({"calibrate", "--height", "-4"}, "--height");
+    expect_error({"calibrate", "--density", "1.5"}, "--density");
+    expect_error({"calibrate", "--density", "-0.1"}, "--density");
+    expect_error({"calibrate", "--speed", "0"}, "--speed");
+    expect_error({"calibrate", "--speed", "-1"}, "--speed");
+    expect_error({"calibrate", "--expansion-cost", "-0.3"}, "--expansion-cost");
+    expect_error({"calibrate", "--legs", "0"}, "--legs");
+    expect_error({"calibrate", "--tour-trials", "0"}, "--tour-trials");
+    expect_error({"calibrate", "--min-locations", "2"}, "--min-locations");
+    expect_error({"calibrate", "--min-locations", "10", "--max-locations", "5"}, "--min-locations");
+  }
+}
+
+TEST_CASE("a message with a multi-line value in it still takes one line") {
+  const ScratchDir dir;
+  const std::string file =
+      dir.write("multiline.yaml", "world: {width: \"8\\n9\", height: 8}\ndeliveries: 2\n");
+  expect_error({"run", file}, file + ":1:16:", "'8\\n9'");
+}

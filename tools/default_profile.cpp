@@ -10,16 +10,19 @@ namespace courier {
 
 namespace {
 
-ProfileFile builtin() {
-  return parse_profile_file(std::string(default_profile_text()),
-                            "scenarios/profiles/standard.yaml (built in)");
+// Parsed once (thread-safe initialisation): a small run asks for it a dozen
+// times, and parsing was most of its time.
+const ProfileFile& builtin() {
+  static const ProfileFile file = parse_profile_file(std::string(default_profile_text()),
+                                                     "scenarios/profiles/standard.yaml (built in)");
+  return file;
 }
 
 }  // namespace
 
 scheduling::TourProfile default_tour_profile(int locations, int width, int height,
                                              double exchange_cost) {
-  const ProfileFile file = builtin();
+  const ProfileFile& file = builtin();
   const auto& kappa = file.kappa;
   if (kappa.empty() || locations < kappa.front().first || locations > kappa.back().first)
     throw std::invalid_argument(
@@ -42,7 +45,7 @@ scheduling::TourProfile default_tour_profile(int locations, int width, int heigh
 
 scheduling::PathProfile default_path_profile(double expansion_cost, double speed,
                                              bool improved_tour) {
-  const ProfileFile file = builtin();
+  const ProfileFile& file = builtin();
   const scheduling::PathProfile& measured =
       improved_tour && file.improved_profile ? *file.improved_profile : file.profile;
   const double cost_scale = expansion_cost / file.expansion_cost.value_or(expansion_cost);
@@ -61,7 +64,7 @@ scheduling::PathProfile default_path_profile(double expansion_cost, double speed
 namespace courier {
 
 scheduling::PathProfile default_paper_profile(double expansion_cost, double speed) {
-  const ProfileFile file = builtin();
+  const ProfileFile& file = builtin();
   if (!file.paper_form || !file.paper_form->paper_parameters())
     throw std::invalid_argument("the built-in profile records no paper_form");
   const auto& p = *file.paper_form->paper_parameters();

@@ -25,6 +25,8 @@
 //               plan-first equal their closed forms
 //   determinism a sample re-run gives byte-identical run_json and trace
 //   exception   no exception other than an expected InputError
+//   profile     the soak's shortcut to the default profile (see Case)
+//               gives what scenario_profile() gives
 // Expected InputErrors (counted, not violations): a world too small for its
 // deliveries; pr2/pr3 without a tour profile outside the calibrated range.
 // Violating scenarios are written to --out as <index>-<scheduler>.yaml for
@@ -53,6 +55,7 @@
 #include "sim/input_error.hpp"
 #include "sim/navigator.hpp"
 #include "sim/rng.hpp"
+#include "tools/default_profile.hpp"
 #include "tools/planning.hpp"
 #include "tools/scenario.hpp"
 #include "tools/simulation_setup.hpp"
@@ -62,9 +65,9 @@ namespace {
 
 constexpr std::array<const char*, 6> kSchedulers = {"none", "plan-first", "greedy",
                                                     "pr1",  "pr2",        "pr3"};
-constexpr std::array<const char*, 10> kInvariants = {"execution",   "feasible",  "tour",  "moves",
-                                                     "time",        "processor", "bound", "model",
-                                                     "determinism", "exception"};
+constexpr std::array<const char*, 11> kInvariants = {"execution",   "feasible",  "tour",   "moves",
+                                                     "time",        "processor", "bound",  "model",
+                                                     "determinism", "exception", "profile"};
 
 std::uint64_t splitmix(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ULL;
@@ -157,15 +160,34 @@ bool close(double a, double b) {
   return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b)});
 }
 
+// The default profile a scheduler plans with (tools/planning.cpp's
+// scenario_profile): pr2 and pr3 drive the improved tour's legs.
+bool improved_tour(const std::string& scheduler) {
+  return scheduler == "pr2" || scheduler == "pr3";
+}
+
 // What runs of one scenario share: the scenario as parsed (each run sets
-// its scheduler, as `courier run --scheduler` does), its path profile, and
-// BFS distances between its locations.
+// its scheduler, as `courier run --scheduler` does), the default profiles
+// and BFS distances between its locations.
+// Speed: the calibrated default profile is re-read from its YAML text on
+// every call (tools/default_profile.cpp), most of a small run's time; with
+// `prefill` each run gets the very profile scenario_profile() would return
+// as its own. Unprefilled (sampled) runs take the default path itself and
+// check that the two agree (invariant `profile`).
 struct Case {
   std::string yaml;
   std::optional<Scenario> scenario;
   std::string parse_error;
-  std::optional<scheduling::PathProfile> profile;
-  std::map<std::pair<std::size_t, std::size_t>, int> shortest;  // by Grid::index
+  bool prefill = false;
+  std::array<std::optional<scheduling::PathProfile>, 2> defaults;  // standard, improved tour
+  std::map<std::pair<std::size_t, std::size_t>, int> shortest;     // by Grid::index
+
+  const scheduling::PathProfile& default_profile(const std::string& scheduler) {
+    const bool improved = improved_tour(scheduler);
+    auto& p = defaults[improved ? 1 : 0];
+    if (!p) p = default_path_profile(scenario->expansion_cost, scenario->speed, improved);
+    return *p;
+  }
 
   int bfs(const Grid& grid, Cell from, Cell to) {
     const auto key = std::make_pair(grid.index(from), grid.index(to));
@@ -190,6 +212,7 @@ RunResult run_one(Case& c, const char* scheduler, bool record) {
   try {
     Scenario s = *c.scenario;
     s.scheduler = scheduler;
+    if (c.prefill && !s.profile) s.profile = c.default_profile(s.scheduler);
     run = prepare_run(std::move(s));
   } catch (const InputError& e) {
     const std::string m = e.what();
@@ -243,8 +266,16 @@ RunResult run_one(Case& c, const char* scheduler, bool record) {
   if (record) r.json = run_json(*run).dump();
   for (const std::string& text : e.violations()) fail("execution", text);
 
-  if (!c.profile) c.profile = scenario_profile(run->scenario);
-  const scheduling::PathProfile& profile = *c.profile;
+  const scheduling::PathProfile profile = scenario_profile(run->scenario);
+  if (!c.prefill && !run->scenario.profile) {
+    const scheduling::PathProfile& mine = c.default_profile(scheduler);
+    bool same = mine.breakpoints().size() == profile.breakpoints().size() &&
+                mine.complete_at() == profile.complete_at();
+    for (std::size_t i = 0; same && i < mine.breakpoints().size(); ++i)
+      same = mine.breakpoints()[i].x == profile.breakpoints()[i].x &&
+             mine.breakpoints()[i].y == profile.breakpoints()[i].y;
+    if (!same) fail("profile", "the soak's default profile differs from scenario_profile's");
+  }
   if (const auto bad = scheduling::check_feasible(run->schedule, profile)) fail("feasible", *bad);
 
   // The tour.
@@ -386,20 +417,21 @@ struct Options {
   std::uint64_t scenarios = 100000;
   std::uint64_t seed = 1;
   unsigned threads = 1;
-  std::uint64_t determinism_every = 50;
+  std::uint64_t determinism_every = 20;
   std::string out = "soak-violations";
 };
 
 void soak_one(std::uint64_t index, const Options& o, Totals& t, std::mutex& io) {
   Case c;
   c.yaml = random_scenario(index, o.seed);
+  const bool sampled = o.determinism_every != 0 && index % o.determinism_every == 0;
   try {
     c.scenario = parse_scenario(c.yaml, "soak.yaml");
+    c.prefill = !sampled;
   } catch (const std::exception& e) {
     c.parse_error = e.what();
   }
   const std::string& yaml = c.yaml;
-  const bool sampled = o.determinism_every != 0 && index % o.determinism_every == 0;
   ++t.scenarios;
   for (const char* scheduler : kSchedulers) {
     RunResult r = run_one(c, scheduler, sampled);

@@ -76,9 +76,14 @@ scheduling::TourProfile read_tour_profile(const YamlReader& node) {
 ProfileFile parse_profile_file(const std::string& text, const std::string& name) {
   const YamlReader root = YamlReader::parse(text, name);
   root.allow_only({"profile", "improved_profile", "tour_profile", "tour_model", "calibration"});
-  ProfileFile file{
-      read_path_profile(root["profile"]), std::nullopt, std::nullopt, std::nullopt, {}, {},
-      std::nullopt, std::nullopt};
+  ProfileFile file{read_path_profile(root["profile"]),
+                   std::nullopt,
+                   std::nullopt,
+                   std::nullopt,
+                   {},
+                   {},
+                   std::nullopt,
+                   std::nullopt};
   if (root.has("tour_model")) {
     const YamlReader model = root["tour_model"];
     model.allow_only({"kappa", "lambda"});

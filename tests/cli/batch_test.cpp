@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_support.hpp"
 #include "sim/input_error.hpp"
 #include "sim/rng.hpp"
 #include "tools/batch.hpp"
@@ -24,6 +25,8 @@
 using namespace courier;
 
 namespace {
+
+using courier::testing::read_file;
 
 // A unit whose record depends on its index only (and takes uneven time).
 std::string unit(std::size_t i) {
@@ -36,13 +39,6 @@ std::string unit(std::size_t i) {
 std::filesystem::path scratch(const std::string& name) {
   return std::filesystem::temp_directory_path() /
          ("courier_batch_test_" + std::to_string(::getpid()) + "_" + name);
-}
-
-std::string read(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 }  // namespace
@@ -97,7 +93,7 @@ TEST_CASE("N shard files merge into exactly the records of one run") {
                        doctest::Contains("written by another job"), InputError);
   CHECK_THROWS_AS(merge_shards(files, "job A", count + 1), InputError);
   // A truncated shard file is refused, not read as whole.
-  std::string text = read(files[1]);
+  std::string text = read_file(files[1]);
   std::ofstream(files[1], std::ios::trunc) << text.substr(0, text.size() - 3);
   CHECK_THROWS_WITH_AS(merge_shards(files, "job A", count), doctest::Contains("truncated"),
                        InputError);

@@ -14,24 +14,15 @@
 #include <string>
 #include <vector>
 
+#include "cli_support.hpp"
 #include "tools/app.hpp"
 #include "tools/tsplib.hpp"
 
 namespace {
 
-struct Result {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-Result run_courier(std::vector<std::string> args) {
-  args.insert(args.begin(), "courier");
-  std::ostringstream out;
-  std::ostringstream err;
-  const int status = courier::courier_main(args, out, err);
-  return {status, out.str(), err.str()};
-}
+using courier::testing::read_file;
+using courier::testing::Result;
+using courier::testing::run_courier;
 
 // A scratch file that removes itself.
 struct TempFile {
@@ -46,13 +37,6 @@ struct TempFile {
   ~TempFile() { std::filesystem::remove(path); }
   std::string str() const { return path.string(); }
 };
-
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 const std::string kDefault = std::string(COURIER_SOURCE_DIR) + "/scenarios/default.yaml";
 
@@ -311,7 +295,7 @@ TEST_CASE("plan gives every scheduler a schedule for abstract and grid scenarios
       "tour_profile: {optimal_length: 40.0, lambda: 0.25, exchange_time: 0.2}\n");
   for (const char* scheduler : {"none", "plan-first", "greedy", "pr1", "pr2", "pr3"}) {
     CAPTURE(scheduler);
-    TempFile g(std::string(read_text(f.path)).replace(11, 3, scheduler));
+    TempFile g(std::string(read_file(f.path)).replace(11, 3, scheduler));
     const Result r = run_courier({"plan", g.str(), "--json"});
     REQUIRE(r.status == 0);
     const auto j = nlohmann::json::parse(r.out);

@@ -12,30 +12,15 @@
 #include <string>
 #include <vector>
 
+#include "cli_support.hpp"
 #include "tools/app.hpp"
 #include "tools/profile_yaml.hpp"
 
 namespace {
 
-struct Result {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-Result run_courier(std::vector<std::string> args) {
-  args.insert(args.begin(), "courier");
-  std::ostringstream out, err;
-  const int status = courier::courier_main(args, out, err);
-  return {status, out.str(), err.str()};
-}
-
-std::string read(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using courier::testing::read_file;
+using courier::testing::Result;
+using courier::testing::run_courier;
 
 // A scratch folder that removes itself.
 struct Scratch {
@@ -76,7 +61,7 @@ TEST_CASE("compare writes one CSV row per trial and scheduler, predicted and sim
   Scratch s;
   const Result r = run_courier(with(kCompare, {"--csv", s / "out.csv"}));
   REQUIRE(r.status == 0);
-  const auto rows = lines(read(s / "out.csv"));
+  const auto rows = lines(read_file(s / "out.csv"));
   REQUIRE(rows.size() == 1 + 6 * 5);
   CHECK(rows[0] == "trial,scenario,seed,scheduler,predicted,simulated");
   CHECK(rows[1].rfind("0,standard,11,none,", 0) == 0);
@@ -102,7 +87,7 @@ TEST_CASE("compare gives the same bytes on 1 and 3 threads") {
   const Result three = run_courier(with(kCompare, {"--threads", "3", "--csv", s / "3.csv"}));
   REQUIRE(one.status == 0);
   REQUIRE(three.status == 0);
-  CHECK(read(s / "1.csv") == read(s / "3.csv"));
+  CHECK(read_file(s / "1.csv") == read_file(s / "3.csv"));
   CHECK(lines(one.out).size() == lines(three.out).size());
   CHECK(lines(one.out).front() == lines(three.out).front());
 }
@@ -123,7 +108,7 @@ TEST_CASE("three compare shards merged equal the single run, byte for byte") {
   args.push_back("--csv");
   args.push_back(s / "merged.csv");
   REQUIRE(run_courier(args).status == 0);
-  CHECK(read(s / "merged.csv") == read(s / "single.csv"));
+  CHECK(read_file(s / "merged.csv") == read_file(s / "single.csv"));
   // A missing shard is an error, not a smaller result.
   args = with(kCompare, {"--merge", s / "part1", s / "part3", "--csv", s / "bad.csv"});
   const Result missing = run_courier(args);
@@ -151,7 +136,7 @@ TEST_CASE("an interrupted compare resumes from its journal and recomputes nothin
   // What an interrupted run leaves: the journal of the first trials. Made
   // from shard 1 of 2, with one value marked so we can see it was reused.
   REQUIRE(run_courier(with(kCompare, {"--shard", "1/2", "--csv", s / "half"})).status == 0);
-  std::string journal = read(s / "half");
+  std::string journal = read_file(s / "half");
   journal.replace(journal.find("shard: 1/2"), 10, "shard: 1/1");
   const std::size_t tab = journal.find("\n0\t") + 3;
   const std::size_t space = journal.find(' ', tab);
@@ -160,11 +145,11 @@ TEST_CASE("an interrupted compare resumes from its journal and recomputes nothin
   std::ofstream(s / "resumed.csv.partial") << journal << "4\tunfinished li";
   const Result r = run_courier(with(kCompare, {"--csv", s / "resumed.csv"}));
   REQUIRE(r.status == 0);
-  std::string expected = read(s / "full.csv");
+  std::string expected = read_file(s / "full.csv");
   const std::size_t at = expected.find(first_value);
   REQUIRE(at != std::string::npos);
   expected.replace(at, first_value.size(), "12345.5");
-  CHECK(read(s / "resumed.csv") == expected);  // journaled trials reused, the rest computed
+  CHECK(read_file(s / "resumed.csv") == expected);  // journaled trials reused, the rest computed
   CHECK_FALSE(std::filesystem::exists(s / "resumed.csv.partial"));
 }
 
@@ -174,10 +159,10 @@ TEST_CASE("compare's plots are whole SVG files with their gnuplot scripts") {
       run_courier({"compare", "--trials", "3", "--schedulers", "none,pr1", "--plots", s / "plots"});
   REQUIRE(r.status == 0);
   for (const char* name : {"predicted-vs-simulated", "schedule"}) {
-    const std::string svg = read(s / (std::string("plots/") + name + ".svg"));
+    const std::string svg = read_file(s / (std::string("plots/") + name + ".svg"));
     CHECK(svg.rfind("<?xml", 0) == 0);
     CHECK(svg.find("</svg>") != std::string::npos);
-    CHECK(read(s / (std::string("plots/") + name + ".gp")).find("plot ") != std::string::npos);
+    CHECK(read_file(s / (std::string("plots/") + name + ".gp")).find("plot ") != std::string::npos);
   }
   for (const auto& f : std::filesystem::directory_iterator(s.dir / "plots"))
     CHECK(f.path().string().find(".tmp.") == std::string::npos);
@@ -235,7 +220,7 @@ TEST_CASE("calibrate: same profile for any thread count and for merged shards") 
   REQUIRE(run_courier(with(base, {"--threads", "1", "--out", s / "one.yaml"})).status == 0);
   const Result two = run_courier(with(base, {"--threads", "2", "--out", s / "two.yaml"}));
   REQUIRE(two.status == 0);
-  CHECK(read(s / "one.yaml") == read(s / "two.yaml"));
+  CHECK(read_file(s / "one.yaml") == read_file(s / "two.yaml"));
   CHECK(two.out.find("+-") != std::string::npos);  // intervals in the table
   for (int i = 1; i <= 2; ++i)
     REQUIRE(run_courier(with(base, {"--shard", std::to_string(i) + "/2", "--out",
@@ -244,7 +229,7 @@ TEST_CASE("calibrate: same profile for any thread count and for merged shards") 
   REQUIRE(
       run_courier(with(base, {"--merge", s / "p2", s / "p1", "--out", s / "merged.yaml"})).status ==
       0);
-  CHECK(read(s / "merged.yaml") == read(s / "one.yaml"));
+  CHECK(read_file(s / "merged.yaml") == read_file(s / "one.yaml"));
   // The written profile loads, with the mean cost of a complete plan below
   // the cap and the paper's form recorded beside it.
   const courier::ProfileFile file = courier::load_profile_file(s / "one.yaml");

@@ -9,19 +9,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli_support.hpp"
 #include "tools/app.hpp"
 
 namespace {
 
+using courier::testing::read_file;
+
 const std::filesystem::path kDir =
     std::filesystem::path(COURIER_SOURCE_DIR) / "scenarios/regression";
-
-std::string read(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string run(const std::vector<std::string>& args) {
   std::ostringstream out, err;
@@ -41,7 +37,7 @@ TEST_CASE("every regression scenario reproduces its pinned output byte for byte"
     const auto expected = std::filesystem::path(entry.path()).replace_extension(".expected.json");
     CAPTURE(entry.path().string());
     REQUIRE(std::filesystem::exists(expected));
-    CHECK(run({"run", entry.path().string(), "--json"}) == read(expected));
+    CHECK(run({"run", entry.path().string(), "--json"}) == read_file(expected));
     ++checked;
   }
   CHECK(checked >= 8);
@@ -51,9 +47,9 @@ TEST_CASE("the arena scenario reproduces its pinned trace, and traces do not dep
   const auto trace = std::filesystem::temp_directory_path() /
                      ("courier_regression_" + std::to_string(::getpid()) + ".jsonl");
   run({"run", (kDir / "arena.yaml").string(), "--trace", trace.string()});
-  const std::string first = read(trace);
-  CHECK(first == read(kDir / "arena.trace.jsonl"));
+  const std::string first = read_file(trace);
+  CHECK(first == read_file(kDir / "arena.trace.jsonl"));
   run({"run", (kDir / "arena.yaml").string(), "--trace", trace.string()});
-  CHECK(read(trace) == first);
+  CHECK(read_file(trace) == first);
   std::filesystem::remove(trace);
 }

@@ -13,15 +13,13 @@
 #include <string>
 #include <vector>
 
+#include "cli_support.hpp"
 #include "tools/app.hpp"
 
 namespace {
 
-struct Result {
-  int status;
-  std::string out;
-  std::string err;
-};
+using courier::testing::Result;
+using courier::testing::run_courier;
 
 const std::string kDefault = std::string(COURIER_SOURCE_DIR) + "/scenarios/default.yaml";
 
@@ -38,14 +36,6 @@ struct TempFile {
   ~TempFile() { std::filesystem::remove(path); }
   std::string str() const { return path.string(); }
 };
-
-Result run_courier(std::vector<std::string> args) {
-  args.insert(args.begin(), "courier");
-  std::ostringstream out;
-  std::ostringstream err;
-  const int status = courier::courier_main(args, out, err);
-  return {status, out.str(), err.str()};
-}
 
 // `courier step SCENARIO --commands FILE [extra...]` with `commands` in FILE.
 Result step(const std::string& commands, std::vector<std::string> extra = {},

@@ -11,18 +11,15 @@ endif()
 
 set(courier_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
   -fno-sanitize-recover=all)
-foreach(lib courier_world courier_scheduling courier_planners)
+foreach(lib courier_world courier_scheduling courier_planners courier_io courier_scenario)
   target_compile_options(${lib} PRIVATE ${courier_fuzz_flags})
 endforeach()
 
-# The loaders alone, not all of courier_cli: the fuzzers need nothing else,
-# and the rest of the CLI need not compile with clang.
-add_library(courier_fuzz_entries STATIC entries.cpp
-  ${PROJECT_SOURCE_DIR}/tools/yaml_reader.cpp
-  ${PROJECT_SOURCE_DIR}/tools/scenario.cpp
-  ${PROJECT_SOURCE_DIR}/tools/profile_yaml.cpp)
+# The loaders' layer alone (tools/scenario), not the CLI: the fuzzers need
+# nothing else.
+add_library(courier_fuzz_entries STATIC entries.cpp)
 target_include_directories(courier_fuzz_entries PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(courier_fuzz_entries PUBLIC courier::world courier::scheduling yaml-cpp)
+target_link_libraries(courier_fuzz_entries PUBLIC courier::scenario)
 target_compile_options(courier_fuzz_entries PRIVATE ${courier_fuzz_flags})
 courier_warnings(courier_fuzz_entries)
 

@@ -7,8 +7,8 @@
 
 #include "sim/input_error.hpp"
 #include "sim/map_file.hpp"
-#include "tools/profile_yaml.hpp"
-#include "tools/scenario.hpp"
+#include "tools/scenario/profile_yaml.hpp"
+#include "tools/scenario/scenario.hpp"
 
 namespace courier::fuzz {
 namespace {

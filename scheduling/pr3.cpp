@@ -123,13 +123,9 @@ Schedule pr3(const PathProfile& profile, std::span<const double> legs, const Tou
   for (std::size_t i = 0; i < k; ++i) {
     const std::size_t rest = k - i;
     const std::size_t n = rest + 1;
-    if (i > 0) {  // i = 0 is Pr-II: an uncalibrated lambda(k + 1) is an error
-      try {
-        tour.lambda_for(n);
-      } catch (const std::invalid_argument&) {
-        continue;  // this suffix size was never calibrated: not an option
-      }
-    }
+    // i = 0 is Pr-II: an uncalibrated lambda(k + 1) is an error (lambda_for
+    // throws below). A later suffix size never calibrated is not an option.
+    if (i > 0 && !tour.calibrated_for(n)) continue;
     if (!(suffix_length[i] > tour.optimal_length())) continue;  // nothing to improve
     const std::vector<double> unit(rest, 1.0);
     Suffix s{};

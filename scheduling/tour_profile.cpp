@@ -53,9 +53,13 @@ TourProfile::TourProfile(double optimal_length, std::vector<LambdaPoint> lambda_
   }
 }
 
+bool TourProfile::calibrated_for(std::size_t n) const {
+  return table_.empty() || (n >= table_.front().n && n <= table_.back().n);
+}
+
 double TourProfile::lambda_for(std::size_t n) const {
   if (table_.empty()) return lambda_;
-  if (n < table_.front().n || n > table_.back().n)
+  if (!calibrated_for(n))
     throw std::invalid_argument("no lambda for n = " + std::to_string(n) + ": calibrated for " +
                                 std::to_string(table_.front().n) + ".." +
                                 std::to_string(table_.back().n));

@@ -34,7 +34,9 @@ class TourProfile {
   double optimal_length() const { return optimal_length_; }
   double exchange_time() const { return exchange_time_; }
   const std::vector<LambdaPoint>& lambda_table() const { return table_; }  // empty: constant
-  // Throws std::invalid_argument outside the calibrated range.
+  // Whether lambda(n) was calibrated (always, with one lambda for every n).
+  bool calibrated_for(std::size_t n) const;
+  // Throws std::invalid_argument outside the calibrated range (!calibrated_for(n)).
   double lambda_for(std::size_t n) const;
 
   // g(t) for a tour of n locations and initial length initial_length.

@@ -120,48 +120,6 @@ void parse_dimension(std::string_view line, int line_number, const std::string& 
   slot = static_cast<int>(*value);
 }
 
-std::string read_file(const std::string& path, const char* what) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (status.type() == fs::file_type::not_found) {
-    throw InputError(path, 0, 0, std::string("no such ") + what);
-  }
-  if (ec) throw InputError(path, 0, 0, std::string("cannot open ") + what + ": " + ec.message());
-  if (fs::is_directory(status)) {
-    throw InputError(path, 0, 0, std::string("is a directory, expected a ") + what);
-  }
-  if (fs::is_character_file(status) || fs::is_block_file(status)) {
-    throw InputError(path, 0, 0, std::string("is a device, expected a ") + what);
-  }
-  // No valid file comes near this; refuse before reading gigabytes.
-  constexpr std::uintmax_t kMaxBytes = 2 * kMaxGridCells;
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (!ec && size > kMaxBytes) {
-    throw InputError(path, 0, 0,
-                     "file has " + std::to_string(size) + " bytes, more than any valid " + what +
-                         " (limit " + std::to_string(kMaxBytes) + ")");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(path, 0, 0,
-                     std::string("cannot open ") + what + " for reading: " + std::strerror(errno));
-  }
-  // Capped too: a device or pipe (/dev/zero) has no size to check above.
-  std::string text;
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    text.append(buffer, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxBytes) {
-      throw InputError(
-          path, 0, 0,
-          std::string(what) + " exceeds the limit of " + std::to_string(kMaxBytes) + " bytes");
-    }
-  }
-  if (in.bad()) throw InputError(path, 0, 0, std::string("cannot read ") + what);
-  return text;
-}
-
 }  // namespace
 
 Grid parse_map(std::string_view text, const std::string& name) {
@@ -238,8 +196,6 @@ Grid parse_map(std::string_view text, const std::string& name) {
   return grid;
 }
 
-Grid load_map(const std::string& path) { return parse_map(read_file(path, "map file"), path); }
-
 std::string format_map(const Grid& grid) {
   std::string out = "type octile\nheight " + std::to_string(grid.height()) + "\nwidth " +
                     std::to_string(grid.width()) + "\nmap\n";
@@ -249,29 +205,6 @@ std::string format_map(const Grid& grid) {
     out += '\n';
   }
   return out;
-}
-
-void save_map(const Grid& grid, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, 0, 0, "cannot open " + tmp + " for writing");
-    const std::string text = format_map(grid);
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw InputError(path, 0, 0, "cannot write " + tmp);
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw InputError(path, 0, 0, "cannot rename " + tmp + " to the map: " + ec.message());
-  }
 }
 
 std::vector<ScenProblem> parse_scen(std::string_view text, const std::string& name) {
@@ -327,10 +260,6 @@ std::vector<ScenProblem> parse_scen(std::string_view text, const std::string& na
     problems.push_back(std::move(p));
   }
   return problems;
-}
-
-std::vector<ScenProblem> load_scen(const std::string& path) {
-  return parse_scen(read_file(path, "scenario file"), path);
 }
 
 }  // namespace courier

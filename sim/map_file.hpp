@@ -15,10 +15,12 @@
 // .scen: "version 1", then one problem per line, 9 TAB-separated fields:
 //     bucket map width height start_x start_y goal_x goal_y optimal_length
 // Trap: optimal_length is the OCTILE length (diagonals sqrt 2, no corner
-// cutting), not our 4-connected distance; see ../shared/data/README.md.
+// cutting), not our 4-connected distance; see tests/data/README.md.
 //
-// Errors are InputErrors naming the file, the line (from 1), the column
-// where one applies, and what was expected.
+// Text in, text out: reading and writing files (capped, devices refused,
+// atomic) is the tool's job, above sim/. Errors are InputErrors naming the
+// file, the line (from 1), the column where one applies, and what was
+// expected.
 #pragma once
 
 #include <string>
@@ -31,14 +33,10 @@ namespace courier {
 
 // `name` is used only in error messages.
 Grid parse_map(std::string_view text, const std::string& name);
-Grid load_map(const std::string& path);
 
 // The .map text of `grid`, writing '.' for free and '@' for blocked cells:
 // parse_map(format_map(g), ...) == g. Precondition: grid is not empty.
 std::string format_map(const Grid& grid);
-// Writes path + ".tmp" and renames it over `path`, so readers never see a
-// half-written map. Throws InputError when the file cannot be written.
-void save_map(const Grid& grid, const std::string& path);
 
 struct ScenProblem {
   int bucket = 0;
@@ -53,6 +51,5 @@ struct ScenProblem {
 // Every problem of a .scen file, in file order. Start and goal are checked
 // to lie inside width x height (not against the map, which is not read).
 std::vector<ScenProblem> parse_scen(std::string_view text, const std::string& name);
-std::vector<ScenProblem> load_scen(const std::string& path);
 
 }  // namespace courier

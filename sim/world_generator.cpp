@@ -87,7 +87,8 @@ World place_locations(Grid grid, int deliveries, Rng& rng) {
     throw InputError("", 0, 0,
                      "world has " + std::to_string(available) +
                          " free cells in its largest component, need " + std::to_string(needed) +
-                         " (a start and " + std::to_string(deliveries) + " deliveries)");
+                         " (a start and " + std::to_string(deliveries) + " deliveries)",
+                     InputError::Kind::world);
   }
   const int label = static_cast<int>(largest - sizes.begin());
   std::vector<Cell> candidates;

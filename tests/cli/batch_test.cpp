@@ -19,8 +19,8 @@
 #include "cli_support.hpp"
 #include "sim/input_error.hpp"
 #include "sim/rng.hpp"
-#include "tools/batch.hpp"
-#include "tools/estimate.hpp"
+#include "tools/experiments/batch.hpp"
+#include "tools/experiments/estimate.hpp"
 
 using namespace courier;
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "tools/app.hpp"
+#include "tools/cli/app.hpp"
 
 namespace courier::testing {
 

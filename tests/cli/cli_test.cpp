@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "cli_support.hpp"
-#include "tools/app.hpp"
-#include "tools/tsplib.hpp"
+#include "tools/cli/app.hpp"
+#include "tools/scenario/tsplib.hpp"
 
 namespace {
 

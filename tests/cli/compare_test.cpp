@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "cli_support.hpp"
-#include "tools/app.hpp"
-#include "tools/profile_yaml.hpp"
+#include "tools/cli/app.hpp"
+#include "tools/scenario/profile_yaml.hpp"
 
 namespace {
 

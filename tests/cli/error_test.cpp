@@ -245,7 +245,7 @@ const BadScenario kBadScenarios[] = {
     {"a missing profile file",
      "world: {width: 8, height: 8}\nprofile: {file: no-such.yaml}\n"
      "deliveries: 2\n",
-     "no-such.yaml", "cannot open"},
+     "no-such.yaml", "no such YAML file"},
     {"a malformed profile file",
      "world: {width: 8, height: 8}\nprofile: {file: bad-profile.yaml}\n"
      "deliveries: 2\n",

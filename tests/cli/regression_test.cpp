@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "cli_support.hpp"
-#include "tools/app.hpp"
+#include "tools/cli/app.hpp"
 
 namespace {
 

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "cli_support.hpp"
-#include "tools/app.hpp"
+#include "tools/cli/app.hpp"
 
 namespace {
 

@@ -1,2 +1,2 @@
-courier_test(astar_test courier::world courier::planners Boost::graph)
-courier_test(tour_test courier::planners courier::cli)
+courier_test(astar_test courier::scenario courier::planners Boost::graph)
+courier_test(tour_test courier::planners courier::scenario)

@@ -31,6 +31,7 @@
 #include "sim/map_file.hpp"
 #include "sim/rng.hpp"
 #include "sim/world_generator.hpp"
+#include "tools/scenario/map_files.hpp"
 
 namespace {
 

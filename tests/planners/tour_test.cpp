@@ -17,7 +17,7 @@
 #include "planners/or_opt.hpp"
 #include "planners/two_opt.hpp"
 #include "sim/input_error.hpp"
-#include "tools/tsplib.hpp"
+#include "tools/scenario/tsplib.hpp"
 
 using namespace courier;
 

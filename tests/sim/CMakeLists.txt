@@ -1,6 +1,6 @@
 courier_test(event_queue_test courier::kernel)
 courier_test(simulation_test courier::kernel)
 courier_test(grid_test courier::world)
-courier_test(map_file_test courier::world)
-courier_test(navigator_test courier::world)
+courier_test(map_file_test courier::scenario)
+courier_test(navigator_test courier::scenario)
 courier_test(execution_test courier::execution courier::scheduling)

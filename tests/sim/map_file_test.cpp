@@ -18,6 +18,7 @@
 #include "sim/input_error.hpp"
 #include "sim/map_file.hpp"
 #include "sim/world_generator.hpp"
+#include "tools/scenario/map_files.hpp"
 
 using namespace courier;
 namespace fs = std::filesystem;

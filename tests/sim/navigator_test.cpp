@@ -20,6 +20,7 @@
 #include "sim/motion_model.hpp"
 #include "sim/rng.hpp"
 #include "sim/world_generator.hpp"
+#include "tools/scenario/map_files.hpp"
 
 using namespace courier;
 

@@ -1,5 +1,5 @@
 # courier's gdb setup: loads the pretty-printers (courier_printers.py, found
-# beside the source file that defines courier_debug_break, i.e. through the
+# in tools/gdb beside the folder of the source file that defines courier_debug_break, i.e. through the
 # program's debug info) and stops at courier_debug_break, which
 # `courier run ... --break-at-event N` / `--break-at-time T` calls.
 # Usage: gdb -x tools/gdb/courier.gdb --args build/debug/courier run SCENARIO --break-at-event 40
@@ -12,7 +12,8 @@ def _courier_gdb_dir():
     try:
         sym = gdb.lookup_global_symbol("courier_debug_break")
         if sym is not None and sym.symtab is not None:
-            candidates.append(os.path.join(os.path.dirname(sym.symtab.fullname()), "gdb"))
+            # tools/runs/debug_break.cpp -> tools/gdb
+            candidates.append(os.path.join(os.path.dirname(os.path.dirname(sym.symtab.fullname())), "gdb"))
     except gdb.error:
         pass
     if os.environ.get("COURIER_SOURCE_DIR"):

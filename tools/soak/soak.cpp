@@ -55,10 +55,10 @@
 #include "sim/input_error.hpp"
 #include "sim/navigator.hpp"
 #include "sim/rng.hpp"
-#include "tools/default_profile.hpp"
-#include "tools/planning.hpp"
-#include "tools/scenario.hpp"
-#include "tools/simulation_setup.hpp"
+#include "tools/runs/planning.hpp"
+#include "tools/runs/prepared_run.hpp"
+#include "tools/scenario/default_profile.hpp"
+#include "tools/scenario/scenario.hpp"
 
 namespace courier::soak {
 namespace {
@@ -160,7 +160,7 @@ bool close(double a, double b) {
   return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b)});
 }
 
-// The default profile a scheduler plans with (tools/planning.cpp's
+// The default profile a scheduler plans with (tools/runs/planning.cpp's
 // scenario_profile): pr2 and pr3 drive the improved tour's legs.
 bool improved_tour(const std::string& scheduler) {
   return scheduler == "pr2" || scheduler == "pr3";
@@ -170,7 +170,7 @@ bool improved_tour(const std::string& scheduler) {
 // its scheduler, as `courier run --scheduler` does), the default profiles
 // and BFS distances between its locations.
 // Speed: the calibrated default profile is re-read from its YAML text on
-// every call (tools/default_profile.cpp), most of a small run's time; with
+// every call (tools/scenario/default_profile.cpp), most of a small run's time; with
 // `prefill` each run gets the very profile scenario_profile() would return
 // as its own. Unprefilled (sampled) runs take the default path itself and
 // check that the two agree (invariant `profile`).

@@ -1,0 +1,227 @@
+// courier compare: N trials under several schedulers, predicted against
+// simulated completion; statistics on stdout, every trial as CSV, plots.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+
+#include "sim/input_error.hpp"
+#include "tools/cli/batch_flags.hpp"
+#include "tools/cli/commands.hpp"
+#include "tools/experiments/comparison.hpp"
+#include "tools/experiments/plot.hpp"
+#include "tools/io/json.hpp"
+#include "tools/io/text_file.hpp"
+#include "tools/runs/planning.hpp"
+#include "tools/runs/prepared_run.hpp"
+
+namespace courier {
+namespace {
+
+struct CompareOptions {
+  std::vector<std::string> scenarios;
+  int trials = 0;  // 0: 200 for the standard scenario, 1 per file
+  std::optional<std::uint64_t> seed;
+  std::string schedulers = "none,plan-first,greedy,pr1,pr2,pr3";
+  std::optional<double> expansion_cost;
+  std::string csv;
+  std::string plots;
+  BatchFlags batch;
+};
+
+ComparisonSetup setup_of(const CompareOptions& o) {
+  ComparisonSetup setup;
+  for (const std::string& file : o.scenarios) setup.templates.push_back(load_scenario(file));
+  if (setup.templates.empty()) setup.templates.push_back(standard_scenario());
+  for (const Scenario& s : setup.templates)
+    if (s.abstract())
+      throw InputError(s.file, 0, 0,
+                       "an abstract scenario (legs, no world) cannot be simulated; compare "
+                       "needs grid scenarios");
+  setup.trials = o.trials > 0 ? o.trials : o.scenarios.empty() ? 200 : 1;
+  setup.seed = o.seed;
+  setup.expansion_cost = o.expansion_cost;
+  std::stringstream list(o.schedulers);
+  std::string name;
+  while (std::getline(list, name, ',')) {
+    try {
+      setup.schedulers.push_back(parse_scheduler_spec(name));
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--schedulers", 0, 0, e.what());
+    }
+  }
+  if (setup.schedulers.empty()) throw InputError("--schedulers", 0, 0, "expected at least one");
+  return setup;
+}
+
+// What determines the records: the templates' content, seeds, costs, schedulers.
+std::string fingerprint(const CompareOptions& o, const ComparisonSetup& setup) {
+  std::string files;
+  for (const std::string& f : o.scenarios) {
+    const std::string text = read_text_file(f, "YAML file", kMaxYamlBytes);
+    files += fmt::format("{}#{:016x},", f, std::hash<std::string>{}(text));
+  }
+  return fmt::format("compare v1 scenarios={} trials={} seed={} cost={} schedulers={}",
+                     files.empty() ? "standard" : files, setup.trials,
+                     o.seed ? std::to_string(*o.seed) : "own",
+                     o.expansion_cost ? fmt::format("{}", *o.expansion_cost) : "own", o.schedulers);
+}
+
+void print_report(const ComparisonSetup& setup, const ComparisonResult& r, std::ostream& out) {
+  const Scenario first = trial_scenario(setup, 0, {"pr1", false});
+  const scheduling::PathProfile profile = scenario_profile(first);
+  const auto& p = profile.breakpoints();
+  const double mean_slope =
+      profile.complete_at() > 0 ? (p.front().y - p.back().y) / profile.complete_at() : 0;
+  out << fmt::format(
+      "{} trials ({} template{}, seeds from {}), expansion cost {} s: profile first slope {:.2f}, "
+      "mean slope to a complete plan (the paper's c) {:.2f}\n\n",
+      trial_count(setup), setup.templates.size(), setup.templates.size() == 1 ? "" : "s",
+      trial_seed(setup, 0), first.expansion_cost, profile.segments() ? profile.slope(0) : 0.0,
+      mean_slope);
+  out << fmt::format("{:<14} {:>18} {:>8} {:>10} {:>16} {:>8} {:>9} {:>7}\n", "scheduler",
+                     "simulated (95% CI)", "sd", "predicted", "bias (95% CI)", "bias %", "MAE",
+                     "MAE %");
+  for (const SchedulerSummary& m : r.summaries)
+    out << fmt::format(
+        "{:<14} {:>10.1f} +- {:<5.1f} {:>8.1f} {:>10.1f} {:>8.1f} +- {:<5.1f} "
+        "{:>+7.1f}% {:>9.1f} {:>6.1f}%\n",
+        m.label, m.simulated.value, m.simulated.half_width, m.simulated_sd, m.predicted.value,
+        m.bias.value, m.bias.half_width, 100 * m.bias_fraction, m.mean_absolute_error,
+        100 * m.mae_fraction);
+  out << fmt::format("\n{:<26} {:>22} {:>9} {:>8}  {}\n", "paired (simulated)",
+                     "mean difference (95%)", "diff %", "wins", "verdict");
+  for (const PairedComparison& c : r.pairs)
+    out << fmt::format("{:<26} {:>12.1f} +- {:<6.1f} {:>+8.1f}% {:>7.1f}%  {}\n",
+                       c.a + " vs " + c.b, c.difference.value, c.difference.half_width,
+                       100 * c.difference_fraction, 100 * c.win_rate,
+                       c.difference.value + c.difference.half_width < 0 ? "better"
+                       : c.no_worse()                                   ? "no worse (within CI)"
+                                                                        : "WORSE");
+}
+
+void write_plots(const CompareOptions& o, const ComparisonSetup& setup, const ComparisonResult& r,
+                 std::ostream& out) {
+  std::filesystem::create_directories(o.plots);
+  // Predicted against simulated, one series per scheduler.
+  std::string blocks, series;
+  double high = 0;
+  for (std::size_t k = 0; k < setup.schedulers.size(); ++k) {
+    std::vector<std::vector<double>> rows;
+    for (std::size_t t = 0; t < r.simulated[k].size(); ++t) {
+      rows.push_back({r.simulated[k][t], r.predicted[k][t]});
+      high = std::max({high, r.simulated[k][t], r.predicted[k][t]});
+    }
+    const std::string name = fmt::format("s{}", k);
+    blocks += data_block(name, rows);
+    series += fmt::format(", ${} using 1:2 with points pt 7 ps 0.5 title '{} (bias {:+.1f}%)'",
+                          name, setup.schedulers[k].label(), 100 * r.summaries[k].bias_fraction);
+  }
+  const std::string scatter = o.plots + "/predicted-vs-simulated.svg";
+  write_svg_plot(scatter,
+                 blocks +
+                     fmt::format("set title 'Predicted against simulated completion ({} trials)'\n"
+                                 "set xlabel 'simulated completion (s)'\n"
+                                 "set ylabel 'predicted completion (s)'\nset grid\n"
+                                 "set key top left\nset xrange [0:{}]\nset yrange [0:{}]\n"
+                                 "plot x with lines lc rgb 'gray' title 'predicted = simulated'",
+                                 trial_count(setup), high * 1.05, high * 1.05) +
+                     series + "\n");
+  // The deliberation schedule of trial 0 (Figure 4): processor slices and
+  // robot legs as planned, and the legs as simulated.
+  SchedulerSpec shown = setup.schedulers.front();
+  for (const SchedulerSpec& s : setup.schedulers)
+    if (s.scheduler == "pr1" && !s.paper_profile) shown = s;
+  const auto run = prepare_run(trial_scenario(setup, 0, shown));
+  run->execution->run();
+  std::vector<std::vector<double>> planning, tour, robot, simulated;
+  for (const auto& slice : run->schedule.processor)
+    (slice.kind == scheduling::SliceKind::tour ? tour : planning)
+        .push_back({slice.start, slice.end, static_cast<double>(slice.leg + 1)});
+  for (std::size_t i = 0; i < run->schedule.legs.size(); ++i)
+    robot.push_back(
+        {run->schedule.legs[i].begin, run->schedule.legs[i].end, static_cast<double>(i + 1)});
+  for (const LegRecord& leg : run->execution->legs()) simulated.push_back({leg.begin, leg.end, 0});
+  for (std::size_t i = 0; i < simulated.size(); ++i) simulated[i][2] = static_cast<double>(i + 1);
+  if (planning.empty()) planning.push_back({0, 0, 0});
+  if (tour.empty()) tour.push_back({0, 0, 0});
+  const std::string gantt = o.plots + "/schedule.svg";
+  const std::string bars =
+      "using 1:({0}):1:2:({0}-0.3):({0}+0.3) with boxxyerror fs solid 0.6 border lc rgb '{1}' "
+      "title '{2}'";
+  write_svg_plot(
+      gantt,
+      data_block("planning", planning) + data_block("tour", tour) + data_block("robot", robot) +
+          data_block("simulated", simulated) +
+          fmt::format("set title '{}, trial 0 (seed {}): predicted {:.1f} s, simulated {:.1f} s'\n",
+                      shown.label(), trial_seed(setup, 0), run->schedule.predicted_completion,
+                      run->execution->simulated_completion()) +
+          "set xlabel 'time (s)'\nset ytics ('simulated robot' 1, 'robot (planned)' 2, "
+          "'processor' 3)\nset yrange [0.3:3.9]\nset grid x\nset key outside bottom center "
+          "horizontal\n"
+          "set style textbox opaque noborder\n" +
+          "plot $planning " + fmt::format(fmt::runtime(bars), 3, "#1f77b4", "path planning (leg)") +
+          ", $tour " + fmt::format(fmt::runtime(bars), 3, "#d62728", "tour improvement") +
+          ", $robot " + fmt::format(fmt::runtime(bars), 2, "#2ca02c", "travel (planned)") +
+          ", $simulated " + fmt::format(fmt::runtime(bars), 1, "#ff7f0e", "travel (simulated)") +
+          ", $robot using (($1+$2)/2):(2):(sprintf('%d', $3)) with labels notitle"
+          ", $simulated using (($1+$2)/2):(1):(sprintf('%d', $3)) with labels notitle"
+          ", $planning using (($1+$2)/2):(3):($2 > $1 ? sprintf('%d', $3) : '') with labels "
+          "notitle\n");
+  out << "wrote " << scatter << " and " << gantt << '\n';
+}
+
+void run_compare(const CompareOptions& o, Streams io) {
+  const ComparisonSetup setup = setup_of(o);
+  const std::string job = fingerprint(o, setup);
+  const std::size_t count = trial_count(setup);
+  const BatchOptions batch = batch_options(o.batch, job, o.csv, io.err, "trials");
+  const auto records = batch_records(
+      o.batch, batch, count, [&](std::size_t t) { return run_trial(setup, t); }, o.csv, io.out);
+  if (!records) return;  // a shard, written
+  const ComparisonResult result = summarise(setup, *records);
+  print_report(setup, result, io.out);
+  if (!o.plots.empty()) write_plots(o, setup, result, io.out);
+  if (!o.csv.empty()) {
+    write_file_atomically(o.csv, comparison_csv(setup, result));
+    io.out << "wrote " << o.csv << '\n';
+  }
+  remove_journal(batch.journal);
+}
+
+}  // namespace
+
+void add_compare_command(CLI::App& app, Streams io) {
+  auto o = std::make_shared<CompareOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "compare",
+      "Simulate trials under several schedulers: predicted against simulated completion, "
+      "paired differences and win rates, every trial as CSV (--csv), plots (--plots)");
+  cmd->add_option("scenarios", o->scenarios,
+                  "Grid scenario YAML files used as templates (default: the standard scenario, "
+                  "64 x 64, p = 0.2, 12 deliveries)");
+  cmd->add_option("--trials", o->trials,
+                  "Trials per template, seeds seed, seed + 1, ... (default 200 for the standard "
+                  "scenario, 1 per file)")
+      ->check(CLI::Range(1, 100000000));
+  cmd->add_option("--seed", o->seed, "Seed of the first trial (default: the template's own)");
+  cmd->add_option("--schedulers", o->schedulers,
+                  "Comma-separated: none, plan-first, greedy, pr1, pr2, pr3; NAME:paper plans "
+                  "with the paper's one-slope fit to the calibrated profile")
+      ->capture_default_str();
+  cmd->add_option("--expansion-cost", o->expansion_cost,
+                  "Seconds per A* expansion for every trial (the planning-cost regime)")
+      ->check(positive_number());
+  cmd->add_option("--csv", o->csv,
+                  "Write every trial here: trial,scenario,seed,scheduler,predicted,simulated "
+                  "(atomically; with --shard, the shard file). An interrupted run resumes from "
+                  "CSV.partial");
+  cmd->add_option("--plots", o->plots,
+                  "Write predicted-vs-simulated.svg and schedule.svg (trial 0) here");
+  add_batch_flags(*cmd, o->batch, "--csv");
+  cmd->callback([o, io] { run_compare(*o, io); });
+}
+
+}  // namespace courier

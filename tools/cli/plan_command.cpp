@@ -1,0 +1,98 @@
+// courier plan SCENARIO.yaml [--json]: the deliberation schedule alone, from
+// the profiles, with no simulation (abstract scenarios: legs, no grid; grid
+// scenarios: the legs of their world's initial tour).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <ostream>
+
+#include "sim/input_error.hpp"
+#include "tools/cli/commands.hpp"
+#include "tools/io/json.hpp"
+#include "tools/runs/planning.hpp"
+#include "tools/scenario/scenario.hpp"
+
+namespace courier {
+namespace {
+
+struct PlanOptions {
+  std::string scenario;
+  bool json = false;
+  int width = 64;
+};
+
+// A text Gantt chart like the paper's Figure 4: per leg, its deliberation
+// slices ('#') and its travel ('-') on one time axis.
+std::string gantt(const scheduling::Schedule& s, int width) {
+  const double horizon = std::max(s.predicted_completion, 1e-12);
+  auto column = [&](double t) {
+    return std::clamp(static_cast<int>(std::lround(t / horizon * width)), 0, width);
+  };
+  std::string out = fmt::format("{:>8} |{}| t = 0 .. {:g}\n", "", std::string(width, ' '), horizon);
+  if (s.tour_improvement > 0) {
+    std::string row(width, ' ');
+    for (const auto& slice : s.processor)
+      if (slice.kind == scheduling::SliceKind::tour)
+        for (int c = column(slice.start);
+             c < std::max(column(slice.end), column(slice.start) + 1) && c < width; ++c)
+          row[c] = '~';
+    out += fmt::format("{:>8} |{}|\n", "tour", row);
+  }
+  for (std::size_t i = 0; i < s.legs.size(); ++i) {
+    std::string row(width, ' ');
+    const auto& leg = s.legs[i];
+    for (int c = column(leg.begin); c < column(leg.end) && c < width; ++c) row[c] = '-';
+    for (const auto& slice : s.processor)
+      if (slice.kind == scheduling::SliceKind::path && slice.leg == i && slice.end > slice.start)
+        for (int c = column(slice.start);
+             c < std::max(column(slice.end), column(slice.start) + 1) && c < width; ++c)
+          row[c] = '#';
+    out += fmt::format("{:>8} |{}|\n", fmt::format("leg {}", i + 1), row);
+  }
+  out += fmt::format("{:>8}  '#' deliberation, '-' travel{}\n", "",
+                     s.tour_improvement > 0 ? ", '~' tour improvement" : "");
+  return out;
+}
+
+void print_plan(std::ostream& out, const scheduling::Schedule& s, int width) {
+  out << fmt::format("scheduler {}: predicted completion {:g}\n", s.scheduler,
+                     s.predicted_completion);
+  if (s.tour_improvement > 0)
+    out << fmt::format("tour improvement {:g} s before path planning\n", s.tour_improvement);
+  if (s.prefix > 0)
+    out << fmt::format("prefix of {} legs planned before tour improvement\n", s.prefix);
+  out << fmt::format("{:>5} {:>10} {:>12} {:>10} {:>10}{}\n", "leg", "distance", "deliberation",
+                     "begin", "end", "");
+  for (std::size_t i = 0; i < s.legs.size(); ++i) {
+    const auto& leg = s.legs[i];
+    out << fmt::format("{:>5} {:>10.4g} {:>12.4g} {:>10.4g} {:>10.4g}{}\n", i + 1, leg.distance,
+                       leg.deliberation, leg.begin, leg.end, leg.expected ? "  (expected)" : "");
+  }
+  out << '\n' << gantt(s, width);
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app, Streams io) {
+  auto o = std::make_shared<PlanOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "plan", "Compute a deliberation schedule from the profiles, without simulating it");
+  cmd->add_option("scenario", o->scenario, "Scenario YAML (abstract: legs; or a grid scenario)")
+      ->required();
+  cmd->add_flag(
+      "--json", o->json,
+      "Print {scheduler, predicted_completion, tour_improvement, legs, processor} as JSON");
+  cmd->add_option("--width", o->width, "Columns of the text Gantt chart")
+      ->check(CLI::Range(10, 1000));
+  cmd->callback([o, io] {
+    const Scenario s = load_scenario(o->scenario);
+    const scheduling::Schedule schedule = plan_scenario(s);
+    if (o->json)
+      io.out << schedule_json(schedule).dump() << '\n';
+    else
+      print_plan(io.out, schedule, o->width);
+  });
+}
+
+}  // namespace courier

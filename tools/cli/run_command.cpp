@@ -1,0 +1,70 @@
+// courier run SCENARIO.yaml: predict with the scenario's scheduler, then
+// simulate the schedule in the kernel and compare.
+#include <ostream>
+#include <sstream>
+
+#include "sim/input_error.hpp"
+#include "tools/cli/commands.hpp"
+#include "tools/io/json.hpp"
+#include "tools/io/text_file.hpp"
+#include "tools/runs/debug_break.hpp"
+#include "tools/runs/prepared_run.hpp"
+#include "tools/scenario/scenario.hpp"
+
+namespace courier {
+namespace {
+
+struct RunOptions {
+  std::string scenario;
+  bool json = false;
+  std::string trace;
+  std::optional<std::uint64_t> seed;
+  std::string scheduler;
+  DebugBreakAt break_at;
+};
+
+std::string trace_line(const TraceEntry& t) {
+  return Json{{"event", t.number}, {"time", t.time},           {"kind", to_string(t.kind)},
+              {"leg", t.leg},      {"robot", to_json(t.cell)}, {"detail", t.detail}}
+      .dump();
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, Streams io) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* run = app.add_subcommand(
+      "run",
+      "Schedule deliberation for a scenario, simulate it, and compare predicted with simulated");
+  run->add_option("scenario", o->scenario, "Grid scenario YAML file")->required();
+  run->add_flag("--json", o->json, "Print one JSON object (the plan plus the simulated figures)");
+  run->add_option("--trace", o->trace, "Write every event to FILE.jsonl, one JSON object a line");
+  run->add_option("--seed", o->seed, "Override the scenario's seed");
+  run->add_option("--scheduler", o->scheduler, "Override the scenario's scheduler")
+      ->check(CLI::IsMember({"none", "plan-first", "greedy", "pr1", "pr2", "pr3"}));
+  add_debug_break_options(*run, o->break_at);
+  run->callback([o, io] {
+    Scenario s = load_scenario(o->scenario);
+    if (o->seed) s.seed = *o->seed;
+    if (!o->scheduler.empty()) s.scheduler = o->scheduler;
+    const auto prepared = prepare_run(std::move(s));
+    std::ostringstream trace;
+    TraceSink sink;
+    if (!o->trace.empty()) sink = [&trace](const TraceEntry& t) { trace << trace_line(t) << '\n'; };
+    DebugBreak debug(o->break_at, *prepared->execution, &prepared->schedule);
+    if (o->break_at.any()) sink = debug.wrap(std::move(sink));
+    if (sink) prepared->execution->set_trace(std::move(sink));
+    prepared->execution->run();
+    if (!o->trace.empty()) write_file_atomically(o->trace, trace.str());
+    if (const std::string missed = debug.unreached(); !missed.empty())
+      io.err << "courier: never reached " << missed << '\n';
+    if (o->json)
+      io.out << run_json(*prepared).dump() << '\n';
+    else
+      io.out << run_summary(*prepared);
+    if (!prepared->execution->violations().empty())
+      throw std::runtime_error("the simulation violated its invariants (see above)");
+  });
+}
+
+}  // namespace courier

@@ -1,0 +1,338 @@
+#include "tools/experiments/calibration.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "planners/astar.hpp"
+#include "planners/held_karp.hpp"
+#include "planners/or_opt.hpp"
+#include "planners/two_opt.hpp"
+#include "sim/grid_environment.hpp"
+#include "sim/rng.hpp"
+#include "sim/world_generator.hpp"
+#include "tools/experiments/batch.hpp"
+
+namespace courier {
+namespace {
+
+int legs_per_world(const PathCalibrationOptions& o) { return o.locations_per_world - 1; }
+
+// Per-world sums, in record order.
+struct PathSums {
+  double legs = 0, distance = 0, planned = 0, fallback_time = 0, fallback_cells = 0;
+  double expansions = 0, ratio_sum = 0, ratio_sq = 0;
+  std::vector<double> time, complete;
+  static constexpr std::size_t fixed = 8;
+
+  std::vector<double> values() const {
+    std::vector<double> v{legs,           distance,   planned,   fallback_time,
+                          fallback_cells, expansions, ratio_sum, ratio_sq};
+    v.insert(v.end(), time.begin(), time.end());
+    v.insert(v.end(), complete.begin(), complete.end());
+    return v;
+  }
+  static PathSums from(const std::vector<double>& v, std::size_t budgets) {
+    if (v.size() != fixed + 2 * budgets) throw std::invalid_argument("path record of wrong size");
+    PathSums s;
+    s.legs = v[0], s.distance = v[1], s.planned = v[2], s.fallback_time = v[3];
+    s.fallback_cells = v[4], s.expansions = v[5], s.ratio_sum = v[6], s.ratio_sq = v[7];
+    s.time.assign(v.begin() + fixed, v.begin() + static_cast<long>(fixed + budgets));
+    s.complete.assign(v.begin() + static_cast<long>(fixed + budgets), v.end());
+    return s;
+  }
+};
+
+// The deliveries in the order of 2-opt's local optimum from the random order.
+std::vector<Cell> two_opt_order(Cell start, const std::vector<Cell>& deliveries) {
+  const int n = static_cast<int>(deliveries.size()) + 1;
+  auto city = [&](int i) { return i == 0 ? start : deliveries[static_cast<std::size_t>(i - 1)]; };
+  const DistanceMatrix d =
+      DistanceMatrix::from(n, [&](int i, int j) { return manhattan(city(i), city(j)); });
+  Tour initial(n);
+  for (int i = 0; i < n; ++i) initial[i] = i;
+  TwoOpt<DistanceMatrix> search(d, initial, TourKind::open);
+  search.step(std::numeric_limits<std::uint64_t>::max());
+  std::vector<Cell> order;
+  for (int i : search.best())
+    if (i != 0) order.push_back(city(i));
+  return order;
+}
+
+}  // namespace
+
+std::size_t path_units(const PathCalibrationOptions& o) {
+  const auto per = static_cast<std::size_t>(legs_per_world(o));
+  return (static_cast<std::size_t>(o.legs) + per - 1) / per;
+}
+
+std::string measure_path_unit(const PathCalibrationOptions& o, std::size_t world_index) {
+  const std::size_t m = o.expansions_per_cell.size();
+  const int per = legs_per_world(o);
+  const int legs = std::min(per, o.legs - static_cast<int>(world_index) * per);
+  PathSums s;
+  s.time.assign(m, 0.0);
+  s.complete.assign(m, 0.0);
+  const std::size_t step_limit = static_cast<std::size_t>(o.width) * o.height * 64;
+  World w = random_world(o.width, o.height, o.density, per, o.seed * 1000003 + world_index);
+  if (o.improved_order) w.deliveries = two_opt_order(w.start, w.deliveries);
+  const GridEnvironment env(w.grid);
+  Cell from = w.start;
+  for (int leg = 0; leg < legs; ++leg) {
+    const Cell to = w.deliveries[static_cast<std::size_t>(leg)];
+    const double d = manhattan(from, to);
+    s.distance += d;
+    s.legs += 1;
+    // One search, resumed budget after budget: the same as separate runs.
+    AStar<GridEnvironment> search(env, from, to);
+    for (std::size_t j = 0; j < m; ++j) {
+      const double target = std::floor(o.expansions_per_cell[j] * d);
+      const auto budget = static_cast<std::uint64_t>(std::min(target, 1e15));
+      if (budget > search.work_done()) search.step(budget - search.work_done());
+      const std::vector<Cell> path = search.best_path();
+      const Cell end = path.empty() ? from : path.back();
+      const NavigatorRun rest = navigate(w.grid, end, to, o.navigator, step_limit);
+      const double prefix = path.empty() ? 0 : static_cast<double>(path.size() - 1);
+      const double unplanned = o.motion.unplanned_time(rest.steps, rest.wall_steps, o.speed);
+      s.time[j] += prefix / o.speed + unplanned;
+      if (search.outcome() == Outcome::complete) s.complete[j] += 1;
+      if (j == 0) {
+        s.fallback_time += unplanned;
+        s.fallback_cells += static_cast<double>(rest.steps);
+      }
+    }
+    search.step(std::numeric_limits<std::uint64_t>::max());
+    s.planned += static_cast<double>(search.best_path().size() - 1);
+    const double e = static_cast<double>(search.work_done());
+    s.expansions += e;
+    const double ratio = e / std::max(d, 1.0);
+    s.ratio_sum += ratio;
+    s.ratio_sq += ratio * ratio;
+    from = to;
+  }
+  return format_numbers(s.values());
+}
+
+PathCalibration reduce_path_units(const PathCalibrationOptions& o,
+                                  const std::vector<std::string>& records) {
+  const std::size_t m = o.expansions_per_cell.size();
+  std::vector<PathSums> units;
+  for (const auto& r : records) units.push_back(PathSums::from(parse_numbers(r), m));
+  auto column = [&](auto field) {
+    std::vector<double> v;
+    for (const auto& u : units) v.push_back(field(u));
+    return v;
+  };
+  const std::vector<double> distance = column([](const PathSums& u) { return u.distance; });
+  const std::vector<double> time_scaled =
+      column([&](const PathSums& u) { return u.distance / o.speed; });
+  PathCalibration c;
+  c.expansions_per_cell = o.expansions_per_cell;
+  c.worlds = static_cast<int>(units.size());
+  double legs = 0, ratio_sum = 0, ratio_sq = 0;
+  for (const auto& u : units) {
+    c.total_distance += u.distance;
+    legs += u.legs;
+    ratio_sum += u.ratio_sum;
+    ratio_sq += u.ratio_sq;
+  }
+  c.legs = static_cast<int>(legs);
+  for (std::size_t j = 0; j < m; ++j) {
+    c.travel_per_cell.push_back(
+        ratio_of_means(column([j](const PathSums& u) { return u.time[j]; }), distance));
+    double complete = 0;
+    for (const auto& u : units) complete += u.complete[j];
+    c.complete_fraction.push_back(complete / legs);
+  }
+  c.planned_ratio = ratio_of_means(column([](const PathSums& u) { return u.planned; }), distance);
+  c.unplanned_ratio =
+      ratio_of_means(column([](const PathSums& u) { return u.fallback_time; }), time_scaled);
+  c.unplanned_length_ratio =
+      ratio_of_means(column([](const PathSums& u) { return u.fallback_cells; }), distance);
+  c.expansions_ratio =
+      ratio_of_means(column([](const PathSums& u) { return u.expansions; }), distance);
+  const double mean_ratio = ratio_sum / legs;
+  c.expansions_cv =
+      std::sqrt(std::max(0.0, ratio_sq / legs - mean_ratio * mean_ratio)) / mean_ratio;
+  return c;
+}
+
+PathCalibration calibrate_path_profile(const PathCalibrationOptions& o) {
+  std::vector<std::string> records;
+  for (std::size_t w = 0; w < path_units(o); ++w) records.push_back(measure_path_unit(o, w));
+  return reduce_path_units(o, records);
+}
+
+scheduling::PathProfile convex_profile(const PathCalibration& c, double expansion_cost) {
+  std::vector<scheduling::Breakpoint> points;
+  for (std::size_t j = 0; j < c.expansions_per_cell.size(); ++j)
+    points.push_back({c.expansions_per_cell[j] * expansion_cost, c.travel_per_cell[j].value});
+  // Lower convex hull (Andrew's monotone chain, lower part), then keep only
+  // the strictly falling part.
+  std::vector<scheduling::Breakpoint> hull;
+  for (const auto& p : points) {
+    while (hull.size() >= 2) {
+      const auto& a = hull[hull.size() - 2];
+      const auto& b = hull.back();
+      const double cross = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+      if (cross <= 0)
+        hull.pop_back();
+      else
+        break;
+    }
+    hull.push_back(p);
+  }
+  std::vector<scheduling::Breakpoint> falling{hull.front()};
+  for (std::size_t i = 1; i < hull.size(); ++i)
+    if (hull[i].y < falling.back().y - 1e-12) falling.push_back(hull[i]);
+  return scheduling::PathProfile::piecewise(falling).with_complete_at(c.expansions_ratio.value *
+                                                                      expansion_cost);
+}
+
+scheduling::PathProfile paper_profile(const PathCalibration& c, double expansion_cost,
+                                      double speed) {
+  return scheduling::PathProfile::paper(c.planned_ratio.value, c.unplanned_ratio.value,
+                                        c.expansions_ratio.value * expansion_cost, speed);
+}
+
+}  // namespace courier
+
+namespace courier {
+
+namespace {
+
+// Least-squares lambda of F(k) = 1 - e^{-lambda k} over the pooled curve,
+// by golden-section search (the squared error is unimodal in lambda).
+double fit_lambda(const std::vector<double>& fraction) {
+  auto error = [&](double lambda) {
+    double e = 0;
+    for (std::size_t k = 0; k < fraction.size(); ++k) {
+      const double r = fraction[k] - (1 - std::exp(-lambda * static_cast<double>(k)));
+      e += r * r;
+    }
+    return e;
+  };
+  double lo = 1e-4, hi = 5.0;
+  for (int it = 0; it < 200; ++it) {
+    const double m1 = lo + (hi - lo) * 0.381966, m2 = hi - (hi - lo) * 0.381966;
+    if (error(m1) < error(m2))
+      hi = m2;
+    else
+      lo = m1;
+  }
+  return (lo + hi) / 2;
+}
+
+int locations_of(const TourCalibrationOptions& o, std::size_t unit) {
+  return o.min_locations + static_cast<int>(unit / static_cast<std::size_t>(o.trials));
+}
+
+// The best of several local searches (2-opt's own optimum included): a
+// reference beyond Held-Karp's reach.
+template <class D>
+double reference_length(const D& d, int n, double two_opt_optimum, std::uint64_t seed) {
+  double best = two_opt_optimum;
+  Rng rng(seed);
+  for (int start = 0; start < 8; ++start) {
+    Tour tour(n);
+    for (int i = 0; i < n; ++i) tour[i] = i;
+    std::vector<int> rest(tour.begin() + 1, tour.end());
+    rng.shuffle(rest);
+    std::copy(rest.begin(), rest.end(), tour.begin() + 1);
+    OrOpt<D> search(d, tour, TourKind::open, {.neighbours = n - 1});
+    search.step(std::numeric_limits<std::uint64_t>::max());
+    best = std::min(best, search.best_length());
+  }
+  return best;
+}
+
+}  // namespace
+
+std::size_t tour_units(const TourCalibrationOptions& o) {
+  return static_cast<std::size_t>(o.max_locations - o.min_locations + 1) *
+         static_cast<std::size_t>(o.trials);
+}
+
+// Record: n, optimum (or reference), then the length after 0, 1, ... exchanges.
+std::string measure_tour_unit(const TourCalibrationOptions& o, std::size_t unit) {
+  const int n = locations_of(o, unit);
+  const auto t = static_cast<std::uint64_t>(unit % static_cast<std::size_t>(o.trials));
+  const std::uint64_t seed = o.seed * 7919 + static_cast<std::uint64_t>(n) * 100003 + t;
+  const World w = random_world(o.width, o.height, o.density, n - 1, seed);
+  auto city = [&](int i) {
+    return i == 0 ? w.start : w.deliveries[static_cast<std::size_t>(i - 1)];
+  };
+  const DistanceMatrix d =
+      DistanceMatrix::from(n, [&](int i, int j) { return manhattan(city(i), city(j)); });
+  Tour initial(n);
+  for (int i = 0; i < n; ++i) initial[i] = i;  // the random draw order is the random tour
+  TwoOpt<DistanceMatrix> search(d, initial, TourKind::open);
+  std::vector<double> lengths{search.best_length()};
+  for (;;) {
+    const std::uint64_t before = search.work_done();
+    const Outcome outcome = search.step(1);
+    if (search.work_done() > before) lengths.push_back(search.best_length());
+    if (outcome == Outcome::complete) break;
+  }
+  const double best = n <= kExactTourMaxLocations
+                          ? held_karp(d, TourKind::open).length
+                          : reference_length(d, n, lengths.back(), seed ^ 0x5eedULL);
+  std::vector<double> record{static_cast<double>(n), best};
+  record.insert(record.end(), lengths.begin(), lengths.end());
+  return format_numbers(record);
+}
+
+std::vector<TourCalibrationRow> reduce_tour_units(const TourCalibrationOptions& o,
+                                                  const std::vector<std::string>& records) {
+  std::vector<TourCalibrationRow> rows;
+  const double area = static_cast<double>(o.width) * o.height;
+  const auto trials = static_cast<std::size_t>(o.trials);
+  for (std::size_t first = 0; first + trials <= records.size(); first += trials) {
+    const int n = locations_of(o, first);
+    std::vector<double> optimal, local, exchanges, scaled;
+    std::vector<std::vector<double>> curves;  // per trial: length after 0, 1, ... exchanges
+    double possible = 0;
+    for (std::size_t u = first; u < first + trials; ++u) {
+      std::vector<double> v = parse_numbers(records[u]);
+      if (v.size() < 3 || v[0] != n) throw std::invalid_argument("malformed tour record");
+      optimal.push_back(v[1]);
+      local.push_back(v.back());
+      exchanges.push_back(static_cast<double>(v.size() - 3));
+      scaled.push_back(std::sqrt(n * area));
+      possible += v[2] - v.back();
+      curves.emplace_back(v.begin() + 2, v.end());
+    }
+    // F(k) pooled over trials (ratio of means), a finished trial staying at
+    // its local optimum, for k up to twice the mean number of exchanges.
+    const Estimate mean_exchanges = mean_of(exchanges);
+    const auto horizon = static_cast<std::size_t>(2 * mean_exchanges.value) + 2;
+    std::vector<double> fraction(horizon, 0.0);
+    for (std::size_t k = 0; k < horizon; ++k) {
+      double gained = 0;
+      for (const auto& c : curves) gained += c.front() - c[std::min(k, c.size() - 1)];
+      fraction[k] = possible > 0 ? gained / possible : 0;
+    }
+    TourCalibrationRow row;
+    row.locations = n;
+    row.exact = n <= kExactTourMaxLocations;
+    row.kappa = ratio_of_means(optimal, scaled);
+    row.limit_kappa = ratio_of_means(local, scaled);
+    row.lambda = fit_lambda(fraction);
+    row.two_opt_ratio = ratio_of_means(local, optimal);
+    row.exchanges = mean_exchanges;
+    row.fraction = std::move(fraction);
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::vector<TourCalibrationRow> calibrate_tour_profile(const TourCalibrationOptions& o) {
+  std::vector<std::string> records;
+  for (std::size_t u = 0; u < tour_units(o); ++u) records.push_back(measure_tour_unit(o, u));
+  return reduce_tour_units(o, records);
+}
+
+}  // namespace courier

@@ -1,0 +1,159 @@
+#include "tools/experiments/comparison.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "tools/experiments/batch.hpp"
+#include "tools/runs/prepared_run.hpp"
+#include "tools/scenario/default_profile.hpp"
+
+namespace courier {
+namespace {
+
+bool is_baseline(const std::string& s) { return s == "none" || s == "plan-first" || s == "greedy"; }
+
+}  // namespace
+
+SchedulerSpec parse_scheduler_spec(const std::string& text) {
+  SchedulerSpec spec;
+  spec.scheduler = text;
+  if (text.size() > 6 && text.substr(text.size() - 6) == ":paper") {
+    spec.scheduler = text.substr(0, text.size() - 6);
+    spec.paper_profile = true;
+  }
+  for (const char* known : {"none", "plan-first", "greedy", "pr1", "pr2", "pr3"})
+    if (spec.scheduler == known) return spec;
+  throw std::invalid_argument("unknown scheduler `" + text +
+                              "`: expected none, plan-first, greedy, pr1, pr2 or pr3, "
+                              "optionally with :paper");
+}
+
+Scenario standard_scenario() {
+  Scenario s;
+  s.file = "(standard scenario)";
+  s.name = "standard";
+  s.world = WorldSpec{};  // 64 x 64, p = 0.2
+  s.delivery_count = 12;
+  return s;
+}
+
+std::size_t trial_count(const ComparisonSetup& setup) {
+  return setup.templates.size() * static_cast<std::size_t>(setup.trials);
+}
+
+std::uint64_t trial_seed(const ComparisonSetup& setup, std::size_t trial) {
+  const auto per = static_cast<std::size_t>(setup.trials);
+  const Scenario& t = setup.templates[trial / per];
+  return setup.seed.value_or(t.seed) + trial % per;
+}
+
+Scenario trial_scenario(const ComparisonSetup& setup, std::size_t trial,
+                        const SchedulerSpec& spec) {
+  Scenario s = setup.templates[trial / static_cast<std::size_t>(setup.trials)];
+  s.seed = trial_seed(setup, trial);
+  s.scheduler = spec.scheduler;
+  if (setup.expansion_cost) s.expansion_cost = *setup.expansion_cost;
+  if (spec.paper_profile) s.profile = default_paper_profile(s.expansion_cost, s.speed);
+  return s;
+}
+
+std::string run_trial(const ComparisonSetup& setup, std::size_t trial) {
+  std::string record;
+  for (const SchedulerSpec& spec : setup.schedulers) {
+    const auto run = prepare_run(trial_scenario(setup, trial, spec));
+    run->execution->run();
+    if (!run->execution->violations().empty())
+      throw std::runtime_error(
+          fmt::format("trial {} ({}): the simulation violated its invariants: {}", trial,
+                      spec.label(), run->execution->violations().front()));
+    record += fmt::format("{}{} {}", record.empty() ? "" : " ", run->schedule.predicted_completion,
+                          run->execution->simulated_completion());
+  }
+  return record;
+}
+
+ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::string>& records) {
+  const std::size_t k = setup.schedulers.size();
+  ComparisonResult r;
+  r.predicted.assign(k, {});
+  r.simulated.assign(k, {});
+  for (const std::string& record : records) {
+    const std::vector<double> v = parse_numbers(record);
+    if (v.size() != 2 * k) throw std::invalid_argument("trial record of wrong size: " + record);
+    for (std::size_t s = 0; s < k; ++s) {
+      r.predicted[s].push_back(v[2 * s]);
+      r.simulated[s].push_back(v[2 * s + 1]);
+    }
+  }
+  for (std::size_t s = 0; s < k; ++s) {
+    SchedulerSummary m;
+    m.label = setup.schedulers[s].label();
+    m.simulated = mean_of(r.simulated[s]);
+    m.simulated_sd = standard_deviation(r.simulated[s]);
+    m.predicted = mean_of(r.predicted[s]);
+    std::vector<double> error;
+    double absolute = 0;
+    for (std::size_t t = 0; t < r.simulated[s].size(); ++t) {
+      error.push_back(r.predicted[s][t] - r.simulated[s][t]);
+      absolute += std::abs(error.back());
+    }
+    m.bias = mean_of(error);
+    m.mean_absolute_error = error.empty() ? 0 : absolute / static_cast<double>(error.size());
+    m.bias_fraction = m.simulated.value > 0 ? m.bias.value / m.simulated.value : 0;
+    m.mae_fraction = m.simulated.value > 0 ? m.mean_absolute_error / m.simulated.value : 0;
+    r.summaries.push_back(m);
+  }
+  auto index_of = [&](const std::string& label) -> std::optional<std::size_t> {
+    for (std::size_t s = 0; s < k; ++s)
+      if (setup.schedulers[s].label() == label) return s;
+    return std::nullopt;
+  };
+  auto pair = [&](std::size_t a, std::size_t b) {
+    PairedComparison p;
+    p.a = setup.schedulers[a].label();
+    p.b = setup.schedulers[b].label();
+    std::vector<double> diff;
+    double wins = 0;
+    for (std::size_t t = 0; t < r.simulated[a].size(); ++t) {
+      const double d = r.simulated[a][t] - r.simulated[b][t];
+      diff.push_back(d);
+      wins += d < 0 ? 1.0 : d == 0 ? 0.5 : 0.0;
+    }
+    p.difference = mean_of(diff);
+    const double base = r.summaries[b].simulated.value;
+    p.difference_fraction = base > 0 ? p.difference.value / base : 0;
+    p.win_rate = diff.empty() ? 0 : wins / static_cast<double>(diff.size());
+    r.pairs.push_back(p);
+  };
+  for (std::size_t a = 0; a < k; ++a) {
+    const SchedulerSpec& spec = setup.schedulers[a];
+    if (!is_baseline(spec.scheduler) || spec.paper_profile)
+      for (const char* baseline : {"none", "plan-first", "greedy"})
+        if (auto b = index_of(baseline)) pair(a, *b);
+    if (spec.scheduler == "pr2" || spec.scheduler == "pr3")
+      if (auto b = index_of(spec.paper_profile ? "pr1:paper" : "pr1")) pair(a, *b);
+    if (spec.paper_profile)
+      if (auto b = index_of(spec.scheduler)) pair(*b, a);
+  }
+  return r;
+}
+
+std::string comparison_csv(const ComparisonSetup& setup, const ComparisonResult& result) {
+  std::string csv = "trial,scenario,seed,scheduler,predicted,simulated\n";
+  const std::size_t trials = result.simulated.empty() ? 0 : result.simulated.front().size();
+  for (std::size_t t = 0; t < trials; ++t) {
+    const Scenario& s = setup.templates[t / static_cast<std::size_t>(setup.trials)];
+    std::string name = s.name.empty() ? s.file : s.name;
+    for (char& c : name)
+      if (c == ',' || c == '"' || c == '\n') c = '_';
+    for (std::size_t k = 0; k < setup.schedulers.size(); ++k)
+      csv +=
+          fmt::format("{},{},{},{},{},{}\n", t, name, trial_seed(setup, t),
+                      setup.schedulers[k].label(), result.predicted[k][t], result.simulated[k][t]);
+  }
+  return csv;
+}
+
+}  // namespace courier

@@ -1,0 +1,86 @@
+// A comparison of schedulers: trials of scenarios, each simulated under every
+// scheduler, predicted against simulated completion. What `courier compare`
+// computes; a trial is a unit of a batch (tools/batch.hpp), so comparisons
+// run on every core, shard and resume like calibrations.
+//
+// Trial u of a comparison with T trials per template is template u / T with
+// the seed seed0 + u % T (seed0: --seed, else the template's own), so every
+// scheduler sees the same worlds and the differences are paired. A scheduler
+// is named as in scenarios (none, plan-first, greedy, pr1, pr2, pr3), or with
+// ":paper" to plan with the paper's one-slope fit to the calibrated default
+// profile instead of the scenario's (convex) one.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tools/experiments/estimate.hpp"
+#include "tools/scenario/scenario.hpp"
+
+namespace courier {
+
+struct SchedulerSpec {
+  std::string scheduler;
+  bool paper_profile = false;
+  std::string label() const { return paper_profile ? scheduler + ":paper" : scheduler; }
+};
+
+// Throws std::invalid_argument for an unknown name.
+SchedulerSpec parse_scheduler_spec(const std::string& text);
+
+struct ComparisonSetup {
+  std::vector<Scenario> templates;  // the scenario files, or the standard scenario
+  int trials = 200;                 // per template
+  std::optional<std::uint64_t> seed;
+  std::vector<SchedulerSpec> schedulers;
+  std::optional<double> expansion_cost;  // overrides the templates'
+};
+
+// The standard scenario of DESIGN.md: 64 x 64, p = 0.2, 12 deliveries in a
+// random order, the calibrated default profile and planning costs.
+Scenario standard_scenario();
+
+std::size_t trial_count(const ComparisonSetup& setup);
+std::uint64_t trial_seed(const ComparisonSetup& setup, std::size_t trial);
+// The scenario of `trial` as `spec` runs it.
+Scenario trial_scenario(const ComparisonSetup& setup, std::size_t trial, const SchedulerSpec& spec);
+// Record: predicted and simulated completion for each scheduler, in order.
+std::string run_trial(const ComparisonSetup& setup, std::size_t trial);
+
+struct SchedulerSummary {
+  std::string label;
+  Estimate simulated;       // mean completion, CI over trials
+  double simulated_sd = 0;  // spread
+  Estimate predicted;
+  Estimate bias;             // mean(predicted - simulated)
+  double bias_fraction = 0;  // bias / mean simulated
+  double mean_absolute_error = 0;
+  double mae_fraction = 0;  // / mean simulated
+};
+
+// a against b over the same trials.
+struct PairedComparison {
+  std::string a, b;
+  Estimate difference;             // mean(simulated_a - simulated_b): negative is better for a
+  double difference_fraction = 0;  // / mean simulated of b
+  double win_rate = 0;             // trials a < b (ties count half)
+  bool no_worse() const { return difference.value - difference.half_width <= 0; }
+};
+
+struct ComparisonResult {
+  std::vector<std::vector<double>> predicted, simulated;  // [scheduler][trial]
+  std::vector<SchedulerSummary> summaries;
+  std::vector<PairedComparison> pairs;
+};
+
+// Parses the records (index order) and computes the statistics. The pairs:
+// every scheduler against each baseline present (none, plan-first, greedy),
+// pr2 and pr3 against pr1, and every X:paper against X.
+ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::string>& records);
+
+// `trial,scenario,seed,scheduler,predicted,simulated`, one row per trial and scheduler.
+std::string comparison_csv(const ComparisonSetup& setup, const ComparisonResult& result);
+
+}  // namespace courier

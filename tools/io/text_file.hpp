@@ -1,0 +1,30 @@
+// The one way the tool reads and writes files.
+//
+// read_text_file: the whole of a user's file, or an InputError naming it.
+// Devices and directories are refused, and reads are capped, so a mistaken
+// /dev/zero or a huge file can never read forever or exhaust memory.
+// write_file_atomically: a temporary file beside the target, then a rename,
+// so an interrupted run never leaves a half-written file that looks whole.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace courier {
+
+// Caps per kind of file: none valid comes near them.
+inline constexpr std::size_t kMaxYamlBytes = std::size_t{1} << 24;     // 16 MiB
+inline constexpr std::size_t kMaxMapBytes = std::size_t{1} << 27;      // 128 MiB: 2^26 cells
+inline constexpr std::size_t kMaxTsplibBytes = std::size_t{1} << 27;   // 128 MiB
+inline constexpr std::size_t kMaxJournalBytes = std::size_t{1} << 32;  // batch journals, shards
+
+// `what` names the kind in messages ("map file", "YAML file"). Throws
+// InputError (kind file) when the file is missing, a directory or a device,
+// cannot be read, or has more than `max_bytes` bytes.
+std::string read_text_file(const std::string& path, std::string_view what, std::size_t max_bytes);
+
+// Throws InputError naming `path` when it cannot be written.
+void write_file_atomically(const std::string& path, const std::string& content);
+
+}  // namespace courier

@@ -1,0 +1,44 @@
+// From a scenario to a schedule: the profiles it names (or the calibrated
+// default), its scheduler, its legs. Shared by `plan`, `run` and `step`.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "scheduling/path_profile.hpp"
+#include "scheduling/schedule.hpp"
+#include "sim/execution.hpp"
+#include "tools/io/json.hpp"
+#include "tools/scenario/scenario.hpp"
+
+namespace courier {
+
+// The path profile a scenario plans with: its own, or the calibrated default
+// for standard worlds rescaled to the scenario's expansion cost and speed
+// (for pr2 and pr3, the default measured on legs in 2-opt's improved order).
+scheduling::PathProfile scenario_profile(const Scenario& s);
+
+// The tour profile pr2 and pr3 plan with: the scenario's, or for grid
+// scenarios (`grid` is their built world; null for abstract ones) the
+// calibrated model for `legs` + 1 locations on a world of that size.
+std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, std::size_t legs,
+                                                             const Grid* grid);
+
+// Leg distances d_i (Manhattan) of a tour from `start` through `tour`.
+std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour);
+
+// The schedule for an abstract scenario (its legs) or a grid scenario (the
+// legs of its world's initial tour). Throws InputError for a missing
+// tour_profile where pr2/pr3 need one, and for lambda outside its table.
+scheduling::Schedule plan_scenario(const Scenario& s);
+scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& legs,
+                               const Grid* grid);
+
+// The schedule as the execution replays it, and the re-planner it calls
+// after tour improvement (Sched-1 on the improved tour's actual legs).
+DeliberationPlan deliberation_plan(const scheduling::Schedule& schedule);
+Replanner replanner_for(const Scenario& s);
+
+Json schedule_json(const scheduling::Schedule& s);
+
+}  // namespace courier

@@ -1,0 +1,88 @@
+#include "tools/scenario/default_profile.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "tools/scenario/profile_yaml.hpp"
+
+namespace courier {
+
+namespace {
+
+// Parsed once (thread-safe initialisation): a small run asks for it a dozen
+// times, and parsing was most of its time.
+const ProfileFile& builtin() {
+  static const ProfileFile file = parse_profile_file(std::string(default_profile_text()),
+                                                     "scenarios/profiles/standard.yaml (built in)");
+  return file;
+}
+
+}  // namespace
+
+bool default_tour_calibrated(int locations) {
+  const auto& kappa = builtin().kappa;
+  return !kappa.empty() && locations >= kappa.front().first && locations <= kappa.back().first &&
+         scheduling::TourProfile(1, builtin().lambda, 1)
+             .calibrated_for(static_cast<std::size_t>(locations));
+}
+
+std::string default_tour_coverage() {
+  const auto& kappa = builtin().kappa;
+  if (kappa.empty()) return "none";
+  return std::to_string(kappa.front().first) + ".." + std::to_string(kappa.back().first);
+}
+
+scheduling::TourProfile default_tour_profile(int locations, int width, int height,
+                                             double exchange_cost) {
+  const ProfileFile& file = builtin();
+  const auto& kappa = file.kappa;
+  if (!default_tour_calibrated(locations))
+    throw std::invalid_argument(
+        "no calibrated optimal tour length for " + std::to_string(locations) + " locations" +
+        (kappa.empty() ? std::string()
+                       : ": calibrated for " + std::to_string(kappa.front().first) + ".." +
+                             std::to_string(kappa.back().first)) +
+        "; give a tour_profile");
+  double k = kappa.front().second;
+  for (std::size_t i = 0; i + 1 < kappa.size(); ++i)
+    if (kappa[i].first <= locations && locations <= kappa[i + 1].first) {
+      const double t = static_cast<double>(locations - kappa[i].first) /
+                       static_cast<double>(kappa[i + 1].first - kappa[i].first);
+      k = kappa[i].second + t * (kappa[i + 1].second - kappa[i].second);
+      break;
+    }
+  const double optimal = k * std::sqrt(static_cast<double>(locations) * width * height);
+  return scheduling::TourProfile(optimal, file.lambda, exchange_cost);
+}
+
+scheduling::PathProfile default_path_profile(double expansion_cost, double speed,
+                                             bool improved_tour) {
+  const ProfileFile& file = builtin();
+  const scheduling::PathProfile& measured =
+      improved_tour && file.improved_profile ? *file.improved_profile : file.profile;
+  const double cost_scale = expansion_cost / file.expansion_cost.value_or(expansion_cost);
+  const double time_scale = file.speed.value_or(speed) / speed;
+  std::vector<scheduling::Breakpoint> points;
+  for (const auto& p : measured.breakpoints())
+    points.push_back({p.x * cost_scale, p.y * time_scale});
+  scheduling::PathProfile profile = scheduling::PathProfile::piecewise(points);
+  if (measured.has_complete_at())
+    profile = profile.with_complete_at(measured.complete_at() * cost_scale);
+  return profile;
+}
+
+}  // namespace courier
+
+namespace courier {
+
+scheduling::PathProfile default_paper_profile(double expansion_cost, double speed) {
+  const ProfileFile& file = builtin();
+  if (!file.paper_form || !file.paper_form->paper_parameters())
+    throw std::invalid_argument("the built-in profile records no paper_form");
+  const auto& p = *file.paper_form->paper_parameters();
+  const double cost_scale = expansion_cost / file.expansion_cost.value_or(expansion_cost);
+  return scheduling::PathProfile::paper(p.a, p.b, p.tau_pt * cost_scale, speed);
+}
+
+}  // namespace courier

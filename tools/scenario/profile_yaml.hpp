@@ -1,0 +1,50 @@
+// Performance profiles in YAML: inline in a scenario, or in a profile file
+// (what `courier calibrate` writes).
+//
+//   profile: {speed: 1.0, a: 1.0, b: 3.0, tau_pt: 0.5}           # the paper's form
+//   profile: {breakpoints: [[0, 2.34], [0.5, 1.96], [17, 1.05]]}  # general convex form
+//   profile: {breakpoints: [...], complete_at: 0.94}  # + mean cost of a complete plan
+//   profile: {file: profiles/standard.yaml}                      # a profile file
+//   tour_profile: {optimal_length: 15.0, lambda: 0.29, exchange_time: 0.2}
+//   tour_profile: {optimal_length: 15.0, lambda: [[10, 0.4], [30, 0.2]], exchange_time: 0.2}
+//
+// A profile file is a mapping with `profile` and optionally `tour_profile`,
+// in the forms above, and an optional free-form `calibration` mapping that
+// records how it was measured. Relative file names resolve against the file
+// that names them. Every problem is an InputError at the offending node.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "scheduling/path_profile.hpp"
+#include "scheduling/tour_profile.hpp"
+#include "tools/scenario/yaml_reader.hpp"
+
+namespace courier {
+
+scheduling::PathProfile read_path_profile(const YamlReader& node);
+scheduling::TourProfile read_tour_profile(const YamlReader& node);
+
+struct ProfileFile {
+  scheduling::PathProfile profile;
+  std::optional<scheduling::TourProfile> tour_profile;
+  // From `calibration`, when recorded: the expansion cost and speed the
+  // profile's seconds were measured at, so it can be rescaled to others.
+  std::optional<double> expansion_cost;
+  std::optional<double> speed;
+  // From `tour_model`: kappa(n) and lambda(n) tables for n locations, and the
+  // world they were measured on (D*(n) = kappa(n) sqrt(n W H)).
+  std::vector<std::pair<int, double>> kappa;
+  std::vector<scheduling::LambdaPoint> lambda;
+  // From `calibration.paper_form`: the paper's one-slope fit to the same
+  // measurements, kept to compare against.
+  std::optional<scheduling::PathProfile> paper_form;
+  // `improved_profile`: the same calibration with the legs in 2-opt's
+  // improved order, for the legs driven after tour improvement.
+  std::optional<scheduling::PathProfile> improved_profile;
+};
+ProfileFile load_profile_file(const std::string& path);
+ProfileFile parse_profile_file(const std::string& text, const std::string& name);
+
+}  // namespace courier

@@ -1,0 +1,230 @@
+#include "tools/scenario/scenario.hpp"
+
+#include <filesystem>
+#include <set>
+
+#include "sim/rng.hpp"
+#include "sim/world_generator.hpp"
+#include "tools/scenario/map_files.hpp"
+#include "tools/scenario/profile_yaml.hpp"
+#include "tools/scenario/yaml_reader.hpp"
+
+namespace courier {
+namespace {
+
+constexpr const char* kSchedulers[] = {"none", "plan-first", "greedy", "pr1", "pr2", "pr3"};
+constexpr long long kMaxSide = kMaxGridSide;
+constexpr long long kMaxCells = static_cast<long long>(kMaxGridCells);
+
+Scenario::PlacedCell read_cell(const YamlReader& node) {
+  node.expect_sequence();
+  if (node.size() != 2) node.fail("expected a cell [x, y]");
+  const Cell cell{static_cast<int>(node.at(0).as_int(0, kMaxSide - 1)),
+                  static_cast<int>(node.at(1).as_int(0, kMaxSide - 1))};
+  return {cell, node.node().Mark().line + 1, node.node().Mark().column + 1};
+}
+
+WorldSpec read_world(const YamlReader& node, const std::string& scenario_file) {
+  node.allow_only({"width", "height", "obstacle_density", "map"});
+  WorldSpec world;
+  if (node.has("map")) {
+    if (node.has("width") || node.has("height") || node.has("obstacle_density"))
+      node.fail("give either a map file or width/height/obstacle_density, not both");
+    std::filesystem::path map = node["map"].as_string();
+    if (map.is_relative()) map = std::filesystem::path(scenario_file).parent_path() / map;
+    world.map_file = map.lexically_normal().string();
+    return world;
+  }
+  world.width = static_cast<int>(node["width"].as_int(1, kMaxSide));
+  world.height = static_cast<int>(node["height"].as_int(1, kMaxSide));
+  if (static_cast<long long>(world.width) * world.height > kMaxCells)
+    node.fail("world of " + std::to_string(world.width) + " x " + std::to_string(world.height) +
+              " cells is too large: it exceeds the limit of " + std::to_string(kMaxCells) +
+              " cells (2^26, e.g. 8192 x 8192)");
+  if (node.has("obstacle_density")) {
+    const YamlReader p = node["obstacle_density"];
+    world.obstacle_density = p.as_double();
+    if (world.obstacle_density < 0 || world.obstacle_density >= 1)
+      p.fail("expected a density in [0, 1), got " + p.node().Scalar());
+  }
+  return world;
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& text, const std::string& file) {
+  const YamlReader root = YamlReader::parse(text, file);
+  if (!root.is_map()) root.fail("a scenario must be a mapping of keys (name, seed, world, ...)");
+  root.allow_only({"name", "seed", "world", "robot", "deliveries", "legs", "scheduler", "planning",
+                   "motion", "profile", "tour_profile"});
+
+  Scenario s;
+  s.file = file;
+  s.name =
+      root.has("name") ? root["name"].as_string() : std::filesystem::path(file).stem().string();
+  if (root.has("seed")) s.seed = root["seed"].as_uint64();
+  if (root.has("scheduler")) {
+    const YamlReader scheduler = root["scheduler"];
+    s.scheduler = scheduler.as_string();
+    bool known = false;
+    for (const char* name : kSchedulers) known = known || s.scheduler == name;
+    if (!known)
+      scheduler.fail("unknown scheduler '" + s.scheduler +
+                     "' (expected one of: none, plan-first, greedy, pr1, pr2, pr3)");
+  }
+  if (root.has("planning")) {
+    const YamlReader planning = root["planning"];
+    planning.allow_only({"expansion_cost", "exchange_cost", "carry_over"});
+    if (planning.has("carry_over")) s.carry_over = planning["carry_over"].as_bool();
+    auto positive = [&](const char* key, double& value) {
+      if (!planning.has(key)) return;
+      const YamlReader v = planning[key];
+      value = v.as_double();
+      if (!(value > 0)) v.fail("expected a positive number of seconds, got " + v.node().Scalar());
+    };
+    positive("expansion_cost", s.expansion_cost);
+    positive("exchange_cost", s.exchange_cost);
+  }
+  if (root.has("motion")) {
+    const YamlReader motion = root["motion"];
+    motion.allow_only({"unplanned_speed_factor", "wall_following_speed_factor"});
+    auto factor = [&](const char* key, double& value) {
+      if (!motion.has(key)) return;
+      const YamlReader v = motion[key];
+      value = v.as_double();
+      if (!(value > 0) || value > 1)
+        v.fail("expected a speed factor in (0, 1], got " + v.node().Scalar());
+    };
+    factor("unplanned_speed_factor", s.motion.unplanned_speed_factor);
+    factor("wall_following_speed_factor", s.motion.wall_following_speed_factor);
+  }
+  if (root.has("profile")) s.profile = read_path_profile(root["profile"]);
+  if (root.has("tour_profile")) {
+    s.tour_profile = read_tour_profile(root["tour_profile"]);
+    // One t0: the tour profile's exchange_time is the cost of an exchange.
+    if (root.has("planning") && root["planning"].has("exchange_cost") &&
+        s.exchange_cost != s.tour_profile->exchange_time())
+      root["planning"]["exchange_cost"].fail(
+          "differs from tour_profile.exchange_time; they are the same t0 (give one)");
+    s.exchange_cost = s.tour_profile->exchange_time();
+  }
+
+  if (root.has("world") == root.has("legs"))
+    root.fail("a scenario needs either 'world' (a grid scenario) or 'legs' (an abstract one)");
+
+  if (root.has("legs")) {
+    for (const char* key : {"robot", "deliveries"})
+      if (root.has(key))
+        root[key].fail("an abstract scenario (with 'legs') has no '" + std::string(key) + "'");
+    const YamlReader legs = root["legs"];
+    legs.expect_sequence();
+    if (legs.size() == 0) legs.fail("expected at least one leg distance");
+    for (std::size_t i = 0; i < legs.size(); ++i) {
+      const YamlReader d = legs.at(i);
+      const double value = d.as_double();
+      if (value < 0) d.fail("a leg distance must be non-negative, got " + d.node().Scalar());
+      s.legs.push_back(value);
+    }
+    return s;
+  }
+
+  s.world = read_world(root["world"], file);
+  if (root.has("robot")) {
+    const YamlReader robot = root["robot"];
+    robot.allow_only({"start", "speed"});
+    if (robot.has("start")) s.start = read_cell(robot["start"]);
+    if (robot.has("speed")) {
+      const YamlReader v = robot["speed"];
+      s.speed = v.as_double();
+      if (!(s.speed > 0)) v.fail("speed must be positive, got " + v.node().Scalar());
+    }
+  }
+  const YamlReader deliveries = root["deliveries"];
+  s.deliveries_line = deliveries.node().Mark().line + 1;
+  if (deliveries.is_scalar()) {
+    s.delivery_count = static_cast<int>(deliveries.as_int(1, 1000000));
+  } else {
+    deliveries.expect_sequence();
+    if (deliveries.size() == 0) deliveries.fail("expected at least one delivery");
+    for (std::size_t i = 0; i < deliveries.size(); ++i)
+      s.delivery_cells.push_back(read_cell(deliveries.at(i)));
+  }
+  return s;
+}
+
+Scenario load_scenario(const std::string& path) {
+  return parse_scenario(YamlReader::read_file(path), path);
+}
+
+World build_world(const Scenario& s) {
+  const WorldSpec& spec = *s.world;
+  Grid grid = spec.map_file.empty()
+                  ? random_grid(spec.width, spec.height, spec.obstacle_density, s.seed)
+                  : load_map(spec.map_file);
+  Rng rng(s.seed ^ 0x9e3779b97f4a7c15ULL);  // locations: a stream apart from the grid's
+  if (s.delivery_cells.empty() && !s.start) {
+    try {
+      return place_locations(std::move(grid), s.delivery_count, rng);
+    } catch (const InputError& e) {  // it knows no file: locate it at `deliveries`
+      throw InputError(s.file, s.deliveries_line, 0, e.what(), e.kind());
+    }
+  }
+
+  // Given cells must be on the map, free, distinct and in one component.
+  const std::vector<int> labels = component_labels(grid);
+  auto check = [&](const Scenario::PlacedCell& c, const std::string& what) {
+    const std::string at =
+        what + " (" + std::to_string(c.cell.x) + ", " + std::to_string(c.cell.y) + ")";
+    if (!grid.in_bounds(c.cell))
+      throw InputError(s.file, c.line, c.column,
+                       at + " is outside the " + std::to_string(grid.width()) + " x " +
+                           std::to_string(grid.height()) + " world");
+    if (grid.blocked(c.cell)) throw InputError(s.file, c.line, c.column, at + " is a blocked cell");
+  };
+  std::vector<Scenario::PlacedCell> given;
+  if (s.start) given.push_back(*s.start);
+  given.insert(given.end(), s.delivery_cells.begin(), s.delivery_cells.end());
+  for (std::size_t i = 0; i < given.size(); ++i) {
+    const bool is_start = s.start && i == 0;
+    check(given[i], is_start ? "robot.start" : "delivery");
+    const int label = labels[grid.index(given[i].cell)];
+    if (label != labels[grid.index(given[0].cell)])
+      throw InputError(s.file, given[i].line, given[i].column,
+                       "delivery (" + std::to_string(given[i].cell.x) + ", " +
+                           std::to_string(given[i].cell.y) + ") cannot be reached from " +
+                           (s.start ? "the start" : "the first delivery"));
+  }
+
+  World world;
+  const int component = labels[grid.index(given[0].cell)];
+  std::set<std::size_t> taken;
+  for (const auto& c : given)
+    if (!taken.insert(grid.index(c.cell)).second)
+      throw InputError(s.file, c.line, c.column,
+                       "cell (" + std::to_string(c.cell.x) + ", " + std::to_string(c.cell.y) +
+                           ") is given twice (start and deliveries must be distinct)");
+  std::vector<Cell> pool;  // free cells of the component not yet taken, row-major
+  for (std::size_t i = 0; i < grid.size(); ++i)
+    if (labels[i] == component && !taken.contains(i)) pool.push_back(grid.cell(i));
+  auto draw = [&]() {
+    const std::size_t k = rng.below(pool.size());
+    const Cell c = pool[k];
+    pool[k] = pool.back();
+    pool.pop_back();
+    return c;
+  };
+
+  const std::size_t wanted = s.delivery_cells.empty() ? s.delivery_count : 0;
+  if (pool.size() < wanted + (s.start ? 0 : 1))
+    throw InputError(s.file, s.deliveries_line, 0,
+                     "the component holding the given cells has " + std::to_string(pool.size()) +
+                         " other free cells; the scenario needs " +
+                         std::to_string(wanted + (s.start ? 0 : 1)));
+  world.start = s.start ? s.start->cell : draw();
+  for (const auto& c : s.delivery_cells) world.deliveries.push_back(c.cell);
+  for (std::size_t i = 0; i < wanted; ++i) world.deliveries.push_back(draw());
+  world.grid = std::move(grid);
+  return world;
+}
+
+}  // namespace courier

@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(courier VERSION 0.1 LANGUAGES CXX)
 
 # courier: a simulator of Boddy & Dean's robot courier. See README.md and
-# DESIGN (../shared/DESIGN.md). Dependencies run one way:
+# the model (docs/model.md). Dependencies run one way:
 #   scheduling, planners  <-  sim (kernel, world, execution)  <-  tools (CLI)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -17,7 +17,7 @@ option(COURIER_WERROR "Treat warnings as errors" ON)
 option(COURIER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(COURIER_BENCHMARKS "Build the Google Benchmark suite" OFF)
 option(COURIER_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see tools/fuzz)" OFF)
-set(COURIER_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
+set(COURIER_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
     CACHE PATH "Reference data (TSPLIB, Moving AI maps)")
 
 find_package(Boost 1.74 REQUIRED CONFIG COMPONENTS headers graph)

@@ -6,18 +6,25 @@
 // look at a clock: what a unit costs in simulated seconds is the caller's
 // business (planning.expansion_cost, the exchange time t0).
 //
-// Each algorithm exposes, with these names:
-//   Outcome step(std::uint64_t budget);  // do at most `budget` more units
-//   std::uint64_t work_done() const;     // units done since construction
-//   Outcome outcome() const;             // how the last step ended
-//   ...best()...                         // current best answer, at any time
-// and resuming with k more units gives exactly what one uninterrupted run of
-// the total would have given. Interruption is a value: step() returns, never
-// throws.
+// Each algorithm satisfies AnytimeAlgorithm below, whose syntax the compiler
+// checks and whose meaning it cannot:
+//   - step(k) then step(m) leaves exactly the state step(k + m) would have
+//     left: same answer, same counters (resumable);
+//   - step(0) does nothing; step(k) does exactly k units unless it ends the
+//     run earlier (done() afterwards), then at most k;
+//   - once done(), step() changes nothing;
+//   - the answer never gets worse as work is added, in the algorithm's own
+//     sense (a tour never gets longer; an A* path stays a path from the
+//     start, and once complete it is optimal).
+// Interruption is a value: step() returns, never throws.
+// tests/planners/anytime_contract_test.cpp checks all of these on every
+// algorithm here.
 #pragma once
 
+#include <concepts>
 #include <cstdint>
 #include <string_view>
+#include <type_traits>
 
 namespace courier {
 
@@ -41,5 +48,23 @@ constexpr std::string_view to_string(Outcome o) {
   }
   return "?";
 }
+
+// The anytime contract (see above), with `a` a T and `c` a const T:
+//   a.step(budget) -> Outcome   do at most `budget` more units; how it ended
+//   c.outcome()    -> Outcome   how the last step ended (interrupted before any)
+//   c.done()       -> bool      outcome() != interrupted: no more work possible
+//   c.work_done()  -> uint64_t  units done since construction
+//   c.best()                    the current best answer, at any time
+//   c.best_cost()  -> number    what best() costs (tour length, path cost)
+template <class T>
+concept AnytimeAlgorithm = std::movable<T> && requires(T& a, const T& c, std::uint64_t budget) {
+  { a.step(budget) } -> std::same_as<Outcome>;
+  { c.outcome() } -> std::same_as<Outcome>;
+  { c.done() } -> std::same_as<bool>;
+  { c.work_done() } -> std::same_as<std::uint64_t>;
+  c.best();
+  requires !std::is_void_v<decltype(c.best())>;
+  requires std::is_arithmetic_v<std::remove_cvref_t<decltype(c.best_cost())>>;
+};
 
 }  // namespace courier

@@ -11,7 +11,8 @@
 // result never depends on the heap's internals.
 //
 // Shape (HOG2's TemplateAStar, OMPL's planners): construct with (env, start,
-// goal), then call step(budget) as often as wanted; see planners/anytime.hpp.
+// goal), then call step(budget) as often as wanted: an AnytimeAlgorithm
+// (planners/anytime.hpp).
 //
 // Environment concept (like Boost.Graph's; checked by AStarEnvironment).
 // With `e` a const Env, `s`, `t` States, `i` a std::size_t:
@@ -111,6 +112,7 @@ class AStar {
 
   std::uint64_t work_done() const { return expansions_; }  // expansions so far
   Outcome outcome() const { return outcome_; }
+  bool done() const { return outcome_ != Outcome::interrupted; }
 
   // The best path so far as states from the start: to the goal once it has
   // been generated (optimal once complete), else to the open list's least f,
@@ -118,6 +120,10 @@ class AStar {
   // head of the open list, whose g is optimal). Empty when invalid or
   // exhausted.
   std::vector<State> best_path() const;
+  std::vector<State> best() const { return best_path(); }  // AnytimeAlgorithm's name
+  // The cost of best_path(): g of its last state (optimal once complete);
+  // std::numeric_limits<Cost>::max() when it is empty.
+  Cost best_cost() const;
 
   std::uint64_t generated() const { return generated_; }  // pushes on the open list
   std::size_t open_size() const { return open_.size(); }  // including stale entries
@@ -246,6 +252,12 @@ std::uint32_t AStar<Env>::endpoint() const {
 }
 
 template <AStarEnvironment Env>
+typename AStar<Env>::Cost AStar<Env>::best_cost() const {
+  if (outcome_ == Outcome::invalid || outcome_ == Outcome::exhausted) return kUnseen;
+  return nodes_.find(endpoint())->g;
+}
+
+template <AStarEnvironment Env>
 std::vector<typename AStar<Env>::State> AStar<Env>::best_path() const {
   std::vector<State> path;
   if (outcome_ == Outcome::invalid || outcome_ == Outcome::exhausted) return path;
@@ -255,5 +267,24 @@ std::vector<typename AStar<Env>::State> AStar<Env>::best_path() const {
   }
   return {path.rbegin(), path.rend()};
 }
+
+namespace detail {
+// The least environment AStarEnvironment accepts (a concept archetype, as in
+// Boost's concept checks): declarations only, never called.
+struct AStarEnvironmentArchetype {
+  using State = int;
+  using Cost = int;
+  bool valid(State) const;
+  std::size_t id_count() const;
+  std::size_t id(State) const;
+  State state(std::size_t) const;
+  Cost heuristic(State, State) const;
+  template <class F>
+  void for_each_successor(State, F&&) const;
+};
+}  // namespace detail
+
+static_assert(AStarEnvironment<detail::AStarEnvironmentArchetype>);
+static_assert(AnytimeAlgorithm<AStar<detail::AStarEnvironmentArchetype>>);
 
 }  // namespace courier

@@ -3,7 +3,7 @@
 // optionally, the sequential 3-opt moves of Lin & Kernighan's depth 3
 // (Bentley 1992, "Fast algorithms for geometric TSP"; Johnson & McGeoch 1997,
 // "The TSP: a case study in local optimization"; Or 1976). Anytime and
-// resumable (anytime.hpp).
+// resumable: an AnytimeAlgorithm (anytime.hpp).
 //
 // Unlike TwoOpt (two_opt.hpp, the paper's best improvement over all pairs),
 // a city `a` only looks at its k nearest neighbours c, and only while the new
@@ -69,18 +69,39 @@ class OrOpt {
   Outcome step(std::uint64_t budget);  // at most `budget` more applied moves
   std::uint64_t work_done() const { return moves_; }
   Outcome outcome() const { return outcome_; }
+  bool done() const { return outcome_ != Outcome::interrupted; }
   Tour best() const;  // the current tour, from the same first city
   double best_length() const { return length_; }
+  double best_cost() const { return length_; }  // AnytimeAlgorithm's name
 
  private:
+  enum class MoveKind { none, two_opt, chain, split_next, split_prev, segment };
+  // An edge exchange (kinds two_opt, chain, split_next, split_prev), in the
+  // letters of improve_exchange: remove (a,b) and (c,e), add (a,c); two_opt
+  // then adds (b,e), the 3-opt kinds remove (f,g) and add (e,f) and (g,b).
+  struct Exchange {
+    int a = 0;  // the awake city the move was found from
+    int b = 0;  // a's tour neighbour: (a,b) is removed
+    int c = 0;  // a candidate near a: (a,c) is added
+    int e = 0;  // c's tour neighbour: (c,e) is removed
+    int f = 0;  // 3-opt kinds: a candidate near e, (e,f) is added
+    int g = 0;  // 3-opt kinds: f's tour neighbour, (f,g) is removed
+  };
+  // An Or-opt move (kind segment): the 1..3 cities first..last leave their
+  // place and go into the edge (first_neighbour, last_neighbour), `first`
+  // next to first_neighbour and `last` next to last_neighbour.
+  struct Segment {
+    int first = 0;        // the awake city the move was found from
+    int last = 0;         // the other end (== first for one city)
+    bool forward = true;  // first..last runs forward along the tour
+    int first_neighbour = 0;
+    int last_neighbour = 0;
+  };
   struct Move {
-    // two_opt: (a,b),(c,e) -> (a,c),(b,e). The 3-opt kinds add (e,f),(g,b)
-    // and remove (f,g); see improve_exchange. segment: a..e into (u,v).
-    enum Kind { none, two_opt, chain, split_next, split_prev, segment } kind = none;
-    double delta = -kMinImprovement;
-    int a = 0, b = 0, c = 0, e = 0, f = 0, g = 0;
-    bool forward = true;  // segment a..e runs forward
-    int u = 0, v = 0;     // segment: insert into edge (u,v), a next to u
+    MoveKind kind = MoveKind::none;
+    double delta = -kMinImprovement;  // change of the tour's length; only a smaller one is taken
+    Exchange exchange{};              // kinds two_opt .. split_prev
+    Segment segment{};                // kind segment
   };
 
   double dist(int i, int j) const { return i == end_ || j == end_ ? 0.0 : (*d_)(i, j); }
@@ -142,7 +163,7 @@ Outcome OrOpt<D>::step(std::uint64_t budget) {
     Move best;
     improve_exchange(a, best);
     if (options_.segment_moves) improve_segment(a, best);
-    if (best.kind == Move::none) {  // a is quiet until a neighbour changes
+    if (best.kind == MoveKind::none) {  // a is quiet until a neighbour changes
       awake_.pop_front();
       is_awake_[a] = false;
       continue;
@@ -183,7 +204,10 @@ void OrOpt<D>::improve_exchange(int a, Move& best) const {
         const double gain = ab - ac + dist(c, e);  // with (c,e) removed
         if (!split) {
           const double delta = dist(b, e) - gain;
-          if (delta < best.delta) best = {Move::two_opt, delta, a, b, c, e, 0, 0, true, 0, 0};
+          if (delta < best.delta)
+            best = {.kind = MoveKind::two_opt,
+                    .delta = delta,
+                    .exchange = {.a = a, .b = b, .c = c, .e = e}};
         }
         if (!deep || e == end_) continue;
         for (const int f : near_[e]) {
@@ -195,7 +219,10 @@ void OrOpt<D>::improve_exchange(int a, Move& best) const {
             const int g = next(f, reversed ? forward : !forward);
             if (g == b || g == e || fixed(f, g)) continue;
             const double delta = ef + dist(g, b) - dist(f, g) - gain;
-            if (delta < best.delta) best = {Move::chain, delta, a, b, c, e, f, g, true, 0, 0};
+            if (delta < best.delta)
+              best = {.kind = MoveKind::chain,
+                      .delta = delta,
+                      .exchange = {.a = a, .b = b, .c = c, .e = e, .f = f, .g = g}};
           } else {  // f on the cycle c..a, either neighbour g of it
             if (!(forward ? between(c, f, a) : between(a, f, c))) continue;
             for (const bool after : {true, false}) {
@@ -203,17 +230,9 @@ void OrOpt<D>::improve_exchange(int a, Move& best) const {
               if (g == b || g == e || g == c || fixed(f, g)) continue;
               const double delta = ef + dist(g, b) - dist(f, g) - gain;
               if (delta < best.delta)
-                best = {after ? Move::split_next : Move::split_prev,
-                        delta,
-                        a,
-                        b,
-                        c,
-                        e,
-                        f,
-                        g,
-                        true,
-                        0,
-                        0};
+                best = {.kind = after ? MoveKind::split_next : MoveKind::split_prev,
+                        .delta = delta,
+                        .exchange = {.a = a, .b = b, .c = c, .e = e, .f = f, .g = g}};
             }
           }
         }
@@ -248,9 +267,13 @@ void OrOpt<D>::improve_segment(int a, Move& best) const {
             if (inside(v) || fixed(c, v)) continue;
             const double delta = ec + dist(other, v) - dist(c, v) - gain;
             if (delta < best.delta) {
-              // stored as: insert into (u,v) with the segment's `a` next to u
-              best = {Move::segment,    delta,           a, 0, 0, e, 0, 0, forward,
-                      end == a ? c : v, end == a ? v : c};
+              best = {.kind = MoveKind::segment,
+                      .delta = delta,
+                      .segment = {.first = a,
+                                  .last = e,
+                                  .forward = forward,
+                                  .first_neighbour = end == a ? c : v,
+                                  .last_neighbour = end == a ? v : c}};
             }
           }
         }
@@ -261,21 +284,22 @@ void OrOpt<D>::improve_segment(int a, Move& best) const {
 
 template <DistanceFunction D>
 void OrOpt<D>::apply(const Move& m) {
-  const int a = m.a, b = m.b, c = m.c, e = m.e, f = m.f, g = m.g;
-  if (m.kind != Move::segment) {
+  if (m.kind != MoveKind::segment) {
+    const int a = m.exchange.a, b = m.exchange.b, c = m.exchange.c, e = m.exchange.e;
+    const int f = m.exchange.f, g = m.exchange.g;
     switch (m.kind) {
-      case Move::two_opt:
+      case MoveKind::two_opt:
         exchange(a, b, c, e);
         break;
-      case Move::chain:  // a c .. b e .. g f  ->  a c .. b g .. e f
+      case MoveKind::chain:  // a c .. b e .. g f  ->  a c .. b g .. e f
         exchange(a, b, c, e);
         exchange(b, e, g, f);
         break;
-      case Move::split_next:  // a b .. e c .. f g .. -> reverse c..f, then g..a
+      case MoveKind::split_next:  // a b .. e c .. f g .. -> reverse c..f, then g..a
         exchange(e, c, f, g);
         exchange(c, g, a, b);
         break;
-      case Move::split_prev:  // a b .. e [c .. g] [f .. a] -> swap the two
+      case MoveKind::split_prev:  // a b .. e [c .. g] [f .. a] -> swap the two
         exchange(e, c, a, b);
         exchange(e, a, f, g);
         exchange(a, g, c, b);
@@ -284,13 +308,15 @@ void OrOpt<D>::apply(const Move& m) {
         break;
     }
     for (const int x : {a, b, c, e}) wake(x);
-    if (m.kind != Move::two_opt) wake(f), wake(g);
+    if (m.kind != MoveKind::two_opt) wake(f), wake(g);
   } else {
     // p a..e x ... u v (reading in the segment's direction), made into
     // p x ... u a..e v by three 2-opt moves (see the header comment).
-    const int p = next(a, !m.forward), x = next(e, m.forward);
-    int u = m.u, v = m.v;  // wanted: a next to m.u
-    const bool swapped = next(u, m.forward) != v;
+    const Segment& sm = m.segment;
+    const int a = sm.first, e = sm.last;
+    const int p = next(a, !sm.forward), x = next(e, sm.forward);
+    int u = sm.first_neighbour, v = sm.last_neighbour;  // wanted: a next to u
+    const bool swapped = next(u, sm.forward) != v;
     if (swapped) std::swap(u, v);                  // now u comes first, reading that way
     exchange(p, a, u, v);                          // p u ... x e..a v
     exchange(p, u, x, e);                          // p x ... u e..a v
@@ -349,5 +375,8 @@ Tour OrOpt<D>::best() const {
 
 extern template class OrOpt<DistanceMatrix>;
 extern template class OrOpt<EuclideanPoints>;
+
+static_assert(AnytimeAlgorithm<OrOpt<DistanceMatrix>>);
+static_assert(AnytimeAlgorithm<OrOpt<EuclideanPoints>>);
 
 }  // namespace courier

@@ -1,6 +1,7 @@
 // Best-improvement 2-opt: the tour-improvement algorithm of Boddy & Dean,
 // "Solving Time-Dependent Planning Problems" (IJCAI 1989, sec. 4.2), after
-// Lin & Kernighan's edge exchanges. Anytime and resumable (anytime.hpp).
+// Lin & Kernighan's edge exchanges. Anytime and resumable: an AnytimeAlgorithm
+// (anytime.hpp).
 //
 // One exchange scans ALL pairs of edges, applies the pair whose exchange
 // shortens the tour most, and counts as one unit of work, so every unit costs
@@ -47,8 +48,10 @@ class TwoOpt {
   Outcome step(std::uint64_t budget);  // at most `budget` more exchanges
   std::uint64_t work_done() const { return exchanges_; }
   Outcome outcome() const { return outcome_; }
+  bool done() const { return outcome_ != Outcome::interrupted; }
   const Tour& best() const { return tour_; }  // the current tour is the best
   double best_length() const { return length_; }
+  double best_cost() const { return length_; }  // AnytimeAlgorithm's name
   TourKind kind() const { return kind_; }
 
  private:
@@ -134,5 +137,8 @@ void TwoOpt<D>::apply(const Move& m) {
 
 extern template class TwoOpt<DistanceMatrix>;
 extern template class TwoOpt<EuclideanPoints>;
+
+static_assert(AnytimeAlgorithm<TwoOpt<DistanceMatrix>>);
+static_assert(AnytimeAlgorithm<TwoOpt<EuclideanPoints>>);
 
 }  // namespace courier

@@ -1,7 +1,7 @@
 #include "scheduling/scheduler.hpp"
 
+#include <array>
 #include <stdexcept>
-#include <string>
 
 #include "scheduling/baselines.hpp"
 #include "scheduling/pr3.hpp"
@@ -10,29 +10,86 @@
 
 namespace courier::scheduling {
 
-const std::vector<std::string_view>& scheduler_names() {
-  static const std::vector<std::string_view> names{"none", "plan-first", "greedy",
-                                                   "pr1",  "pr2",        "pr3"};
-  return names;
+namespace {
+
+using Tour = std::optional<TourProfile>;
+
+Schedule make_none(const PathProfile& p, std::span<const double> legs, const Tour&) {
+  return schedule_none(p, legs);
+}
+Schedule make_plan_first(const PathProfile& p, std::span<const double> legs, const Tour&) {
+  return schedule_plan_first(p, legs);
+}
+Schedule make_greedy(const PathProfile& p, std::span<const double> legs, const Tour&) {
+  return schedule_greedy(p, legs);
+}
+Schedule make_pr1(const PathProfile& p, std::span<const double> legs, const Tour&) {
+  return sched1(p, legs);
+}
+Schedule make_pr2(const PathProfile& p, std::span<const double> legs, const Tour& tour) {
+  return sched2(p, legs, *tour);
+}
+Schedule make_pr3(const PathProfile& p, std::span<const double> legs, const Tour& tour) {
+  return pr3(p, legs, *tour);
+}
+
+constexpr auto kGiven = ProfileVariant::given_order;
+constexpr auto kImproved = ProfileVariant::improved_order;
+
+// id, name, help, baseline, until complete, after arrival, everything first,
+// tour profile, profile variant, implementation.
+const std::array<SchedulerTraits, 6> kTable{{
+    {SchedulerId::none, "none", "no path planning: the fallback navigator drives every leg", true,
+     false, false, false, false, kGiven, make_none},
+    {SchedulerId::plan_first, "plan-first",
+     "plan every path to completion, then drive (planning pipelined before departure)", true, true,
+     false, true, false, kGiven, make_plan_first},
+    {SchedulerId::greedy, "greedy",
+     "plan each leg's path to completion on arrival at its start, then drive it", true, true, true,
+     false, false, kGiven, make_greedy},
+    {SchedulerId::pr1, "pr1", "Sched-1: optimal deliberation for the fixed tour (Pr-I)", false,
+     false, false, false, false, kGiven, make_pr1},
+    {SchedulerId::pr2, "pr2", "Sched-2: improve the tour with 2-opt first, then Sched-1 (Pr-II)",
+     false, false, false, false, true, kImproved, make_pr2},
+    {SchedulerId::pr3, "pr3", "Pr-III: plan a prefix first, improve the rest of the tour meanwhile",
+     false, false, false, false, true, kImproved, make_pr3},
+}};
+
+}  // namespace
+
+std::span<const SchedulerTraits> schedulers() { return kTable; }
+
+const SchedulerTraits* find_scheduler(std::string_view name) {
+  for (const SchedulerTraits& t : kTable)
+    if (t.name == name) return &t;
+  return nullptr;
+}
+
+const SchedulerTraits& traits(SchedulerId id) {
+  for (const SchedulerTraits& t : kTable)
+    if (t.id == id) return t;
+  throw std::logic_error("scheduler id missing from the table");
+}
+
+std::string scheduler_list() {
+  std::string known;
+  for (const SchedulerTraits& t : kTable)
+    known += (known.empty() ? "" : ", ") + std::string(t.name);
+  return known;
 }
 
 Schedule make_schedule(std::string_view scheduler, const PathProfile& profile,
                        std::span<const double> legs, const std::optional<TourProfile>& tour) {
-  if (scheduler == "none") return schedule_none(profile, legs);
-  if (scheduler == "plan-first") return schedule_plan_first(profile, legs);
-  if (scheduler == "greedy") return schedule_greedy(profile, legs);
-  if (scheduler == "pr1") return sched1(profile, legs);
-  if (scheduler == "pr2" || scheduler == "pr3") {
-    if (!tour)
-      throw std::invalid_argument("scheduler " + std::string(scheduler) +
-                                  " needs a tour profile (tour_profile)");
-    return scheduler == "pr2" ? sched2(profile, legs, *tour) : pr3(profile, legs, *tour);
-  }
-  std::string known;
-  for (std::string_view name : scheduler_names())
-    known += (known.empty() ? "" : ", ") + std::string(name);
-  throw std::invalid_argument("unknown scheduler '" + std::string(scheduler) +
-                              "' (known: " + known + ")");
+  const SchedulerTraits* t = find_scheduler(scheduler);
+  if (t == nullptr)
+    throw std::invalid_argument("unknown scheduler '" + std::string(scheduler) +
+                                "' (known: " + scheduler_list() + ")");
+  if (t->needs_tour_profile && !tour)
+    throw std::invalid_argument("scheduler " + std::string(scheduler) +
+                                " needs a tour profile (tour_profile)");
+  Schedule schedule = t->make(profile, legs, tour);
+  schedule.scheduler = std::string(t->name);  // the row's name, whatever the implementation says
+  return schedule;
 }
 
 }  // namespace courier::scheduling

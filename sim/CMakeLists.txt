@@ -22,10 +22,13 @@ target_link_libraries(courier_world PUBLIC courier::planners)
 courier_warnings(courier_world)
 
 # Execution: a deliberation schedule replayed in the kernel, on the world,
-# with the anytime planners.
+# with the anytime planners; deliberation_plan.hpp adapts a scheduler's
+# Schedule to it (sim/ may use scheduling/, never the reverse).
 add_library(courier_execution
-  execution.cpp)
+  execution.cpp
+  deliberation_plan.cpp)
 add_library(courier::execution ALIAS courier_execution)
 target_include_directories(courier_execution PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(courier_execution PUBLIC courier::kernel courier::world courier::planners)
+target_link_libraries(courier_execution PUBLIC courier::kernel courier::world courier::planners
+  courier::scheduling)
 courier_warnings(courier_execution)

@@ -130,7 +130,11 @@ void Execution::finish_tour_improvement(std::vector<Cell> improved) {
     std::copy(rest.begin(), rest.end(), plan_.legs.begin() + static_cast<std::ptrdiff_t>(first));
   }
   set_legs(first, rest, sim_.now());
-  emit(EventKind::slice_end, "tour improvement: " + std::to_string(tour_exchanges_) + " exchanges");
+  TraceEntry typed;
+  typed.tour_improvement = true;
+  typed.exchanges = tour_exchanges_;
+  emit(EventKind::slice_end, "tour improvement: " + std::to_string(tour_exchanges_) + " exchanges",
+       typed);
   start_slice(static_cast<int>(first));
   try_depart();
 }
@@ -174,12 +178,20 @@ void Execution::end_slice(int i) {
   next_slice_ = i + 1;
   const LegRecord& leg = legs_[i];
   // Both allotments: what the schedule gave and what the processor could give.
+  TraceEntry typed;
+  typed.planned_leg = i + 1;
+  typed.scheduled_allotment = leg.scheduled_allotment;
+  typed.realised_allotment = leg.realised_allotment;
+  typed.used = leg.deliberation_end - leg.deliberation_start;
+  typed.expansions = leg.expansions;
+  typed.path_complete = leg.path_complete;
   auto seconds = [](double t) { return std::isinf(t) ? std::string("full") : fmt_seconds(t); };
   emit(EventKind::slice_end,
-       "leg " + std::to_string(i + 1) + " planned: scheduled=" + seconds(leg.scheduled_allotment) +
-           " realised=" + seconds(leg.realised_allotment) +
-           " used=" + fmt_seconds(leg.deliberation_end - leg.deliberation_start) + " expansions=" +
-           std::to_string(leg.expansions) + (leg.path_complete ? " complete" : " partial"));
+       "leg " + std::to_string(i + 1) + " planned: scheduled=" +
+           seconds(typed.scheduled_allotment) + " realised=" + seconds(typed.realised_allotment) +
+           " used=" + fmt_seconds(typed.used) + " expansions=" + std::to_string(typed.expansions) +
+           (typed.path_complete ? " complete" : " partial"),
+       typed);
   start_slice(next_slice_);
   try_depart();
 }
@@ -203,8 +215,12 @@ void Execution::depart() {
   path_index_ = 0;
   if (path_.empty() || path_.front() != robot_) path_.assign(1, robot_);
   navigator_.reset();
-  emit(EventKind::depart, "leg " + std::to_string(leg_) + " to " + cell_text(leg.to) + ", " +
-                              std::to_string(path_.size() - 1) + " planned cells");
+  TraceEntry typed;
+  typed.path_cells = static_cast<int>(path_.size() - 1);
+  emit(EventKind::depart,
+       "leg " + std::to_string(leg_) + " to " + cell_text(leg.to) + ", " +
+           std::to_string(path_.size() - 1) + " planned cells",
+       typed);
   move();
 }
 
@@ -252,7 +268,9 @@ void Execution::move() {
     robot_ = next;
     LegRecord& current = legs_[leg_ - 1];
     (planned ? current.planned_cells : current.fallback_cells) += 1;
-    emit(EventKind::move, planned ? "planned" : "fallback");
+    TraceEntry typed;
+    typed.along_plan = planned;
+    emit(EventKind::move, planned ? "planned" : "fallback", typed);
     move();
   });
 }
@@ -261,9 +279,15 @@ void Execution::violation(std::string what) {
   violations_.push_back("t=" + std::to_string(sim_.now()) + ": " + std::move(what));
 }
 
-void Execution::emit(EventKind kind, const std::string& detail) {
+void Execution::emit(EventKind kind, const std::string& detail, TraceEntry entry) {
   if (!trace_) return;
-  trace_(TraceEntry{sim_.executed(), sim_.now(), kind, leg_, robot_, detail});
+  entry.number = sim_.executed();
+  entry.time = sim_.now();
+  entry.kind = kind;
+  entry.leg = leg_;
+  entry.cell = robot_;
+  entry.detail = detail;
+  trace_(entry);
 }
 
 bool Execution::step() {

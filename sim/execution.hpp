@@ -119,6 +119,19 @@ struct TraceEntry {
   int leg = 0;         // 1-based leg index
   Cell cell;           // robot position after the event
   std::string detail;  // e.g. "planned", "fallback", "expansions=37 complete"
+
+  // What `detail` says, typed: `detail` is text for people, code reads these.
+  // A slice_end ends either tour improvement or one leg's path planning.
+  bool tour_improvement = false;   // slice_end: tour improvement ended
+  std::uint64_t exchanges = 0;     // slice_end of tour improvement: 2-opt exchanges made
+  int planned_leg = 0;             // slice_end of path planning: its leg (1-based); else 0
+  double scheduled_allotment = 0;  // ... the leg's allotment (kUntilComplete: until complete)
+  double realised_allotment = 0;   // ... what the processor gave it
+  double used = 0;                 // ... processor seconds it took
+  std::uint64_t expansions = 0;    // ... A* expansions
+  bool path_complete = false;      // ... its path is complete
+  int path_cells = 0;              // depart: cells of the planned path to follow
+  bool along_plan = false;         // move: along the planned path (else the fallback navigator)
 };
 
 class Execution {
@@ -164,7 +177,8 @@ class Execution {
   void depart();
   void move();
   void violation(std::string what);
-  void emit(EventKind kind, const std::string& detail);
+  // Traces an event: `entry`'s typed fields, with number, time, leg and cell filled in.
+  void emit(EventKind kind, const std::string& detail, TraceEntry entry = {});
 
   const World* world_;
   DeliberationPlan plan_;

@@ -14,6 +14,8 @@ function(courier_test name)
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
+add_test(NAME data_checksums COMMAND sha256sum -c --quiet SHA256SUMS WORKING_DIRECTORY ${COURIER_DATA_DIR})
+
 add_subdirectory(sim)
 add_subdirectory(planners)
 add_subdirectory(scheduling)

@@ -11,8 +11,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <ios>
+#include <map>
+#include <mutex>
+#include <ostream>
 #include <sstream>
 #include <stdexcept>
+#include <streambuf>
 #include <string>
 #include <vector>
 
@@ -150,6 +155,114 @@ TEST_CASE("a unit's exception stops the batch and reaches the caller") {
     return "x";
   };
   CHECK_THROWS_WITH_AS(run_batch(100, bad, o), "f.yaml:3:1: bad", InputError);
+}
+
+namespace {
+
+// The records of a journal or shard file after its 4 header lines, by index;
+// every line must be complete and well formed.
+std::map<std::size_t, std::string> journaled(const std::filesystem::path& path) {
+  const std::string text = read_file(path);
+  REQUIRE(!text.empty());
+  CHECK(text.back() == '\n');
+  std::map<std::size_t, std::string> records;
+  std::istringstream lines(text);
+  std::string line;
+  for (int header = 0; header < 4; ++header) REQUIRE(std::getline(lines, line));
+  while (std::getline(lines, line)) {
+    const std::size_t tab = line.find('\t');
+    REQUIRE(tab != std::string::npos);
+    const std::size_t index = std::stoull(line.substr(0, tab));
+    CHECK(records.count(index) == 0);
+    records[index] = line.substr(tab + 1);
+  }
+  return records;
+}
+
+// A stream whose every write fails, and throws.
+struct FailingBuffer : std::streambuf {
+  int overflow(int) override { return traits_type::eof(); }
+};
+
+}  // namespace
+
+TEST_CASE(
+    "a unit that throws at k: one exception, a journal of the records before k, a rerun "
+    "that resumes to the uninterrupted result") {
+  const std::size_t count = 30, k = 17;
+  std::vector<std::string> expected;
+  for (std::size_t i = 0; i < count; ++i) expected.push_back(unit(i));
+  for (unsigned threads : {1u, 3u}) {
+    CAPTURE(threads);
+    const auto journal = scratch("throws_at_k");
+    std::filesystem::remove(journal);
+    BatchOptions o;
+    o.fingerprint = "throws at k";
+    o.journal = journal.string();
+    o.threads = threads;
+    auto failing = [&](std::size_t i) {
+      if (i == k) throw std::runtime_error("unit 17 failed");
+      return unit(i);
+    };
+    CHECK_THROWS_WITH_AS(run_batch(count, failing, o), "unit 17 failed", std::runtime_error);
+    // Units are taken in index order and those in flight finish: every unit
+    // before k is journaled, k is not, and every record is the unit's own.
+    const std::map<std::size_t, std::string> kept = journaled(journal);
+    for (std::size_t i = 0; i < k; ++i) CHECK(kept.count(i) == 1);
+    CHECK(kept.count(k) == 0);
+    if (threads == 1) CHECK(kept.size() == k);
+    for (const auto& [index, record] : kept) CHECK(record == unit(index));
+    // The rerun computes exactly the rest and gives the uninterrupted records.
+    std::vector<std::size_t> redone;
+    std::mutex mutex;
+    auto working = [&](std::size_t i) {
+      const std::lock_guard lock(mutex);
+      redone.push_back(i);
+      return unit(i);
+    };
+    CHECK(run_batch(count, working, o) == expected);
+    std::sort(redone.begin(), redone.end());
+    std::vector<std::size_t> rest;
+    for (std::size_t i = 0; i < count; ++i)
+      if (kept.count(i) == 0) rest.push_back(i);
+    CHECK(redone == rest);
+    CHECK(journaled(journal).size() == count);
+    remove_journal(o.journal);
+  }
+}
+
+TEST_CASE("a unit that throws a non-std::exception fails as a std::runtime_error naming it") {
+  BatchOptions o;
+  o.threads = 2;
+  o.unit_name = "trials";
+  auto odd = [](std::size_t i) -> std::string {
+    if (i == 3) throw 42;
+    return "x";
+  };
+  CHECK_THROWS_WITH_AS(run_batch(10, odd, o), doctest::Contains("trials 3"), std::runtime_error);
+}
+
+TEST_CASE("an exception in the caller's thread joins the workers and leaves a resumable journal") {
+  const std::size_t count = 20;
+  const auto journal = scratch("caller_throws");
+  std::filesystem::remove(journal);
+  FailingBuffer buffer;
+  std::ostream progress(&buffer);
+  progress.exceptions(std::ios::badbit | std::ios::failbit);
+  BatchOptions o;
+  o.fingerprint = "caller throws";
+  o.journal = journal.string();
+  o.threads = 3;
+  o.progress = &progress;  // the first redraw throws
+  CHECK_THROWS_AS(run_batch(count, unit, o), std::ios_base::failure);
+  const std::map<std::size_t, std::string> kept = journaled(journal);
+  CHECK(!kept.empty());
+  for (const auto& [index, record] : kept) CHECK(record == unit(index));
+  o.progress = nullptr;
+  std::vector<std::string> expected;
+  for (std::size_t i = 0; i < count; ++i) expected.push_back(unit(i));
+  CHECK(run_batch(count, unit, o) == expected);
+  remove_journal(o.journal);
 }
 
 TEST_CASE("--shard accepts i/N with 1 <= i <= N only") {

@@ -450,3 +450,137 @@ TEST_CASE("a message with a multi-line value in it still takes one line") {
       dir.write("multiline.yaml", "world: {width: \"8\\n9\", height: 8}\ndeliveries: 2\n");
   expect_error({"run", file}, file + ":1:16:", "'8\\n9'");
 }
+
+TEST_CASE("a key given twice is one line naming the second occurrence and status 2") {
+  const ScratchDir dir;
+  const std::string top =
+      dir.write("top.yaml", "seed: 1\nseed: 2\nworld: {width: 8, height: 8}\ndeliveries: 2\n");
+  expect_error({"run", top}, top + ":2:1:", "key 'seed' given twice (first at line 1");
+  expect_error({"plan", top}, top + ":2:1:", "key 'seed' given twice");
+  const std::string flow = dir.write("flow.yaml", "world: {width: 8, width: 9}\ndeliveries: 2\n");
+  expect_error({"run", flow}, flow + ":1:19:", "world: key 'width' given twice");
+  const std::string block =
+      dir.write("block.yaml", "world:\n  width: 8\n  height: 8\n  height: 9\ndeliveries: 2\n");
+  expect_error({"step", block},
+               block + ":4:3:", "world: key 'height' given twice (first at line 3");
+  // Deeper, in a list element, and a quoted spelling of the same key.
+  const std::string deep =
+      dir.write("deep.yaml",
+                "world: {width: 8, height: 8}\ndeliveries: 2\nprofile:\n  breakpoints: [[0, 2]]\n"
+                "  'breakpoints': [[0, 3]]\n");
+  expect_error({"run", deep}, deep + ":5:3:", "profile: key 'breakpoints' given twice");
+  // An abstract scenario, and a profile file it names.
+  const std::string abstract =
+      dir.write("abstract.yaml",
+                "profile: {speed: 1.0, a: 1.0, b: 3.0, tau_pt: 0.5, a: 2.0}\nlegs: [1, 2]\n");
+  expect_error({"plan", abstract}, abstract + ":1:52:", "key 'a' given twice");
+  const std::string profile = dir.write(
+      "profile.yaml", "profile:\n  a: 1.0\n  b: 3.0\n  tau_pt: 0.5\n  speed: 1.0\n  b: 4.0\n");
+  const std::string uses =
+      dir.write("uses.yaml", "profile: {file: " + profile + "}\nlegs: [1, 2]\n");
+  expect_error({"plan", uses}, profile + ":6:3:", "profile: key 'b' given twice");
+}
+
+TEST_CASE("a second YAML document is one line naming its line and status 2") {
+  const ScratchDir dir;
+  const std::string two =
+      dir.write("two.yaml", "world: {width: 8, height: 8}\ndeliveries: 2\n---\nseed: 2\n");
+  expect_error({"run", two}, two + ":3:1:", "second YAML document");
+  expect_error({"plan", two}, two + ":3:1:", "second YAML document");
+  // A trailing separator with nothing after it is a second, empty document: refused too.
+  const std::string trailing =
+      dir.write("trailing.yaml", "world: {width: 8, height: 8}\ndeliveries: 2\n\n---\n");
+  expect_error({"run", trailing}, trailing + ":4:1:", "second YAML document");
+  // A leading `---` and a closing `...` are one document.
+  const std::string framed =
+      dir.write("framed.yaml", "---\nworld: {width: 8, height: 8}\ndeliveries: 2\n...\n");
+  const Run ok = run_courier({"plan", framed});
+  CAPTURE(ok.err);
+  CHECK(ok.status == 0);
+  CHECK(ok.err.empty());
+}
+
+TEST_CASE("a figure that overflows is one line naming the scenario and status 2, never printed") {
+  const ScratchDir dir;
+  const std::string profile = "profile: {speed: 1.0, a: 1.0, b: 3.0, tau_pt: 0.5}\n";
+  for (const char* scheduler : {"none", "pr1", "plan-first", "greedy"}) {
+    CAPTURE(scheduler);
+    const std::string file =
+        dir.write(std::string(scheduler) + ".yaml", std::string("scheduler: ") + scheduler + "\n" +
+                                                        profile + "legs: [1e308, 1e308]\n");
+    expect_error({"plan", file}, file + ": ", "not finite");
+    expect_error({"plan", file, "--json"}, file + ": ", "not finite");
+  }
+  const std::string slow = dir.write(
+      "slow.yaml", "profile: {speed: 1e-300, a: 1.0, b: 3.0, tau_pt: 0.5}\nlegs: [1e10, 1e10]\n");
+  expect_error({"plan", slow, "--json"}, slow + ": ", "not finite");
+  // Grid scenarios: the default profile scales with the speed and the expansion cost.
+  const std::string crawl = dir.write(
+      "crawl.yaml", "world: {width: 8, height: 8}\nrobot: {speed: 1e-308}\ndeliveries: 2\n");
+  expect_error({"run", crawl}, crawl + ": ", "magnitudes");
+  expect_error({"plan", crawl, "--json"}, crawl + ": ", "magnitudes");
+  const std::string costly =
+      dir.write("costly.yaml",
+                "world: {width: 8, height: 8}\nplanning: {expansion_cost: 1e308}\ndeliveries: 2\n");
+  expect_error({"run", costly, "--json"}, costly + ": ", "magnitudes");
+}
+
+// Unit level, in-process: the kind and location of the errors above, and the
+// JSON check itself. (Included here so that this block can be appended whole.)
+#include <limits>
+
+#include "sim/input_error.hpp"
+#include "tools/io/json.hpp"
+#include "tools/scenario/yaml_reader.hpp"
+namespace {
+
+courier::InputError parse_error(const std::string& text) {
+  try {
+    courier::YamlReader::parse(text, "in.yaml");
+  } catch (const courier::InputError& e) {
+    return e;
+  }
+  FAIL("no InputError for: " << text);
+  return courier::InputError("", 0, 0, "");
+}
+
+}  // namespace
+
+TEST_CASE("YamlReader::parse refuses repeated keys and second documents as syntax errors") {
+  using Kind = courier::InputError::Kind;
+  const courier::InputError top = parse_error("seed: 1\nseed: 2\n");
+  CHECK(top.kind() == Kind::syntax);
+  CHECK(top.line() == 2);
+  CHECK(top.column() == 1);
+  CHECK(std::string(top.what()) ==
+        "in.yaml:2:1: key 'seed' given twice (first at line 1, column 1)");
+  const courier::InputError nested = parse_error("a:\n  - {b: 1}\n  - {c: {d: 1, d: 2}}\n");
+  CHECK(nested.kind() == Kind::syntax);
+  CHECK(std::string(nested.what()).find("in.yaml:3:16: a[1].c: key 'd' given twice") == 0);
+  const courier::InputError doc = parse_error("seed: 1\n---\nseed: 2\n");
+  CHECK(doc.kind() == Kind::syntax);
+  CHECK(doc.line() == 2);
+  CHECK(parse_error("seed: 1\n--- \n").line() == 2);
+  CHECK(parse_error("a: [1, 2\n").kind() == Kind::syntax);
+  // Not repeats: the same key in sibling mappings, a key equal to a value, aliases.
+  CHECK_NOTHROW(courier::YamlReader::parse("a: {x: 1}\nb: {x: 1}\nx: x\n", "in.yaml"));
+  CHECK_NOTHROW(courier::YamlReader::parse("a: &p {x: 1}\nb: *p\nc: [*p, *p]\n", "in.yaml"));
+  CHECK_NOTHROW(courier::YamlReader::parse("---\na: 1\n...\n", "in.yaml"));
+  CHECK_NOTHROW(courier::YamlReader::parse("", "in.yaml"));
+  // A self-referencing alias does not send a walk round in circles.
+  CHECK_NOTHROW(courier::YamlReader::parse("a: &x [1, *x]\n", "in.yaml"));
+}
+
+TEST_CASE("dump_checked refuses a non-finite number, naming the input and the key") {
+  const double inf = std::numeric_limits<double>::infinity();
+  const courier::Json j{{"legs", courier::Json::array({courier::Json{{"end", inf}}})}};
+  try {
+    (void)courier::dump_checked(j, "in.yaml");
+    FAIL("no InputError");
+  } catch (const courier::InputError& e) {
+    CHECK(e.kind() == courier::InputError::Kind::value);
+    CHECK(std::string(e.what()).find("in.yaml: ") == 0);
+    CHECK(std::string(e.what()).find("end") != std::string::npos);
+  }
+  CHECK(courier::dump_checked(courier::Json{{"x", 1.5}}, "in.yaml") == "{\"x\":1.5}");
+}

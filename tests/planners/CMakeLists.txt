@@ -1,2 +1,3 @@
 courier_test(astar_test courier::scenario courier::planners Boost::graph)
 courier_test(tour_test courier::planners courier::scenario)
+courier_test(anytime_contract_test courier::world courier::planners)

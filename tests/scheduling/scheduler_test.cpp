@@ -147,7 +147,8 @@ TEST_CASE("Sched-1 is never worse than a baseline, and every output is feasible"
 
 TEST_CASE("make_schedule dispatches by name and refuses unknown names and a missing tour profile") {
   const std::optional<TourProfile> tour = TourProfile(15.0, 0.29, 0.2);
-  for (std::string_view name : scheduler_names()) {
+  for (const SchedulerTraits& row : schedulers()) {
+    const std::string_view name = row.name;
     const Schedule s = make_schedule(name, kPaper, kLegs, tour);
     CHECK(s.scheduler == name);
     CHECK_FALSE(check_feasible(s, kPaper).has_value());
@@ -222,7 +223,8 @@ TEST_CASE(
   const std::vector<double> cases[] = {{7}, {0}, {0, 0, 3}, {12, 0, 5, 9}};
   for (const PathProfile& p : profiles)
     for (const std::vector<double>& legs : cases)
-      for (std::string_view name : scheduler_names()) {
+      for (const SchedulerTraits& row : schedulers()) {
+        const std::string_view name = row.name;
         const Schedule s = make_schedule(name, p, legs, tour);
         const auto problem = check_feasible(s, p);
         INFO(name << ": " << problem.value_or(""));

@@ -30,6 +30,7 @@
 #include "scheduling/sched1.hpp"
 #include "scheduling/scheduler.hpp"
 #include "sim/bfs.hpp"
+#include "sim/deliberation_plan.hpp"
 #include "sim/grid_environment.hpp"
 #include "sim/navigator.hpp"
 #include "sim/rng.hpp"
@@ -118,24 +119,11 @@ sch::TourProfile tour_profile_for(const World& w, double exchange_cost) {
   return sch::TourProfile(opt.best_length(), 0.29, exchange_cost);
 }
 
-// The plan the execution replays, as tools/planning.cpp builds it, plus the
-// Pr-III prefix: the baselines plan every path fully, greedy after arrival.
-DeliberationPlan plan_for(const sch::Schedule& s) {
-  DeliberationPlan plan;
-  plan.scheduler = s.scheduler;
-  plan.tour_improvement = s.tour_improvement;
-  plan.prefix = s.prefix;
-  plan.predicted_completion = s.predicted_completion;
-  const bool full = s.scheduler == "plan-first" || s.scheduler == "greedy";
-  for (const auto& leg : s.legs) {
-    LegAllotment a;
-    a.deliberation = full ? kUntilComplete : leg.deliberation;
-    a.predicted_begin = leg.begin;
-    a.predicted_end = leg.end;
-    a.after_arrival = s.scheduler == "greedy";
-    plan.legs.push_back(a);
-  }
-  return plan;
+// The traits of a setup's scheduler (scheduling/scheduler.hpp's table).
+const sch::SchedulerTraits& traits_of(const std::string& name) {
+  const sch::SchedulerTraits* t = sch::find_scheduler(name);
+  REQUIRE(t != nullptr);
+  return *t;
 }
 
 struct Run {
@@ -151,22 +139,19 @@ std::unique_ptr<Run> simulate(const World& w, const Setup& setup) {
   auto run = std::make_unique<Run>();
   run->setup = setup;
   const sch::PathProfile profile = profile_for(setup);
-  const bool improves = setup.scheduler == "pr2" || setup.scheduler == "pr3";
+  const bool improves = traits_of(setup.scheduler).needs_tour_profile;
   std::optional<sch::TourProfile> tour;
   if (improves) tour = tour_profile_for(w, setup.exchange_cost);
   run->schedule =
       sch::make_schedule(setup.scheduler, profile, leg_distances(w.start, w.deliveries), tour);
-  run->plan = plan_for(run->schedule);
+  run->plan = deliberation_plan(run->schedule);  // the adapter the CLI uses
   run->config.speed = setup.speed;
   run->config.expansion_cost = setup.expansion_cost;
   run->config.exchange_cost = setup.exchange_cost;
   run->config.motion = setup.motion;
   run->config.carry_over = setup.carry_over;
   Replanner replanner;
-  if (improves)
-    replanner = [profile](const std::vector<double>& legs) {
-      return plan_for(sch::sched1(profile, legs));
-    };
+  if (improves) replanner = sched1_replanner(profile);
   run->execution = std::make_unique<Execution>(w, run->plan, run->config, replanner);
   run->execution->set_trace([r = run.get()](const TraceEntry& e) { r->trace.push_back(e); });
   run->execution->run();
@@ -351,7 +336,7 @@ TEST_CASE(
     const Execution& e = *r.execution;
     const GridEnvironment env(w.grid);
     const std::optional<Interval> improvement = improvement_interval(r);
-    const bool greedy = r.setup.scheduler == "greedy";
+    const bool greedy = traits_of(r.setup.scheduler).departs_after_arrival;
     const double cost = r.config.expansion_cost;
     double processor = 0, arrival = 0;
     for (std::size_t i = 0; i < e.legs().size(); ++i) {
@@ -376,8 +361,11 @@ TEST_CASE(
         CHECK(static_cast<double>(leg.expansions) <= affordable * (1 + 1e-12) + 1e-6);
         CHECK(static_cast<double>(leg.expansions) + 1 > affordable - 1e-6);
       }
-      // Departure at max(arrival at l_{i-1}, end of leg i's deliberation), exactly.
-      CHECK(leg.begin == std::max(arrival, leg.deliberation_end));
+      // Departure at max(arrival at l_{i-1}, end of leg i's deliberation),
+      // exactly; plan-first keeps the robot at l_0 until the last path is planned.
+      const double planned =
+          r.plan.plan_all_first && i == 0 ? e.legs().back().deliberation_end : leg.deliberation_end;
+      CHECK(leg.begin == std::max(arrival, planned));
       processor = leg.deliberation_end;
       arrival = leg.end;
     }
@@ -430,14 +418,14 @@ TEST_CASE(
     "never plans while the robot moves") {
   int checked = 0;
   for_each_run([&](const Instance& in, const Run& r) {
-    const std::string& s = r.setup.scheduler;
-    if (s != "none" && s != "plan-first" && s != "greedy") return;
+    const sch::SchedulerTraits& t = traits_of(r.setup.scheduler);
+    if (!t.baseline) return;
     ++checked;
     const std::vector<LegRecord>& legs = r.execution->legs();
     for (std::size_t i = 0; i < legs.size(); ++i) {
       const LegRecord& leg = legs[i];
       INFO("leg ", i + 1);
-      if (s == "none") {
+      if (!t.plans_until_complete) {  // none
         CHECK(leg.expansions == 0);
         CHECK(leg.planned_cells == 0);
         CHECK(leg.fallback_cells >= leg.distance);
@@ -446,7 +434,8 @@ TEST_CASE(
         CHECK(leg.planned_cells == bfs_distance(in.world.grid, leg.from, leg.to));
         CHECK(leg.fallback_cells == 0);
       }
-      if (s == "greedy") CHECK(leg.deliberation_start >= (i == 0 ? 0.0 : legs[i - 1].end));
+      if (t.departs_after_arrival)
+        CHECK(leg.deliberation_start >= (i == 0 ? 0.0 : legs[i - 1].end));
     }
   });
   CHECK(checked == scaled(40) * 6);
@@ -678,17 +667,30 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "in a corridor plan-first pipelines its slices and greedy plans each leg only on arrival") {
+    "in a corridor plan-first plans every path before the robot leaves, greedy plans each leg "
+    "only on arrival, and a plan of complete paths without either rule pipelines its slices") {
   const World w = corridor();
+  // The real schedulers' plans, through the adapter the CLI uses.
+  const sch::PathProfile profile = sch::PathProfile::paper(1, 3, 0.5, 1);
+  const std::vector<double> legs = leg_distances(w.start, w.deliveries);
+  const auto plan_of = [&](const char* scheduler) {
+    return deliberation_plan(sch::make_schedule(scheduler, profile, legs, std::nullopt));
+  };
+  {
+    Execution e(w, plan_of("plan-first"), slow_config());
+    e.run();
+    // Slices 0-3 and 3-5; the robot leaves at 5, when both paths are planned.
+    check_legs(e, {{0, 3, 6, true, 5, 0, 5, 10}, {3, 5, 4, true, 3, 0, 10, 13}});
+  }
+  {
+    Execution e(w, plan_of("greedy"), slow_config());
+    e.run();
+    check_legs(e, {{0, 3, 6, true, 5, 0, 3, 8}, {8, 10, 4, true, 3, 0, 10, 13}});
+  }
   {
     Execution e(w, hand_plan({kUntilComplete, kUntilComplete}), slow_config());
     e.run();
     check_legs(e, {{0, 3, 6, true, 5, 0, 3, 8}, {3, 5, 4, true, 3, 0, 8, 11}});
-  }
-  {
-    Execution e(w, hand_plan({kUntilComplete, kUntilComplete}, true), slow_config());
-    e.run();
-    check_legs(e, {{0, 3, 6, true, 5, 0, 3, 8}, {8, 10, 4, true, 3, 0, 10, 13}});
   }
 }
 

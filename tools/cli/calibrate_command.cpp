@@ -114,7 +114,9 @@ void print_tables(const CalibrateOptions& o, const PathCalibration& c,
   row("a: optimal path / d", ci(c.planned_ratio), "1.07", "agrees");
   row("expansions / d (ratio of means)", ci(c.expansions_ratio), "1.1",
       "Manhattan A*, 4-connected, p = 0.2, ties toward larger g: obstacles make");
-  row("", "", "", "  f-ties and detours; 1.1 is below what any tie rule gave (FINDINGS 2.9-3.4)");
+  row("", "", "",
+      "  f-ties and detours; 1.1 is below what any tie rule gave (2.9-3.4, "
+      "docs/reference-figures.md)");
   row("  spread: CV of per-leg expansions/d", fmt::format("{:.3f}", c.expansions_cv), "-",
       "heavy right tail: why a mean alone mispredicts");
   row("b: fallback time / (d / v)", ci(c.unplanned_ratio), "about 3",

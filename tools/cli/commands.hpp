@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "scheduling/scheduler.hpp"
+
 namespace courier {
 
 struct Streams {
@@ -28,6 +30,17 @@ inline CLI::Validator positive_number() {
         return "expected a positive number, got '" + text + "'";
       },
       "POSITIVE");
+}
+
+// A name in the scheduler table (scheduling/scheduler.hpp).
+inline CLI::Validator scheduler_name() {
+  return CLI::Validator(
+      [](std::string& text) {
+        if (scheduling::find_scheduler(text) != nullptr) return std::string();
+        return "unknown scheduler '" + text +
+               "' (expected one of: " + scheduling::scheduler_list() + ")";
+      },
+      "SCHEDULER");
 }
 
 void add_run_command(CLI::App& app, Streams io);

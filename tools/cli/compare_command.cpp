@@ -70,7 +70,8 @@ std::string fingerprint(const CompareOptions& o, const ComparisonSetup& setup) {
 }
 
 void print_report(const ComparisonSetup& setup, const ComparisonResult& r, std::ostream& out) {
-  const Scenario first = trial_scenario(setup, 0, {"pr1", false});
+  const Scenario first = trial_scenario(
+      setup, 0, {std::string(scheduling::traits(scheduling::SchedulerId::pr1).name), false});
   const scheduling::PathProfile profile = scenario_profile(first);
   const auto& p = profile.breakpoints();
   const double mean_slope =
@@ -133,7 +134,7 @@ void write_plots(const CompareOptions& o, const ComparisonSetup& setup, const Co
   // robot legs as planned, and the legs as simulated.
   SchedulerSpec shown = setup.schedulers.front();
   for (const SchedulerSpec& s : setup.schedulers)
-    if (s.scheduler == "pr1" && !s.paper_profile) shown = s;
+    if (s.traits().id == scheduling::SchedulerId::pr1 && !s.paper_profile) shown = s;
   const auto run = prepare_run(trial_scenario(setup, 0, shown));
   run->execution->run();
   std::vector<std::vector<double>> planning, tour, robot, simulated;

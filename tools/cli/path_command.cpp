@@ -56,12 +56,12 @@ void run_path(const PathOptions& o, Streams io) {
   if (o.json) {
     Json cells = Json::array();
     for (Cell c : path) cells.push_back(to_json(c));
-    io.out << Json{{"complete", complete},
-                   {"length", length},
-                   {"expansions", search.work_done()},
-                   {"manhattan", manhattan(from, to)},
-                   {"path", cells}}
-                  .dump()
+    io.out << dump_checked(Json{{"complete", complete},
+                                {"length", length},
+                                {"expansions", search.work_done()},
+                                {"manhattan", manhattan(from, to)},
+                                {"path", cells}},
+                           o.world)
            << '\n';
     return;
   }

@@ -89,7 +89,7 @@ void add_plan_command(CLI::App& app, Streams io) {
     const Scenario s = load_scenario(o->scenario);
     const scheduling::Schedule schedule = plan_scenario(s);
     if (o->json)
-      io.out << schedule_json(schedule).dump() << '\n';
+      io.out << dump_checked(schedule_json(schedule), o->scenario) << '\n';
     else
       print_plan(io.out, schedule, o->width);
   });

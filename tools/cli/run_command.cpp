@@ -41,7 +41,7 @@ void add_run_command(CLI::App& app, Streams io) {
   run->add_option("--trace", o->trace, "Write every event to FILE.jsonl, one JSON object a line");
   run->add_option("--seed", o->seed, "Override the scenario's seed");
   run->add_option("--scheduler", o->scheduler, "Override the scenario's scheduler")
-      ->check(CLI::IsMember({"none", "plan-first", "greedy", "pr1", "pr2", "pr3"}));
+      ->check(scheduler_name());
   add_debug_break_options(*run, o->break_at);
   run->callback([o, io] {
     Scenario s = load_scenario(o->scenario);
@@ -59,7 +59,7 @@ void add_run_command(CLI::App& app, Streams io) {
     if (const std::string missed = debug.unreached(); !missed.empty())
       io.err << "courier: never reached " << missed << '\n';
     if (o->json)
-      io.out << run_json(*prepared).dump() << '\n';
+      io.out << dump_checked(run_json(*prepared), o->scenario) << '\n';
     else
       io.out << run_summary(*prepared);
     if (!prepared->execution->violations().empty())

@@ -197,23 +197,26 @@ class Stepper {
     traced_.clear();
     if (!key || !exec().step()) return std::nullopt;
     Event e;
-    e.number = exec().simulation().executed();
-    e.time = key->time;
-    e.kind = static_cast<EventKind>(key->kind);
-    e.leg = exec().current_leg();
-    e.cell = exec().robot();
     if (!traced_.empty()) {
-      e.leg = traced_.back().leg;
-      e.cell = traced_.back().cell;
-      e.detail = traced_.back().detail;
+      // The execution's own record of the event, typed; `detail` is only shown.
+      const TraceEntry& t = traced_.back();
+      e.number = t.number;
+      e.time = t.time;
+      e.kind = t.kind;
+      e.leg = t.leg;
+      e.cell = t.cell;
+      e.detail = t.detail;
+      if (t.tour_improvement) tour_done_ = true;
+      // Legs are planned in order: leg k's slice ending means k slices done.
+      if (t.planned_leg > 0) slices_done_ = static_cast<std::size_t>(t.planned_leg);
+    } else {  // every event traces one entry; the kernel's key stands in otherwise
+      e.number = exec().simulation().executed();
+      e.time = key->time;
+      e.kind = static_cast<EventKind>(key->kind);
+      e.leg = exec().current_leg();
+      e.cell = exec().robot();
     }
     e.arrival = legs_finished() > finished_before;
-    if (e.kind == EventKind::slice_end) {
-      if (e.detail.rfind("tour improvement", 0) == 0)
-        tour_done_ = true;
-      else
-        ++slices_done_;
-    }
     report_violations(violations_before);
     return e;
   }
@@ -449,7 +452,7 @@ void add_step_command(CLI::App& app, Streams io) {
   cmd->add_option("scenario", o->scenario, "Grid scenario YAML file")->required();
   cmd->add_option("--seed", o->seed, "Override the scenario's seed");
   cmd->add_option("--scheduler", o->scheduler, "Override the scenario's scheduler")
-      ->check(CLI::IsMember({"none", "plan-first", "greedy", "pr1", "pr2", "pr3"}));
+      ->check(scheduler_name());
   cmd->add_option("--commands", o->commands, "Read the commands from FILE instead of stdin");
   cmd->footer(kHelp);
   cmd->callback([o, io] {

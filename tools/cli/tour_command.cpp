@@ -63,9 +63,13 @@ void run_tour(const TourOptions& o, Streams io) {
   for (int i = 0; i < n; ++i) length += instance.distance(tour[i], tour[(i + 1) % n]);
 
   if (o.json) {
-    io.out << Json{{"name", instance.name()}, {"cities", n},   {"method", o.method},
-                   {"length", length},        {"moves", work}, {"tour", tour}}
-                  .dump()
+    io.out << dump_checked(Json{{"name", instance.name()},
+                                {"cities", n},
+                                {"method", o.method},
+                                {"length", length},
+                                {"moves", work},
+                                {"tour", tour}},
+                           o.file)
            << '\n';
     return;
   }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <condition_variable>
@@ -13,11 +14,14 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <stop_token>
 #include <thread>
+#include <utility>
 
 #include "sim/input_error.hpp"
 #include "tools/io/json.hpp"
@@ -105,6 +109,140 @@ void draw_progress(std::ostream& out, const std::string& name, std::size_t done,
       << std::flush;
 }
 
+// A resumable journal: the header and the records an earlier run kept,
+// rewritten whole, then one `index<TAB>record` line appended and flushed per
+// finished unit. Closed when it goes (whatever ends the batch), so every
+// line written is complete unless the process itself dies mid-write (and a
+// rerun drops such a line). A default Journal writes nothing.
+class Journal {
+ public:
+  Journal() = default;
+  Journal(std::string path, const std::string& kept) : path_(std::move(path)) {
+    write_file_atomically(path_, kept);  // drops an unfinished last line
+    file_.reset(std::fopen(path_.c_str(), "ab"));
+    if (!file_)
+      throw InputError(path_, 0, 0, "cannot append: " + std::string(std::strerror(errno)));
+  }
+
+  // Appends one record. After a failed write nothing more is written and
+  // check() throws: the batch goes on, the journal keeps what it has.
+  void append(std::size_t index, const std::string& record) {
+    if (!file_ || !error_.empty()) return;
+    const std::string line = fmt::format("{}\t{}\n", index, record);
+    if (std::fwrite(line.data(), 1, line.size(), file_.get()) != line.size() ||
+        std::fflush(file_.get()) != 0)
+      error_ = std::strerror(errno);
+  }
+
+  // Throws InputError if an append failed.
+  void check() const {
+    if (!error_.empty()) throw InputError(path_, 0, 0, "cannot append: " + error_);
+  }
+
+ private:
+  struct Close {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  std::string path_;
+  std::unique_ptr<std::FILE, Close> file_;
+  std::string error_;
+};
+
+// Worker threads running `unit` over `pending` (unit indices, taken in
+// order), handing finished records to the caller through take(). The first
+// exception a unit throws stops the others and is kept for failure(); a unit
+// that throws something other than a std::exception fails as a
+// std::runtime_error naming it. The threads are asked to stop and joined
+// when the pool goes (std::jthread), so no exception, in a unit or in the
+// caller, leaves one running; a unit in flight then still finishes.
+class Workers {
+ public:
+  using Record = std::pair<std::size_t, std::string>;
+
+  Workers(const std::vector<std::size_t>& pending,
+          const std::function<std::string(std::size_t)>& unit, unsigned threads,
+          std::string unit_name)
+      : pending_(pending), unit_(unit), unit_name_(std::move(unit_name)) {
+    threads_.reserve(threads);
+    for (unsigned t = 0; t < threads; ++t)
+      threads_.emplace_back([this](const std::stop_token& stop) { work(stop); });
+  }
+  Workers(const Workers&) = delete;
+  Workers& operator=(const Workers&) = delete;
+  ~Workers() { join(); }
+
+  // Waits for finished records and moves them into `out`; false (with
+  // nothing moved) once every unit has been handed over or one failed.
+  bool take(std::deque<Record>& out) {
+    std::unique_lock lock(mutex_);
+    ready_.wait(lock, [&] { return !finished_.empty() || failure_ || handed_ == pending_.size(); });
+    if (failure_ || finished_.empty()) return false;
+    handed_ += finished_.size();
+    out.insert(out.end(), std::make_move_iterator(finished_.begin()),
+               std::make_move_iterator(finished_.end()));
+    finished_.clear();
+    return true;
+  }
+
+  // Stops the workers (a unit in flight finishes) and waits for them.
+  void join() {
+    for (std::jthread& t : threads_) t.request_stop();
+    for (std::jthread& t : threads_)
+      if (t.joinable()) t.join();
+  }
+
+  // After join(): the records finished but not taken yet.
+  std::deque<Record> leftovers() {
+    const std::lock_guard lock(mutex_);
+    return std::move(finished_);
+  }
+
+  std::exception_ptr failure() {
+    const std::lock_guard lock(mutex_);
+    return failure_;
+  }
+
+ private:
+  void work(const std::stop_token& stop) {
+    for (;;) {
+      if (stop.stop_requested() || failed_) return;
+      const std::size_t k = next_.fetch_add(1);
+      if (k >= pending_.size()) return;
+      std::exception_ptr error;
+      try {
+        std::string record = unit_(pending_[k]);
+        const std::lock_guard lock(mutex_);
+        finished_.emplace_back(pending_[k], std::move(record));
+      } catch (const std::exception&) {
+        error = std::current_exception();
+      } catch (...) {
+        error = std::make_exception_ptr(std::runtime_error(
+            fmt::format("{} {}: the unit threw something that is not a std::exception", unit_name_,
+                        pending_[k])));
+      }
+      if (error) {
+        const std::lock_guard lock(mutex_);
+        if (!failure_) failure_ = error;
+        failed_ = true;
+      }
+      ready_.notify_one();
+    }
+  }
+
+  const std::vector<std::size_t>& pending_;
+  const std::function<std::string(std::size_t)>& unit_;
+  const std::string unit_name_;
+  std::atomic<std::size_t> next_{0};
+  std::atomic<bool> failed_{false};
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<Record> finished_;  // under mutex_
+  std::size_t handed_ = 0;       // records taken, under mutex_
+  std::exception_ptr failure_;   // the first unit's exception, under mutex_
+  // Last: destroyed (stopped and joined) before everything the threads use.
+  std::vector<std::jthread> threads_;
+};
+
 }  // namespace
 
 Shard parse_shard(const std::string& text) {
@@ -148,68 +286,32 @@ std::vector<std::string> run_batch(std::size_t count,
       kept += fmt::format("{}\t{}\n", index, record);
     }
   }
-  std::FILE* journal = nullptr;
-  if (!o.journal.empty()) {
-    write_file_atomically(o.journal, kept);  // drops an unfinished last line
-    journal = std::fopen(o.journal.c_str(), "ab");
-    if (!journal)
-      throw InputError(o.journal, 0, 0, "cannot append: " + std::string(std::strerror(errno)));
-  }
+  Journal journal;
+  if (!o.journal.empty()) journal = Journal(o.journal, kept);
 
   std::vector<std::size_t> pending;
   for (std::size_t i = 0; i < size; ++i)
     if (!records[i]) pending.push_back(range.first + i);
 
-  std::mutex mutex;
-  std::condition_variable ready;
-  std::deque<std::pair<std::size_t, std::string>> finished;
-  std::exception_ptr failure;
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  auto work = [&] {
-    for (;;) {
-      const std::size_t k = next.fetch_add(1);
-      if (k >= pending.size() || stop) return;
-      try {
-        std::string record = unit(pending[k]);
-        const std::lock_guard lock(mutex);
-        finished.emplace_back(pending[k], std::move(record));
-      } catch (...) {
-        const std::lock_guard lock(mutex);
-        if (!failure) failure = std::current_exception();
-        stop = true;
-      }
-      ready.notify_one();
-    }
-  };
   unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   threads = static_cast<unsigned>(
       std::min<std::size_t>(threads, std::max<std::size_t>(pending.size(), 1)));
-  std::vector<std::thread> workers;
-  for (unsigned t = 0; t < threads; ++t) workers.emplace_back(work);
-
   const auto start = std::chrono::steady_clock::now();
   auto last_draw = start - std::chrono::seconds(1);
   std::size_t done = size - pending.size();
-  std::size_t received = 0;
-  std::string write_error;
+  auto keep = [&](std::deque<Workers::Record>& finished) {
+    for (auto& [index, record] : finished) {
+      journal.append(index, record);
+      records[index - range.first] = std::move(record);
+    }
+    finished.clear();
+  };
+  std::exception_ptr failure;
   {
-    std::unique_lock lock(mutex);
-    while (received < pending.size() && !failure) {
-      ready.wait(lock, [&] { return !finished.empty() || failure; });
-      while (!finished.empty()) {
-        auto [index, record] = std::move(finished.front());
-        finished.pop_front();
-        ++received;
-        ++done;
-        if (journal && write_error.empty()) {
-          const std::string line = fmt::format("{}\t{}\n", index, record);
-          if (std::fwrite(line.data(), 1, line.size(), journal) != line.size() ||
-              std::fflush(journal) != 0)
-            write_error = std::strerror(errno);
-        }
-        records[index - range.first] = std::move(record);
-      }
+    Workers workers(pending, unit, threads, o.unit_name);
+    for (std::deque<Workers::Record> finished; workers.take(finished);) {
+      done += finished.size();
+      keep(finished);
       const auto now = std::chrono::steady_clock::now();
       if (o.progress && (now - last_draw > std::chrono::milliseconds(200) || done == size)) {
         last_draw = now;
@@ -217,13 +319,15 @@ std::vector<std::string> run_batch(std::size_t count,
                       std::chrono::duration<double>(now - start).count());
       }
     }
+    workers.join();
+    // Units in flight when one failed: journaled too, so a rerun redoes none.
+    std::deque<Workers::Record> leftovers = workers.leftovers();
+    keep(leftovers);
+    failure = workers.failure();
   }
-  stop = true;
-  for (auto& w : workers) w.join();
   if (o.progress) *o.progress << '\n';
-  if (journal) std::fclose(journal);
   if (failure) std::rethrow_exception(failure);
-  if (!write_error.empty()) throw InputError(o.journal, 0, 0, "cannot append: " + write_error);
+  journal.check();
 
   std::vector<std::string> out;
   out.reserve(size);

@@ -52,7 +52,12 @@ struct BatchOptions {
 
 // Runs the units of the shard's range that the journal does not hold yet and
 // returns the records of the whole range, in index order. A unit's exception
-// stops the batch and is rethrown here (the journal keeps what finished).
+// stops the batch: the workers are joined (units in flight finish and are
+// journaled, so the journal holds every unit before the failed one, as
+// complete lines, and a rerun resumes from it) and the first exception is
+// rethrown here, in the caller's thread, as thrown (an InputError stays one:
+// the CLI's status 2; anything else is an internal failure, status 1; a
+// non-std::exception becomes a std::runtime_error naming the unit).
 // Throws InputError for a journal of another job or one that cannot be written.
 std::vector<std::string> run_batch(std::size_t count,
                                    const std::function<std::string(std::size_t)>& unit,

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "scheduling/scheduler.hpp"
 #include "tools/experiments/batch.hpp"
 #include "tools/runs/prepared_run.hpp"
 #include "tools/scenario/default_profile.hpp"
@@ -12,7 +13,8 @@
 namespace courier {
 namespace {
 
-bool is_baseline(const std::string& s) { return s == "none" || s == "plan-first" || s == "greedy"; }
+using scheduling::SchedulerId;
+using scheduling::SchedulerTraits;
 
 }  // namespace
 
@@ -23,11 +25,9 @@ SchedulerSpec parse_scheduler_spec(const std::string& text) {
     spec.scheduler = text.substr(0, text.size() - 6);
     spec.paper_profile = true;
   }
-  for (const char* known : {"none", "plan-first", "greedy", "pr1", "pr2", "pr3"})
-    if (spec.scheduler == known) return spec;
-  throw std::invalid_argument("unknown scheduler `" + text +
-                              "`: expected none, plan-first, greedy, pr1, pr2 or pr3, "
-                              "optionally with :paper");
+  if (scheduling::find_scheduler(spec.scheduler) != nullptr) return spec;
+  throw std::invalid_argument("unknown scheduler `" + text + "`: expected one of " +
+                              scheduling::scheduler_list() + ", optionally with :paper");
 }
 
 Scenario standard_scenario() {
@@ -105,9 +105,10 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
     m.mae_fraction = m.simulated.value > 0 ? m.mean_absolute_error / m.simulated.value : 0;
     r.summaries.push_back(m);
   }
-  auto index_of = [&](const std::string& label) -> std::optional<std::size_t> {
+  auto index_of = [&](SchedulerId id, bool paper) -> std::optional<std::size_t> {
     for (std::size_t s = 0; s < k; ++s)
-      if (setup.schedulers[s].label() == label) return s;
+      if (setup.schedulers[s].traits().id == id && setup.schedulers[s].paper_profile == paper)
+        return s;
     return std::nullopt;
   };
   auto pair = [&](std::size_t a, std::size_t b) {
@@ -129,13 +130,17 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
   };
   for (std::size_t a = 0; a < k; ++a) {
     const SchedulerSpec& spec = setup.schedulers[a];
-    if (!is_baseline(spec.scheduler) || spec.paper_profile)
-      for (const char* baseline : {"none", "plan-first", "greedy"})
-        if (auto b = index_of(baseline)) pair(a, *b);
-    if (spec.scheduler == "pr2" || spec.scheduler == "pr3")
-      if (auto b = index_of(spec.paper_profile ? "pr1:paper" : "pr1")) pair(a, *b);
+    const SchedulerTraits& t = spec.traits();
+    // Everything against the baselines (as planned with the calibrated profile).
+    if (!t.baseline || spec.paper_profile)
+      for (const SchedulerTraits& baseline : scheduling::schedulers())
+        if (baseline.baseline)
+          if (auto b = index_of(baseline.id, false)) pair(a, *b);
+    // Tour improvers against Sched-1 on the tour as given.
+    if (t.needs_tour_profile)
+      if (auto b = index_of(SchedulerId::pr1, spec.paper_profile)) pair(a, *b);
     if (spec.paper_profile)
-      if (auto b = index_of(spec.scheduler)) pair(*b, a);
+      if (auto b = index_of(t.id, false)) pair(*b, a);
   }
   return r;
 }

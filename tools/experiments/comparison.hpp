@@ -16,15 +16,20 @@
 #include <string>
 #include <vector>
 
+#include "scheduling/scheduler.hpp"
 #include "tools/experiments/estimate.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace courier {
 
 struct SchedulerSpec {
-  std::string scheduler;
+  std::string scheduler;  // a name in the scheduler table
   bool paper_profile = false;
   std::string label() const { return paper_profile ? scheduler + ":paper" : scheduler; }
+  // Its row of the table. Precondition: `scheduler` is in it (parse_scheduler_spec checks).
+  const scheduling::SchedulerTraits& traits() const {
+    return *scheduling::find_scheduler(scheduler);
+  }
 };
 
 // Throws std::invalid_argument for an unknown name.

@@ -5,6 +5,7 @@
 
 #include "scheduling/sched1.hpp"
 #include "scheduling/scheduler.hpp"
+#include "sim/deliberation_plan.hpp"
 #include "sim/input_error.hpp"
 #include "tools/scenario/default_profile.hpp"
 
@@ -16,8 +17,10 @@ scheduling::PathProfile scenario_profile(const Scenario& s) {
     throw InputError(s.file, 0, 0,
                      "an abstract scenario needs a 'profile' (paper or breakpoints form)");
   // pr2 and pr3 drive the improved tour's legs: its profile (default_profile.hpp).
-  return default_path_profile(s.expansion_cost, s.speed,
-                              s.scheduler == "pr2" || s.scheduler == "pr3");
+  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
+  return default_path_profile(
+      s.expansion_cost, s.speed,
+      t != nullptr && t->profile == scheduling::ProfileVariant::improved_order);
 }
 
 std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour) {
@@ -32,7 +35,8 @@ std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour) {
 
 std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, std::size_t legs,
                                                              const Grid* grid) {
-  if (s.tour_profile || (s.scheduler != "pr2" && s.scheduler != "pr3")) return s.tour_profile;
+  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
+  if (s.tour_profile || t == nullptr || !t->needs_tour_profile) return s.tour_profile;
   if (grid == nullptr)
     throw InputError(s.file, 0, 0,
                      "scheduler " + s.scheduler +
@@ -48,15 +52,57 @@ std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, 
   return default_tour_profile(locations, grid->width(), grid->height(), s.exchange_cost);
 }
 
+namespace {
+
+// A figure of the schedule that overflowed (huge legs, a tiny speed, huge
+// costs) is an error naming the scenario, never a printed inf or NaN.
+void check_finite(const Scenario& s, const scheduling::Schedule& schedule) {
+  auto check = [&s](double value, const std::string& what) {
+    if (!std::isfinite(value))
+      throw InputError(
+          s.file, 0, 0,
+          "the predicted " + what + " is not finite (overflow): check the scenario's magnitudes",
+          InputError::Kind::value);
+  };
+  for (std::size_t i = 0; i < schedule.legs.size(); ++i) {
+    const scheduling::LegPlan& leg = schedule.legs[i];
+    const std::string name = "leg " + std::to_string(i + 1);
+    check(leg.deliberation, name + " deliberation");
+    check(leg.begin, name + " begin");
+    check(leg.end, name + " end");
+  }
+  for (const scheduling::Slice& slice : schedule.processor) {
+    check(slice.start, "processor slice start");
+    check(slice.end, "processor slice end");
+  }
+  check(schedule.tour_improvement, "tour improvement time");
+  check(schedule.predicted_completion, "completion");
+}
+
+}  // namespace
+
 scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& legs,
                                const Grid* grid) {
-  const scheduling::PathProfile profile = scenario_profile(s);
-  const std::optional<scheduling::TourProfile> tour = scenario_tour_profile(s, legs.size(), grid);
+  std::optional<scheduling::PathProfile> profile;
+  std::optional<scheduling::TourProfile> tour;
   try {
-    return scheduling::make_schedule(s.scheduler, profile, legs, tour);
+    // The default profiles scale with speed and costs: extreme ones overflow.
+    profile = scenario_profile(s);
+    tour = scenario_tour_profile(s, legs.size(), grid);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(s.file, 0, 0,
+                     std::string("the performance profile for this robot speed and these "
+                                 "planning costs is not valid (") +
+                         e.what() + "): check the scenario's magnitudes");
+  }
+  scheduling::Schedule schedule;
+  try {
+    schedule = scheduling::make_schedule(s.scheduler, *profile, legs, tour);
   } catch (const std::invalid_argument& e) {
     throw InputError(s.file, 0, 0, e.what());
   }
+  check_finite(s, schedule);
+  return schedule;
 }
 
 scheduling::Schedule plan_scenario(const Scenario& s) {
@@ -65,33 +111,7 @@ scheduling::Schedule plan_scenario(const Scenario& s) {
   return plan_legs(s, leg_distances(w.start, w.deliveries), &w.grid);
 }
 
-DeliberationPlan deliberation_plan(const scheduling::Schedule& schedule) {
-  DeliberationPlan plan;
-  plan.scheduler = schedule.scheduler;
-  plan.tour_improvement = schedule.tour_improvement;
-  plan.predicted_completion = schedule.predicted_completion;
-  plan.prefix = schedule.prefix;
-  plan.plan_all_first = schedule.scheduler == "plan-first";
-  const bool full = schedule.scheduler == "plan-first" || schedule.scheduler == "greedy";
-  for (const auto& leg : schedule.legs) {
-    LegAllotment a;
-    // The baselines plan every path to completion, whatever the profile's cap.
-    a.deliberation = full ? kUntilComplete : leg.deliberation;
-    a.predicted_begin = leg.begin;
-    a.predicted_end = leg.end;
-    a.after_arrival = schedule.scheduler == "greedy";
-    plan.legs.push_back(a);
-  }
-  return plan;
-}
-
-Replanner replanner_for(const Scenario& s) {
-  const scheduling::PathProfile profile = scenario_profile(s);
-  return [profile](const std::vector<double>& legs) {
-    scheduling::Schedule schedule = scheduling::sched1(profile, legs);
-    return deliberation_plan(schedule);
-  };
-}
+Replanner replanner_for(const Scenario& s) { return sched1_replanner(scenario_profile(s)); }
 
 Json schedule_json(const scheduling::Schedule& s) {
   Json legs = Json::array();

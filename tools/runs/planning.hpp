@@ -34,9 +34,9 @@ scheduling::Schedule plan_scenario(const Scenario& s);
 scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& legs,
                                const Grid* grid);
 
-// The schedule as the execution replays it, and the re-planner it calls
-// after tour improvement (Sched-1 on the improved tour's actual legs).
-DeliberationPlan deliberation_plan(const scheduling::Schedule& schedule);
+// The re-planner the execution calls after tour improvement (Sched-1 on the
+// improved tour's actual legs). The schedule itself becomes the execution's
+// plan through sim/deliberation_plan.hpp.
 Replanner replanner_for(const Scenario& s);
 
 Json schedule_json(const scheduling::Schedule& s);

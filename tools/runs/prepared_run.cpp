@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "sim/deliberation_plan.hpp"
 #include "sim/input_error.hpp"
 #include "tools/io/json.hpp"
 #include "tools/runs/planning.hpp"

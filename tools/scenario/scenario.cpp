@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <set>
 
+#include "scheduling/scheduler.hpp"
 #include "sim/rng.hpp"
 #include "sim/world_generator.hpp"
 #include "tools/scenario/map_files.hpp"
@@ -12,7 +13,6 @@
 namespace courier {
 namespace {
 
-constexpr const char* kSchedulers[] = {"none", "plan-first", "greedy", "pr1", "pr2", "pr3"};
 constexpr long long kMaxSide = kMaxGridSide;
 constexpr long long kMaxCells = static_cast<long long>(kMaxGridCells);
 
@@ -66,11 +66,9 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   if (root.has("scheduler")) {
     const YamlReader scheduler = root["scheduler"];
     s.scheduler = scheduler.as_string();
-    bool known = false;
-    for (const char* name : kSchedulers) known = known || s.scheduler == name;
-    if (!known)
+    if (scheduling::find_scheduler(s.scheduler) == nullptr)
       scheduler.fail("unknown scheduler '" + s.scheduler +
-                     "' (expected one of: none, plan-first, greedy, pr1, pr2, pr3)");
+                     "' (expected one of: " + scheduling::scheduler_list() + ")");
   }
   if (root.has("planning")) {
     const YamlReader planning = root["planning"];

@@ -4,7 +4,7 @@
 //
 // Cities are numbered from 0 in file order (TSPLIB's id k is our k-1).
 // Distances are TSPLIB's own integer functions, exactly as
-// ../shared/data/README.md gives them (they reproduce every published optimal
+// tests/data/README.md gives them (they reproduce every published optimal
 // tour): EUC_2D, CEIL_2D, ATT, GEO (degrees TRUNCATED, not rounded: the trap
 // that makes ulysses16 measure 7030 instead of 6859), MAN_2D, MAX_2D, and
 // EXPLICIT matrices (FULL_MATRIX, UPPER_ROW, LOWER_ROW, UPPER_DIAG_ROW,

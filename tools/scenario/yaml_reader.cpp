@@ -2,12 +2,16 @@
 
 #include "tools/io/text_file.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <vector>
 
 namespace courier {
 namespace {
@@ -27,14 +31,99 @@ std::string describe(const YAML::Node& node) {
   }
 }
 
+// What yaml-cpp's node tree hides: a mapping key given twice (the tree keeps
+// both pairs, but lookups see only the first) and a second document (Load
+// reads only the first). Read from the parser's events, which name aliases
+// without expanding them, so this never recurses and never revisits a node.
+class StrictnessCheck : public YAML::EventHandler {
+ public:
+  explicit StrictnessCheck(const std::string& file) : file_(file) {}
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1)
+      throw InputError(file_, mark.line + 1, mark.column + 1,
+                       "a second YAML document starts here (a file holds one document)",
+                       InputError::Kind::syntax);
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, nullptr); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, nullptr); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string& value) override {
+    node(mark, &value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    open(mark, false);
+  }
+  void OnSequenceEnd() override { stack_.pop_back(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    open(mark, true);
+  }
+  void OnMapEnd() override { stack_.pop_back(); }
+
+ private:
+  struct Collection {
+    bool map = false;
+    std::string path;                        // dotted key path, as YamlReader::path() spells it
+    bool at_key = true;                      // map: the next node is a key (else its value)
+    std::string key;                         // map: the last scalar key
+    std::size_t index = 0;                   // sequence: the next element's index
+    std::map<std::string, YAML::Mark> keys;  // map: the scalar keys seen so far
+  };
+
+  // A node starts in the innermost collection; returns the path of a
+  // collection that starts as this node.
+  std::string node(const YAML::Mark& mark, const std::string* scalar) {
+    if (stack_.empty()) return "";
+    Collection& c = stack_.back();
+    if (!c.map) return c.path + "[" + std::to_string(c.index++) + "]";
+    if (!c.at_key) {
+      c.at_key = true;
+      return c.path.empty() ? c.key : c.path + "." + c.key;
+    }
+    c.at_key = false;
+    c.key = scalar != nullptr ? *scalar : "?";
+    if (scalar == nullptr) return c.path;  // a non-scalar key: allow_only reports it
+    const auto [first, fresh] = c.keys.emplace(*scalar, mark);
+    if (!fresh) {
+      const std::string message = "key '" + *scalar + "' given twice (first at line " +
+                                  std::to_string(first->second.line + 1) + ", column " +
+                                  std::to_string(first->second.column + 1) + ")";
+      throw InputError(file_, mark.line + 1, mark.column + 1,
+                       c.path.empty() ? message : c.path + ": " + message,
+                       InputError::Kind::syntax);
+    }
+    return c.path;
+  }
+
+  void open(const YAML::Mark& mark, bool map) {
+    Collection c;
+    c.map = map;
+    c.path = node(mark, nullptr);
+    stack_.push_back(std::move(c));
+  }
+
+  const std::string& file_;
+  int documents_ = 0;
+  std::vector<Collection> stack_;
+};
+
 }  // namespace
 
 YamlReader YamlReader::parse(const std::string& text, const std::string& file) {
   try {
     YAML::Node root = YAML::Load(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    StrictnessCheck check(file);
+    while (parser.HandleNextDocument(check)) {
+    }
     return YamlReader(root, file, "");
   } catch (const YAML::Exception& e) {
-    throw InputError(file, e.mark.line + 1, e.mark.column + 1, "malformed YAML: " + e.msg);
+    throw InputError(file, e.mark.line + 1, e.mark.column + 1, "malformed YAML: " + e.msg,
+                     InputError::Kind::syntax);
   }
 }
 

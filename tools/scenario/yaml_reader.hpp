@@ -20,7 +20,12 @@ namespace courier {
 
 class YamlReader {
  public:
-  // Parses `text`; `file` names it in messages. Throws InputError on bad YAML.
+  // Parses `text`; `file` names it in messages. Throws InputError (kind
+  // syntax) on bad YAML, on a mapping key given twice at any depth (located at
+  // the second, naming the first) and on a second document: a `---` after the
+  // first document is an error even when nothing follows it (an empty
+  // trailing document is a truncated or concatenated file more often than
+  // intent). A leading `---` and a closing `...` are fine.
   static YamlReader parse(const std::string& text, const std::string& file);
   // The whole text of a file, through tools/io (capped at kMaxYamlBytes,
   // devices refused). Throws InputError when missing or unreadable.

@@ -4,7 +4,8 @@
 // Each scenario is drawn from its own seed (splitmix of --seed and its
 // index), written as scenario YAML and read back with parse_scenario, then
 // run as `courier run --scheduler S` does (prepare_run, Execution::run) under
-// none, plan-first, greedy, pr1, pr2 and pr3. Checked per run:
+// every scheduler of scheduling/scheduler.hpp's table (none, plan-first,
+// greedy, pr1, pr2, pr3). Checked per run, one function each:
 //   execution   the execution's own checks (sim/execution.hpp) found nothing
 //   feasible    scheduling::check_feasible accepts the schedule
 //   tour        the final tour is a permutation of the deliveries, the legs
@@ -18,22 +19,27 @@
 //               processor's elapsed time
 //   bound       the completion is finite and >= sum of BFS distances of the
 //               final tour / v; a complete path is a shortest one
-//   model       where the model is exact: `none` drives every leg with the
-//               navigator from time 0 (the time of navigate()'s path);
-//               plan-first departs once all planning is done and then drives
-//               shortest paths back to back; predictions of none and
-//               plan-first equal their closed forms
+//   model       the baselines, where the model is exact (by their traits):
+//               one that never plans (`none`) drives every leg with the
+//               navigator from time 0 (the time of navigate()'s path); one
+//               that plans everything first (`plan-first`) departs once all
+//               planning is done and then drives shortest paths back to
+//               back; their predictions equal their closed forms; one that
+//               plans on arrival (`greedy`) plans each path fully once at
+//               its start
 //   determinism a sample re-run gives byte-identical run_json and trace
 //   exception   no exception other than an expected InputError
 //   profile     the soak's shortcut to the default profile (see Case)
 //               gives what scenario_profile() gives
-// Expected InputErrors (counted, not violations): a world too small for its
-// deliveries; pr2/pr3 without a tour profile outside the calibrated range.
+// Expected InputErrors (counted, not violations), told apart by kind(): a
+// world too small for its deliveries (Kind::world); a scheduler that needs a
+// tour profile, without one, outside the calibrated range (Kind::uncalibrated).
 // Violating scenarios are written to --out as <index>-<scheduler>.yaml for
 // `courier run --scheduler S FILE`. Results do not depend on --threads.
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -42,7 +48,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -51,6 +59,7 @@
 #include <vector>
 
 #include "scheduling/feasibility.hpp"
+#include "scheduling/scheduler.hpp"
 #include "sim/bfs.hpp"
 #include "sim/input_error.hpp"
 #include "sim/navigator.hpp"
@@ -63,8 +72,6 @@
 namespace courier::soak {
 namespace {
 
-constexpr std::array<const char*, 6> kSchedulers = {"none", "plan-first", "greedy",
-                                                    "pr1",  "pr2",        "pr3"};
 constexpr std::array<const char*, 11> kInvariants = {"execution",   "feasible",  "tour",   "moves",
                                                      "time",        "processor", "bound",  "model",
                                                      "determinism", "exception", "profile"};
@@ -156,14 +163,26 @@ struct RunResult {
   std::string rejection;
 };
 
+// Where the checks report: fail("invariant", "what went wrong").
+class Findings {
+ public:
+  explicit Findings(std::vector<Violation>& out) : out_(&out) {}
+  void operator()(const char* invariant, std::string what) const {
+    out_->push_back({invariant, std::move(what)});
+  }
+
+ private:
+  std::vector<Violation>* out_;
+};
+
 bool close(double a, double b) {
   return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b)});
 }
 
 // The default profile a scheduler plans with (tools/runs/planning.cpp's
-// scenario_profile): pr2 and pr3 drive the improved tour's legs.
-bool improved_tour(const std::string& scheduler) {
-  return scheduler == "pr2" || scheduler == "pr3";
+// scenario_profile): the improved tour's legs for those that improve it.
+bool improved_tour(const scheduling::SchedulerTraits& scheduler) {
+  return scheduler.profile == scheduling::ProfileVariant::improved_order;
 }
 
 // What runs of one scenario share: the scenario as parsed (each run sets
@@ -182,7 +201,7 @@ struct Case {
   std::array<std::optional<scheduling::PathProfile>, 2> defaults;  // standard, improved tour
   std::map<std::pair<std::size_t, std::size_t>, int> shortest;     // by Grid::index
 
-  const scheduling::PathProfile& default_profile(const std::string& scheduler) {
+  const scheduling::PathProfile& default_profile(const scheduling::SchedulerTraits& scheduler) {
     const bool improved = improved_tour(scheduler);
     auto& p = defaults[improved ? 1 : 0];
     if (!p) p = default_path_profile(scenario->expansion_cost, scenario->speed, improved);
@@ -197,129 +216,221 @@ struct Case {
   }
 };
 
-// Runs one scenario under one scheduler and checks everything above;
-// `record` keeps the trace and run_json for the determinism check.
-RunResult run_one(Case& c, const char* scheduler, bool record) {
-  RunResult r;
-  auto fail = [&r](const char* invariant, std::string what) {
-    r.violations.push_back({invariant, std::move(what)});
-  };
-  if (!c.scenario) {
-    fail("exception", "parsing: " + c.parse_error);
-    return r;
-  }
-  std::unique_ptr<PreparedRun> run;
+// ---- Before the run ----
+
+// The reason an InputError is expected (counted, not a violation), or none.
+std::optional<std::string> expected_rejection(const InputError& e,
+                                              const scheduling::SchedulerTraits& scheduler) {
+  if (e.kind() == InputError::Kind::uncalibrated && scheduler.needs_tour_profile)
+    return "no tour model";
+  if (e.kind() == InputError::Kind::world) return "world too small";
+  return std::nullopt;
+}
+
+// The run `courier run --scheduler S` would make, or null (an expected
+// rejection, or an exception: both recorded in `r`).
+std::unique_ptr<PreparedRun> prepare(Case& c, const scheduling::SchedulerTraits& scheduler,
+                                     RunResult& r) {
+  const Findings fail(r.violations);
   try {
     Scenario s = *c.scenario;
-    s.scheduler = scheduler;
-    if (c.prefill && !s.profile) s.profile = c.default_profile(s.scheduler);
-    run = prepare_run(std::move(s));
+    s.scheduler = std::string(scheduler.name);
+    if (c.prefill && !s.profile) s.profile = c.default_profile(scheduler);
+    return prepare_run(std::move(s));
   } catch (const InputError& e) {
-    const std::string m = e.what();
-    const bool tour_model = (std::string(scheduler) == "pr2" || std::string(scheduler) == "pr3") &&
-                            m.find("give a tour_profile") != std::string::npos;
-    const bool too_small = m.find("free cells in its largest component") != std::string::npos;
-    if (tour_model || too_small) {
+    if (const auto reason = expected_rejection(e, scheduler)) {
       r.rejected = true;
-      r.rejection = tour_model ? "no tour model" : "world too small";
+      r.rejection = *reason;
     } else {
-      fail("exception", std::string("InputError: ") + m);
+      fail("exception", std::string("InputError: ") + e.what());
     }
-    return r;
   } catch (const std::exception& e) {
     fail("exception", std::string("preparing: ") + e.what());
-    return r;
   }
-  const World& w = run->world;
-  const Grid& grid = w.grid;
-  Execution& e = *run->execution;
-  const double v = run->scenario.speed;
+  return nullptr;
+}
 
-  // Moves and time, as they happen.
-  Cell at = w.start;
-  double last_time = 0;
-  std::vector<int> moves(w.deliveries.size() + 1, 0);
-  std::string trace;
-  e.set_trace([&](const TraceEntry& t) {
-    if (record)
-      trace += fmt::format("{} {} {} {} {},{} {}\n", t.number, num(t.time), to_string(t.kind),
-                           t.leg, t.cell.x, t.cell.y, t.detail);
-    if (t.time < last_time)
-      fail("time", fmt::format("event {} at {} < {}", t.number, t.time, last_time));
-    last_time = t.time;
+// ---- During the run: every trace entry ----
+
+// Invariants `time` (event times never decrease) and `moves` (each move
+// enters a 4-adjacent free cell; nothing else moves the robot), checked as
+// the events happen; counts the moves of each leg and, with `record`, keeps
+// the trace as text for the determinism check.
+class EventChecks {
+ public:
+  EventChecks(const World& world, bool record, Findings fail)
+      : grid_(&world.grid),
+        record_(record),
+        fail_(fail),
+        at_(world.start),
+        moves_(world.deliveries.size() + 1, 0) {}
+
+  void operator()(const TraceEntry& t) {
+    if (record_)
+      trace_ += fmt::format("{} {} {} {} {},{} {}\n", t.number, num(t.time), to_string(t.kind),
+                            t.leg, t.cell.x, t.cell.y, t.detail);
+    check_time(t);
+    check_move(t);
+    at_ = t.cell;
+  }
+
+  // Moves made on each leg, by 1-based leg index.
+  const std::vector<int>& moves() const { return moves_; }
+  std::string take_trace() { return std::move(trace_); }
+
+ private:
+  void check_time(const TraceEntry& t) {
+    if (t.time < last_time_)
+      fail_("time", fmt::format("event {} at {} < {}", t.number, t.time, last_time_));
+    last_time_ = t.time;
+  }
+
+  void check_move(const TraceEntry& t) {
     if (t.kind == EventKind::move) {
-      if (manhattan(at, t.cell) != 1 || !grid.free(t.cell))
-        fail("moves", fmt::format("move from ({},{}) to ({},{})", at.x, at.y, t.cell.x, t.cell.y));
-      if (t.leg >= 1 && static_cast<std::size_t>(t.leg) < moves.size()) ++moves[t.leg];
-    } else if (t.cell != at) {
-      fail("moves", fmt::format("a {} event moved the robot", to_string(t.kind)));
+      if (manhattan(at_, t.cell) != 1 || !grid_->free(t.cell))
+        fail_("moves",
+              fmt::format("move from ({},{}) to ({},{})", at_.x, at_.y, t.cell.x, t.cell.y));
+      if (t.leg >= 1 && static_cast<std::size_t>(t.leg) < moves_.size()) ++moves_[t.leg];
+    } else if (t.cell != at_) {
+      fail_("moves", fmt::format("a {} event moved the robot", to_string(t.kind)));
     }
-    at = t.cell;
-  });
+  }
+
+  const Grid* grid_;
+  bool record_;
+  Findings fail_;
+  Cell at_;
+  double last_time_ = 0;
+  std::vector<int> moves_;
+  std::string trace_;
+};
+
+// Runs the execution to its end; false (after a violation) if it threw.
+bool execute(Execution& e, const Findings& fail) {
   try {
     e.run();
+    return true;
   } catch (const std::exception& ex) {
     fail("exception", std::string("running: ") + ex.what());
-    return r;
+    return false;
   }
-  r.trace = std::move(trace);
-  if (record) r.json = run_json(*run).dump();
+}
+
+// ---- After the run: one check per invariant ----
+
+// The legs that have a tour position (all of them unless `tour` fails).
+std::size_t tour_legs(const Execution& e) { return std::min(e.legs().size(), e.tour().size()); }
+
+// BFS length of each leg with a tour position (0 for the others).
+std::vector<int> shortest_legs(Case& c, const Grid& grid, const Execution& e) {
+  std::vector<int> shortest(e.legs().size(), 0);
+  for (std::size_t i = 0; i < tour_legs(e); ++i)
+    shortest[i] = c.bfs(grid, e.legs()[i].from, e.legs()[i].to);
+  return shortest;
+}
+
+// When the last deliberation slice ended.
+double processor_end(const Execution& e) {
+  double end = 0;
+  for (const LegRecord& leg : e.legs()) end = std::max(end, leg.deliberation_end);
+  return end;
+}
+
+// `execution`: the execution's own checks (sim/execution.hpp) found nothing.
+void check_execution(const Execution& e, const Findings& fail) {
   for (const std::string& text : e.violations()) fail("execution", text);
+}
 
-  const scheduling::PathProfile profile = scenario_profile(run->scenario);
-  if (!c.prefill && !run->scenario.profile) {
-    const scheduling::PathProfile& mine = c.default_profile(scheduler);
-    bool same = mine.breakpoints().size() == profile.breakpoints().size() &&
-                mine.complete_at() == profile.complete_at();
-    for (std::size_t i = 0; same && i < mine.breakpoints().size(); ++i)
-      same = mine.breakpoints()[i].x == profile.breakpoints()[i].x &&
-             mine.breakpoints()[i].y == profile.breakpoints()[i].y;
-    if (!same) fail("profile", "the soak's default profile differs from scenario_profile's");
-  }
-  if (const auto bad = scheduling::check_feasible(run->schedule, profile)) fail("feasible", *bad);
+// `profile`: a run that took the default profile itself got what the soak's
+// shortcut (Case::default_profile) gives prefilled runs.
+void check_default_profile(Case& c, const scheduling::SchedulerTraits& scheduler,
+                           const PreparedRun& run, const scheduling::PathProfile& profile,
+                           const Findings& fail) {
+  if (c.prefill || run.scenario.profile) return;
+  const scheduling::PathProfile& mine = c.default_profile(scheduler);
+  bool same = mine.breakpoints().size() == profile.breakpoints().size() &&
+              mine.complete_at() == profile.complete_at();
+  for (std::size_t i = 0; same && i < mine.breakpoints().size(); ++i)
+    same = mine.breakpoints()[i].x == profile.breakpoints()[i].x &&
+           mine.breakpoints()[i].y == profile.breakpoints()[i].y;
+  if (!same) fail("profile", "the soak's default profile differs from scenario_profile's");
+}
 
-  // The tour.
+// `feasible`: scheduling::check_feasible accepts the schedule.
+void check_feasibility(const PreparedRun& run, const scheduling::PathProfile& profile,
+                       const Findings& fail) {
+  if (const auto bad = scheduling::check_feasible(run.schedule, profile)) fail("feasible", *bad);
+}
+
+// `tour`: the final tour is a permutation of the deliveries, the legs run
+// through it in order, every leg finished, the robot ends on the last delivery.
+void check_tour_order(const World& w, const Execution& e, const Findings& fail) {
   const std::vector<Cell>& tour = e.tour();
   const std::vector<LegRecord>& legs = e.legs();
-  {
-    std::vector<Cell> a = tour, b = w.deliveries;
-    auto less = [](Cell p, Cell q) { return p.y != q.y ? p.y < q.y : p.x < q.x; };
-    std::sort(a.begin(), a.end(), less);
-    std::sort(b.begin(), b.end(), less);
-    if (a != b) fail("tour", "the final tour is not a permutation of the deliveries");
-    if (legs.size() != tour.size()) fail("tour", "leg count differs from tour length");
-  }
+  std::vector<Cell> a = tour, b = w.deliveries;
+  auto less = [](Cell p, Cell q) { return p.y != q.y ? p.y < q.y : p.x < q.x; };
+  std::sort(a.begin(), a.end(), less);
+  std::sort(b.begin(), b.end(), less);
+  if (a != b) fail("tour", "the final tour is not a permutation of the deliveries");
+  if (legs.size() != tour.size()) fail("tour", "leg count differs from tour length");
   if (!e.done()) fail("tour", "not every delivery was made");
   if (!tour.empty() && e.robot() != tour.back())
     fail("tour", "the robot is not on the last delivery");
-  std::vector<int> shortest(legs.size(), 0);
-  double bound = 0;
-  for (std::size_t i = 0; i < legs.size() && i < tour.size(); ++i) {
+  for (std::size_t i = 0; i < tour_legs(e); ++i) {
     const LegRecord& leg = legs[i];
     const Cell from = i == 0 ? w.start : tour[i - 1];
     if (leg.from != from || leg.to != tour[i])
       fail("tour", fmt::format("leg {} is not tour leg {}", i + 1, i + 1));
     if (!leg.started || !leg.finished) fail("tour", fmt::format("leg {} never finished", i + 1));
+  }
+}
+
+// `moves`: per leg, the moves made match its planned + fallback cells.
+void check_leg_moves(const Execution& e, const std::vector<int>& moves, const Findings& fail) {
+  for (std::size_t i = 0; i < tour_legs(e); ++i) {
+    const LegRecord& leg = e.legs()[i];
     if (moves[i + 1] != leg.planned_cells + leg.fallback_cells)
       fail("moves", fmt::format("leg {}: {} moves but {} planned + {} fallback cells", i + 1,
                                 moves[i + 1], leg.planned_cells, leg.fallback_cells));
-    shortest[i] = c.bfs(grid, leg.from, leg.to);
+  }
+}
+
+// `bound`: every leg is reachable, a complete path is a shortest one, and
+// the completion is finite and >= the sum of the legs' BFS lengths / v.
+void check_lower_bound(const Execution& e, const std::vector<int>& shortest, double v,
+                       const Findings& fail) {
+  double bound = 0;
+  for (std::size_t i = 0; i < tour_legs(e); ++i) {
+    const LegRecord& leg = e.legs()[i];
     if (shortest[i] < 0) fail("bound", fmt::format("leg {} unreachable", i + 1));
     bound += shortest[i] / v;
     if (leg.path_complete && (leg.planned_cells != shortest[i] || leg.fallback_cells != 0))
       fail("bound", fmt::format("leg {}: complete path of {} + {} cells, shortest {}", i + 1,
                                 leg.planned_cells, leg.fallback_cells, shortest[i]));
-    if (leg.end < leg.begin || (i > 0 && leg.begin < legs[i - 1].end))
-      fail("time", fmt::format("leg {} runs [{}, {}]", i + 1, leg.begin, leg.end));
   }
   const double completion = e.simulated_completion();
   if (!std::isfinite(completion) || completion < bound * (1 - 1e-12))
     fail("bound", fmt::format("completion {} below the lower bound {}", completion, bound));
+}
 
-  // The processor.
-  const double exchange = run->scenario.exchange_cost;
-  const double improving = static_cast<double>(e.tour_exchanges()) * exchange;
-  double busy = improving, processor_end = 0, previous_end = 0;
+// `time`: each leg ends after it begins, and begins after the last one ended.
+void check_leg_times(const Execution& e, const Findings& fail) {
+  const std::vector<LegRecord>& legs = e.legs();
+  for (std::size_t i = 0; i < tour_legs(e); ++i) {
+    const LegRecord& leg = legs[i];
+    if (leg.end < leg.begin || (i > 0 && leg.begin < legs[i - 1].end))
+      fail("time", fmt::format("leg {} runs [{}, {}]", i + 1, leg.begin, leg.end));
+  }
+}
+
+// `processor`: slices never overlap, none exceeds its allotment or takes
+// other than its expansions' cost, each ends before its leg begins, and all
+// deliberation (tour improvement included) fits the processor's elapsed time.
+void check_processor(const PreparedRun& run, const Findings& fail) {
+  const Execution& e = *run.execution;
+  const std::vector<LegRecord>& legs = e.legs();
+  const double improving = static_cast<double>(e.tour_exchanges()) * run.scenario.exchange_cost;
+  double busy = improving, previous_end = 0;
   for (std::size_t i = 0; i < legs.size(); ++i) {
     const LegRecord& leg = legs[i];
     const double used = leg.deliberation_end - leg.deliberation_start;
@@ -332,65 +443,127 @@ RunResult run_one(Case& c, const char* scheduler, bool record) {
                 1e-12)
       fail("processor", fmt::format("leg {}: used {} of realised {} (scheduled {})", i + 1, used,
                                     leg.realised_allotment, leg.scheduled_allotment));
-    if (!close(used, static_cast<double>(leg.expansions) * run->scenario.expansion_cost))
+    if (!close(used, static_cast<double>(leg.expansions) * run.scenario.expansion_cost))
       fail("processor", fmt::format("leg {}: {} s for {} expansions", i + 1, used, leg.expansions));
     if (leg.deliberation_end > leg.begin)
       fail("processor", fmt::format("leg {} left before its plan", i + 1));
     busy += used;
     previous_end = leg.deliberation_end;
-    processor_end = std::max(processor_end, leg.deliberation_end);
   }
-  if (busy > processor_end * (1 + 1e-9) + 1e-9)
-    fail("processor", fmt::format("{} s of deliberation in {} s", busy, processor_end));
-  if (run->schedule.tour_improvement <= 0 && e.tour_exchanges() != 0)
+  const double end = processor_end(e);
+  if (busy > end * (1 + 1e-9) + 1e-9)
+    fail("processor", fmt::format("{} s of deliberation in {} s", busy, end));
+  if (run.schedule.tour_improvement <= 0 && e.tour_exchanges() != 0)
     fail("processor", "exchanges without tour improvement");
+}
 
-  // The model, where it is exact.
-  const std::string name = scheduler;
-  std::vector<double> d;
-  for (const LegRecord& leg : legs) d.push_back(leg.distance);
-  if (name == "none") {
-    double predicted = 0, t = 0;
-    for (std::size_t i = 0; i < legs.size(); ++i) {
-      predicted += profile.travel_time(d[i], 0);
-      const LegRecord& leg = legs[i];
-      const NavigatorRun nav = navigate(grid, leg.from, leg.to, {}, 1 << 24);
-      const double expected = run->scenario.motion.unplanned_time(nav.steps, nav.wall_steps, v);
-      if (leg.expansions != 0 || leg.planned_cells != 0 ||
-          leg.fallback_cells != static_cast<int>(nav.steps) || !close(leg.begin, t) ||
-          !close(leg.end - leg.begin, expected))
-        fail("model",
-             fmt::format(
-                 "none leg {}: [{}, {}] with {} fallback cells, navigate(): {} cells in {} s",
-                 i + 1, leg.begin, leg.end, leg.fallback_cells, nav.steps, expected));
-      t = leg.end;
-    }
-    if (!close(predicted, run->schedule.predicted_completion))
-      fail("model", fmt::format("none predicted {}, closed form {}",
-                                run->schedule.predicted_completion, predicted));
+// `model` for a baseline that never plans (`none`): the navigator drives
+// every leg from time 0, each in the time of navigate()'s path, and the
+// prediction is the closed form sum of travel_time(d, 0).
+void check_never_plans(const scheduling::SchedulerTraits& scheduler, const PreparedRun& run,
+                       const scheduling::PathProfile& profile, const Findings& fail) {
+  const std::vector<LegRecord>& legs = run.execution->legs();
+  const double v = run.scenario.speed;
+  double predicted = 0, t = 0;
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const LegRecord& leg = legs[i];
+    predicted += profile.travel_time(leg.distance, 0);
+    const NavigatorRun nav = navigate(run.world.grid, leg.from, leg.to, {}, 1 << 24);
+    const double expected = run.scenario.motion.unplanned_time(nav.steps, nav.wall_steps, v);
+    if (leg.expansions != 0 || leg.planned_cells != 0 ||
+        leg.fallback_cells != static_cast<int>(nav.steps) || !close(leg.begin, t) ||
+        !close(leg.end - leg.begin, expected))
+      fail("model",
+           fmt::format("{} leg {}: [{}, {}] with {} fallback cells, navigate(): {} cells in {} s",
+                       scheduler.name, i + 1, leg.begin, leg.end, leg.fallback_cells, nav.steps,
+                       expected));
+    t = leg.end;
   }
-  if (name == "plan-first") {
-    double predicted = 0, t = processor_end;
-    for (std::size_t i = 0; i < legs.size(); ++i) {
-      predicted += profile.complete_deliberation(d[i]) + profile.planned_travel(d[i]);
-      const LegRecord& leg = legs[i];
-      if (!leg.path_complete || !close(leg.begin, t) ||
-          !close(leg.end - leg.begin, shortest[i] / v))
-        fail(
-            "model",
-            fmt::format("plan-first leg {}: [{}, {}] complete={}, planning done at {}, shortest {}",
-                        i + 1, leg.begin, leg.end, leg.path_complete, processor_end, shortest[i]));
-      t = leg.end;
-    }
-    if (!close(predicted, run->schedule.predicted_completion))
-      fail("model", fmt::format("plan-first predicted {}, closed form {}",
-                                run->schedule.predicted_completion, predicted));
+  if (!close(predicted, run.schedule.predicted_completion))
+    fail("model", fmt::format("{} predicted {}, closed form {}", scheduler.name,
+                              run.schedule.predicted_completion, predicted));
+}
+
+// `model` for a baseline that plans everything first (`plan-first`): the
+// robot departs once all planning is done and drives shortest paths back to
+// back; the prediction is the closed form sum of full deliberation + travel.
+void check_plans_everything_first(const scheduling::SchedulerTraits& scheduler,
+                                  const PreparedRun& run, const scheduling::PathProfile& profile,
+                                  const std::vector<int>& shortest, const Findings& fail) {
+  const std::vector<LegRecord>& legs = run.execution->legs();
+  const double v = run.scenario.speed;
+  const double planned = processor_end(*run.execution);
+  double predicted = 0, t = planned;
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const LegRecord& leg = legs[i];
+    predicted += profile.complete_deliberation(leg.distance) + profile.planned_travel(leg.distance);
+    if (!leg.path_complete || !close(leg.begin, t) || !close(leg.end - leg.begin, shortest[i] / v))
+      fail("model", fmt::format("{} leg {}: [{}, {}] complete={}, planning done at {}, shortest {}",
+                                scheduler.name, i + 1, leg.begin, leg.end, leg.path_complete,
+                                planned, shortest[i]));
+    t = leg.end;
   }
-  if (name == "greedy")
-    for (std::size_t i = 0; i < legs.size(); ++i)
-      if (!legs[i].path_complete || !close(legs[i].end - legs[i].begin, shortest[i] / v) ||
-          legs[i].deliberation_start < (i == 0 ? 0.0 : legs[i - 1].end))
-        fail("model", fmt::format("greedy leg {} not planned at its start, fully", i + 1));
+  if (!close(predicted, run.schedule.predicted_completion))
+    fail("model", fmt::format("{} predicted {}, closed form {}", scheduler.name,
+                              run.schedule.predicted_completion, predicted));
+}
+
+// `model` for a baseline that plans each leg on arrival (`greedy`): every
+// leg's path is planned fully, not before the robot reaches its start, and
+// driven in shortest-path time.
+void check_plans_on_arrival(const scheduling::SchedulerTraits& scheduler, const PreparedRun& run,
+                            const std::vector<int>& shortest, const Findings& fail) {
+  const std::vector<LegRecord>& legs = run.execution->legs();
+  const double v = run.scenario.speed;
+  for (std::size_t i = 0; i < legs.size(); ++i)
+    if (!legs[i].path_complete || !close(legs[i].end - legs[i].begin, shortest[i] / v) ||
+        legs[i].deliberation_start < (i == 0 ? 0.0 : legs[i - 1].end))
+      fail("model",
+           fmt::format("{} leg {} not planned at its start, fully", scheduler.name, i + 1));
+}
+
+// `model`: the baselines' closed forms, where the model is exact.
+void check_closed_forms(const scheduling::SchedulerTraits& scheduler, const PreparedRun& run,
+                        const scheduling::PathProfile& profile, const std::vector<int>& shortest,
+                        const Findings& fail) {
+  if (!scheduler.baseline) return;
+  if (!scheduler.plans_until_complete)
+    check_never_plans(scheduler, run, profile, fail);
+  else if (scheduler.plans_everything_first)
+    check_plans_everything_first(scheduler, run, profile, shortest, fail);
+  else if (scheduler.departs_after_arrival)
+    check_plans_on_arrival(scheduler, run, shortest, fail);
+}
+
+// Runs one scenario under one scheduler and checks everything above;
+// `record` keeps the trace and run_json for the determinism check.
+RunResult run_one(Case& c, const scheduling::SchedulerTraits& scheduler, bool record) {
+  RunResult r;
+  const Findings fail(r.violations);
+  if (!c.scenario) {
+    fail("exception", "parsing: " + c.parse_error);
+    return r;
+  }
+  const std::unique_ptr<PreparedRun> run = prepare(c, scheduler, r);
+  if (!run) return r;
+  Execution& e = *run->execution;
+  EventChecks events(run->world, record, fail);
+  e.set_trace([&events](const TraceEntry& t) { events(t); });
+  if (!execute(e, fail)) return r;
+  r.trace = events.take_trace();
+  if (record) r.json = run_json(*run).dump();
+
+  const scheduling::PathProfile profile = scenario_profile(run->scenario);
+  const std::vector<int> shortest = shortest_legs(c, run->world.grid, e);
+  check_execution(e, fail);
+  check_default_profile(c, scheduler, *run, profile, fail);
+  check_feasibility(*run, profile, fail);
+  check_tour_order(run->world, e, fail);
+  check_leg_moves(e, events.moves(), fail);
+  check_lower_bound(e, shortest, run->scenario.speed, fail);
+  check_leg_times(e, fail);
+  check_processor(*run, fail);
+  check_closed_forms(scheduler, *run, profile, shortest, fail);
   return r;
 }
 
@@ -433,12 +606,13 @@ void soak_one(std::uint64_t index, const Options& o, Totals& t, std::mutex& io) 
   }
   const std::string& yaml = c.yaml;
   ++t.scenarios;
-  for (const char* scheduler : kSchedulers) {
+  for (const scheduling::SchedulerTraits& scheduler : scheduling::schedulers()) {
+    const std::string name(scheduler.name);
     RunResult r = run_one(c, scheduler, sampled);
     ++t.runs;
     if (r.rejected) {
       ++t.rejected;
-      ++t.rejections[std::string(scheduler) + ": " + r.rejection];
+      ++t.rejections[name + ": " + r.rejection];
     }
     if (sampled && !r.rejected) {
       ++t.redone;
@@ -449,17 +623,17 @@ void soak_one(std::uint64_t index, const Options& o, Totals& t, std::mutex& io) 
         r.violations.push_back({"determinism", "a second run differs"});
     }
     if (r.violations.empty()) continue;
-    std::string file = fmt::format("{}/{}-{}.yaml", o.out, index, scheduler);
+    std::string file = fmt::format("{}/{}-{}.yaml", o.out, index, name);
     std::string comments;
     for (const Violation& v : r.violations) {
       ++t.violations[v.invariant];
-      ++t.by_scheduler[scheduler];
+      ++t.by_scheduler[name];
       comments += "# " + v.invariant + ": " + v.what + "\n";
     }
     {
       std::lock_guard lock(io);
       std::filesystem::create_directories(o.out);
-      std::ofstream(file) << comments << yaml << "scheduler: " << scheduler << "\n";
+      std::ofstream(file) << comments << yaml << "scheduler: " << name << "\n";
     }
     if (t.examples.size() < 20)
       t.examples.push_back(fmt::format("{}: {}: {}", file, r.violations.front().invariant,

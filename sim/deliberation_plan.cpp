@@ -1,0 +1,38 @@
+#include "sim/deliberation_plan.hpp"
+
+#include <stdexcept>
+
+#include "scheduling/sched1.hpp"
+#include "scheduling/scheduler.hpp"
+
+namespace courier {
+
+DeliberationPlan deliberation_plan(const scheduling::Schedule& schedule) {
+  const scheduling::SchedulerTraits* traits = scheduling::find_scheduler(schedule.scheduler);
+  if (traits == nullptr)
+    throw std::logic_error("deliberation_plan: no scheduler named '" + schedule.scheduler + "'");
+  DeliberationPlan plan;
+  plan.scheduler = schedule.scheduler;
+  plan.tour_improvement = schedule.tour_improvement;
+  plan.predicted_completion = schedule.predicted_completion;
+  plan.prefix = schedule.prefix;
+  plan.plan_all_first = traits->plans_everything_first;
+  for (const auto& leg : schedule.legs) {
+    LegAllotment a;
+    // The baselines plan every path to completion, whatever the profile's cap.
+    a.deliberation = traits->plans_until_complete ? kUntilComplete : leg.deliberation;
+    a.predicted_begin = leg.begin;
+    a.predicted_end = leg.end;
+    a.after_arrival = traits->departs_after_arrival;
+    plan.legs.push_back(a);
+  }
+  return plan;
+}
+
+Replanner sched1_replanner(const scheduling::PathProfile& profile) {
+  return [profile](const std::vector<double>& legs) {
+    return deliberation_plan(scheduling::sched1(profile, legs));
+  };
+}
+
+}  // namespace courier

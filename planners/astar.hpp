@@ -87,7 +87,7 @@ concept AStarEnvironment = std::copyable<typename E::State> &&
 inline constexpr std::size_t kAStarPageIds = 256;
 
 // How the open list orders states of equal f. Toward larger g (the default,
-// DESIGN.md) dives toward the goal and expands far fewer states on grids;
+// docs/model.md) dives toward the goal and expands far fewer states on grids;
 // toward smaller g is the textbook worst case, kept for measurement.
 enum class TieBreak { larger_g, smaller_g };
 

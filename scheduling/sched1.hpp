@@ -1,9 +1,9 @@
 // Sched-1: the optimal deliberation schedule for Pr-I (a fixed tour).
 //
-// Problem (DESIGN.md, "Pr-I"): legs d_1..d_k driven in order; choose path
+// Problem (docs/model.md, "Pr-I"): legs d_1..d_k driven in order; choose path
 // planning delta_i in [0, d_i x_m]; one processor, planning for leg i done
 // before leg i begins; minimise the expected end E_k. With a convex piecewise
-// linear profile this is the LP of DESIGN.md with one variable per segment.
+// linear profile this is the LP of docs/model.md with one variable per segment.
 //
 // Guarantee: the exact LP optimum (up to floating-point rounding), with the
 // tie rule: least initial wait, then deliberation as late as possible

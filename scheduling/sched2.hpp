@@ -1,6 +1,6 @@
 // Sched-2: tour improvement first, then Sched-1 on the improved tour (Pr-II).
 //
-// Problem (DESIGN.md, "Pr-II"): the robot waits at l_0 while tour improvement
+// Problem (docs/model.md, "Pr-II"): the robot waits at l_0 while tour improvement
 // runs for delta'; then Pr-I on the improved tour. The decision uses the
 // expectation: k equal legs of length g(delta')/k (Boddy & Dean 5.2).
 //

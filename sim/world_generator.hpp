@@ -1,6 +1,6 @@
 // Random gridworlds (the paper's standard worlds) and placement of locations.
 //
-// Standard worlds (Boddy & Dean; DESIGN.md): W x H cells, each blocked
+// Standard worlds (Boddy & Dean; docs/model.md): W x H cells, each blocked
 // independently with probability p = kStandardDensity, from a seed. Cells are
 // drawn in row-major order, one Rng::uniform() each, blocked iff u < p, so a
 // seed names the same world on every platform.

@@ -21,3 +21,12 @@ add_subdirectory(planners)
 add_subdirectory(scheduling)
 add_subdirectory(cli)
 add_subdirectory(fuzz)
+
+# The layers (README.md, "Architecture"): every #include respects them, and
+# nothing refers to the sibling folder shared/. The self-test checks that the checker fails on
+# a tree with violations.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layering_test COMMAND Python3::Interpreter
+  ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py ${PROJECT_SOURCE_DIR})
+add_test(NAME layering_self_test COMMAND Python3::Interpreter
+  ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py --self-test)

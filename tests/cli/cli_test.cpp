@@ -266,7 +266,7 @@ TEST_CASE("tour rejects missing and malformed files and unknown methods") {
   CHECK(run_courier({"tour", burma, "--method", "simulated-annealing"}).status == 2);
 }
 
-TEST_CASE("plan reproduces DESIGN.md's worked example exactly") {
+TEST_CASE("plan reproduces docs/contracts.md's worked example exactly") {
   const std::string example = std::string(COURIER_SOURCE_DIR) + "/scenarios/examples/abstract.yaml";
   const Result r = run_courier({"plan", example, "--json"});
   REQUIRE(r.status == 0);

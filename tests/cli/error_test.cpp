@@ -321,6 +321,9 @@ TEST_CASE("a file that cannot be read is one line naming it and status 2") {
   SUBCASE("a device") {
     expect_error({"run", "/dev/zero"}, "/dev/zero", "is a device");
     expect_error({"plan", "/dev/null"}, "/dev/null", "is a device");
+    // Every reader goes through tools/io: TSPLIB files and step scripts too.
+    expect_error({"tour", "/dev/zero"}, "/dev/zero", "is a device");
+    expect_error({"path", "/dev/zero", "--from", "0,0", "--to", "1,1"}, "/dev/zero", "is a device");
   }
   SUBCASE("unreadable (chmod 000)") {
     const std::string locked =

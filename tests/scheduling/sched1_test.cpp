@@ -1,5 +1,5 @@
 // Sched-1 (Pr-I) against an independent reference: GLPK's exact simplex on
-// the LP of DESIGN.md, one variable per profile segment.
+// the LP of docs/model.md, one variable per profile segment.
 #include <doctest/doctest.h>
 #include <glpk.h>
 
@@ -16,7 +16,7 @@ namespace {
 
 using testing::Draw;
 
-// The LP of DESIGN.md: minimise E_k subject to
+// The LP of docs/model.md: minimise E_k subject to
 //   E_i = B_i + d_i y_0 - sum_j s_j delta_ij,  0 <= delta_ij <= d_i (x_j - x_{j-1}),
 //   B_1 >= 0, B_i >= E_{i-1}, delta_1 + ... + delta_i <= B_i.
 double glpk_optimum(const PathProfile& profile, const std::vector<double>& legs) {
@@ -86,7 +86,7 @@ int instances(int n) { return testing::sanitized() ? n / 10 : n; }
 
 }  // namespace
 
-TEST_CASE("DESIGN.md's worked example: legs 10, 4, 7 complete at 26 with every leg fully planned") {
+TEST_CASE("docs/model.md's worked example: legs 10, 4, 7 complete at 26 with every leg fully planned") {
   const PathProfile profile = PathProfile::paper(1.0, 3.0, 0.5, 1.0);
   const std::vector<double> legs{10, 4, 7};
   for (const Schedule& s : {sched1(profile, legs), detail::sched1_convex(profile, legs)}) {

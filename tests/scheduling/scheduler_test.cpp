@@ -69,7 +69,7 @@ Schedule literal_ocr_sched1(const PathProfile& p, const std::vector<double>& leg
 }  // namespace
 
 TEST_CASE(
-    "the seed's Sched-1 read literally promises 21 for DESIGN's example, below the optimum 26, "
+    "the seed's Sched-1 read literally promises 21 for docs/model.md's example, below the optimum 26, "
     "with an infeasible schedule") {
   const Schedule ocr = literal_ocr_sched1(kPaper, kLegs);
   CHECK(ocr.predicted_completion == doctest::Approx(21.0));

@@ -1,5 +1,5 @@
 // Execution (sim/execution.hpp): the replay of a deliberation schedule, pinned
-// by its contract (DESIGN.md, "Simulation": work-conserving execution).
+// by its contract (docs/model.md, "Simulation": work-conserving execution).
 //
 // Random part: small standard worlds (32..64 cells a side, p = 0.2, 3..12
 // deliveries), every scheduler behind make_schedule (none, plan-first,

@@ -1,6 +1,6 @@
 // The fallback navigator: arrives exactly when the goal is reachable, moves
 // only to free 4-adjacent cells, never loops (a (cell, heading, mode) loop
-// detector), and the FINDINGS pitfalls as tiny maps.
+// detector), and the pitfalls of docs/reference-figures.md as tiny maps.
 #include "sim/navigator.hpp"
 
 #include <doctest/doctest.h>

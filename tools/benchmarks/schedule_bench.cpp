@@ -25,7 +25,7 @@ std::vector<double> legs_of(std::size_t k) {
 // The paper's profile, c = 4 (planning pays) and c = 0.5 (it hardly does).
 const PathProfile kPaperFast = PathProfile::paper(1, 3, 0.5, 1);
 const PathProfile kPaperSlow = PathProfile::paper(1, 3, 4, 1);
-// DESIGN.md's example of a calibrated convex profile (slopes 0.76 .. 0.024).
+// docs/model.md's example of a calibrated convex profile (slopes 0.76 .. 0.024).
 const PathProfile kConvex =
     PathProfile::piecewise({{0, 2.34}, {0.5, 1.96}, {1, 1.71}, {3, 1.39}, {17, 1.05}});
 // The same shape with planning 20x cheaper (first slope 15).

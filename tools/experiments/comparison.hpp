@@ -43,7 +43,7 @@ struct ComparisonSetup {
   std::optional<double> expansion_cost;  // overrides the templates'
 };
 
-// The standard scenario of DESIGN.md: 64 x 64, p = 0.2, 12 deliveries in a
+// The standard scenario of docs/model.md: 64 x 64, p = 0.2, 12 deliveries in a
 // random order, the calibrated default profile and planning costs.
 Scenario standard_scenario();
 

@@ -1,7 +1,7 @@
 // JSON output: the one Json type and the conversions the commands share.
 //
 // JSON numbers are printed in the shortest form that reads back to the same
-// double (nlohmann::json's default, Grisu2), as DESIGN.md promises.
+// double (nlohmann::json's default, Grisu2), as docs/contracts.md promises.
 #pragma once
 
 #include <nlohmann/json.hpp>

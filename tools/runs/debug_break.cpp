@@ -1,5 +1,7 @@
 #include "tools/runs/debug_break.hpp"
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
 #include <utility>
@@ -14,11 +16,8 @@ extern "C" __attribute__((noinline, used)) void courier_debug_break(
 namespace courier {
 namespace {
 
-std::string str(double x) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
+// Shortest round-trip form (fmt's default for doubles).
+std::string str(double x) { return fmt::format("{}", x); }
 
 // CLI11's own range checks print doubles in full; these say what is expected.
 std::string check_event(const std::string& text) {

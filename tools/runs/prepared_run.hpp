@@ -23,7 +23,7 @@ struct PreparedRun {
 // Throws InputError for bad scenarios (abstract ones included: they have no world).
 std::unique_ptr<PreparedRun> prepare_run(Scenario scenario);
 
-// The simulated figures as JSON: the schedule's object (DESIGN.md) plus
+// The simulated figures as JSON: the schedule's object (docs/contracts.md) plus
 // `simulated_completion`, the error, and per leg the simulated record.
 Json run_json(const PreparedRun& run);
 

@@ -20,6 +20,11 @@ std::string describe(const Parts&... parts) {
 }  // namespace
 
 std::optional<std::string> check_feasible(const Schedule& s, const PathProfile& profile) {
+  return check_feasible(s, profile, profile);
+}
+
+std::optional<std::string> check_feasible(const Schedule& s, const PathProfile& rest_profile,
+                                          const PathProfile& prefix_profile) {
   double scale = 1.0;
   for (const LegPlan& leg : s.legs) scale = std::max({scale, std::abs(leg.end), leg.distance});
   const double tol = 1e-9 * scale;
@@ -28,6 +33,7 @@ std::optional<std::string> check_feasible(const Schedule& s, const PathProfile& 
   double first_expected_begin = INFINITY;
   for (std::size_t i = 0; i < s.legs.size(); ++i) {
     const LegPlan& leg = s.legs[i];
+    const PathProfile& profile = i < s.prefix ? prefix_profile : rest_profile;
     if (!(leg.distance >= 0)) return describe("leg ", i, ": negative distance ", leg.distance);
     const double cap = leg.until_complete ? profile.complete_deliberation(leg.distance)
                                           : profile.max_useful_deliberation(leg.distance);

@@ -24,5 +24,10 @@
 namespace courier::scheduling {
 
 std::optional<std::string> check_feasible(const Schedule& schedule, const PathProfile& profile);
+// Pr-III plans its prefix (legs before schedule.prefix, kept in the given
+// order) with the given-order profile and the rest with `profile`: the
+// prefix legs are checked against `prefix_profile`.
+std::optional<std::string> check_feasible(const Schedule& schedule, const PathProfile& profile,
+                                          const PathProfile& prefix_profile);
 
 }  // namespace courier::scheduling

@@ -1,25 +1,31 @@
 // Pr-III: plan a prefix of the given tour, improve the rest meanwhile.
 //
 // Model solved (Boddy & Dean 5.3; scheduling/README.md has the derivation):
-// choose a prefix length i in 0..k. Legs 1..i keep their order and are
-// planned first; the processor's idle time while the robot drives them,
-// q = E_i - Delta_i, improves the tour l_i..l_k (start fixed at l_i,
-// n = k - i + 1 locations); at l_i the rest is Pr-II with that head start:
-// the robot waits for more improvement while it pays (until t*), then Pr-I of
-// the k - i expected equal legs:
-//   value(i) = E_i + psi(q),  psi(q) = max(0, t* - q) + alpha_{k-i} g_i(max(q, t*)).
-// The split is exact for the paper's profile: the prefix deliberation that
-// minimises E_i + psi(E_i - Delta_i) (latest-first for each total D; convex
-// in D; closed-form candidates on each leg's range, O(i)). For a general
-// convex profile the prefix gets its own Sched-1 schedule (the split is not
-// optimised). i = 0 is Pr-II and i = k is Pr-I, so Pr-III is never worse in
-// expectation than either. Suffix sizes without a calibrated lambda are
-// skipped (never extrapolated); lambda(k + 1) must exist, as for Pr-II. Ties:
-// the shortest prefix, then the least prefix deliberation.
-// Complexity: O(k^2) for the paper's profile (O(k) per prefix and per suffix
-// size), O(k^2 P) for a convex one.
+// choose a prefix length i in 0..k and a whole number m >= 1 of 2-opt
+// exchanges. Legs 1..i keep the given order and are planned first, with the
+// profile of legs in that order; then the processor improves the suffix
+// l_i..l_k (start fixed at l_i, n_i = k - i + 1 locations, its own D*(n_i))
+// for m exchanges, m t0 seconds, while the robot drives the prefix and, if
+// it arrives first, waits at l_i; then Pr-I of the k - i expected equal legs
+// with the improved-order profile:
+//   value(i, m) = F_i(m t0) + alpha_{k-i} G_i(m),
+//   F_i(w)  = least max(E_i, Delta_i + w) over the prefix's deliberation,
+//   G_i(m)  = D*(n_i) + e^{-lambda(n_i) m} (D_S,i - D*(n_i)),
+//   value(k) = Sched-1 of the whole given tour (given-order profile).
+// Exact for any convex profile: F_i(w) is Sched-1's dynamic programme with
+// the terminal value max(0, w - q), q the processor's idle time over the
+// prefix; value(i, m) is convex in m, found by binary search. Exchanges are
+// whole, as the execution runs them (floor(t / t0)). i = 0 is Pr-II in
+// whole exchanges and i = k is Pr-I, so Pr-III is never worse in
+// expectation than either (counted so). A suffix of one leg (nothing to
+// reorder), no longer than its D*, or whose n_i has no calibrated lambda
+// (never extrapolated) is not an option; lambda(k + 1) must exist, as for
+// Pr-II. Ties: Pr-I, then the shortest prefix, then the fewest exchanges.
+// Cost: O(k^2 P log M), P the pieces of Sched-1's DP, M the exchanges that
+// could pay (about max(prefix's unplanned travel, Pr-II's t*) / t0).
 #pragma once
 
+#include <cstdint>
 #include <span>
 
 #include "scheduling/path_profile.hpp"
@@ -28,9 +34,28 @@
 
 namespace courier::scheduling {
 
-// Scheduler name "pr3". Schedule::prefix = i; legs after the prefix are
-// expected legs when the suffix is improved. Throws std::invalid_argument for
-// bad legs or when no prefix has a calibrated lambda.
+// Scheduler name "pr3". `profile` is for legs in 2-opt's improved order (the
+// suffix), `given_order` for legs in the given order (the prefix, and every
+// leg when the whole tour is planned as given). Schedule::prefix = i; legs
+// after the prefix are expected legs; tour_improvement = m t0. The predicted
+// completion is the built timeline's, at most value(i, m): the processor may
+// start the suffix's planning before the robot reaches l_i. Throws
+// std::invalid_argument for bad legs or an uncalibrated lambda(k + 1).
+Schedule pr3(const PathProfile& profile, const PathProfile& given_order,
+             std::span<const double> legs, const TourProfile& tour);
+// Both orders planned with one profile.
 Schedule pr3(const PathProfile& profile, std::span<const double> legs, const TourProfile& tour);
+
+namespace detail {
+// The decision and its model value (tests check it against an independent
+// minimisation): prefix i, exchanges m (0 when i = k), value(i, m).
+struct Pr3Choice {
+  std::size_t prefix = 0;
+  std::uint64_t exchanges = 0;
+  double value = 0;
+};
+Pr3Choice pr3_choice(const PathProfile& profile, const PathProfile& given_order,
+                     std::span<const double> legs, const TourProfile& tour);
+}  // namespace detail
 
 }  // namespace courier::scheduling

@@ -215,10 +215,14 @@ double delta_for_r(const PathProfile& profile, double d, double from, double r) 
 
 }  // namespace
 
-std::vector<double> convex_deliberation(const PathProfile& profile, std::span<const double> legs) {
+std::vector<double> convex_deliberation(const PathProfile& profile, std::span<const double> legs,
+                                        double window = 0) {
   const std::size_t k = legs.size();
   std::vector<Step> steps(k);
   std::vector<Piece> next, lambda;
+  // Terminal value max(0, window - S): each second of final slack short of
+  // the window is a second less waiting at the end.
+  if (window > 0) next.push_back({window, 1.0, 0});
   for (std::size_t i = k; i-- > 0;) {
     steps[i] = backward_step(profile, legs[i], next, lambda);
     std::swap(next, lambda);
@@ -264,6 +268,12 @@ Schedule sched1_convex(const PathProfile& profile, std::span<const double> legs)
 std::vector<double> sched1_deliberation(const PathProfile& profile, std::span<const double> legs) {
   return profile.segments() == 1 ? two_point_deliberation(profile, legs)
                                  : convex_deliberation(profile, legs);
+}
+
+std::vector<double> sched1_deliberation(const PathProfile& profile, std::span<const double> legs,
+                                        double window) {
+  return window > 0 ? convex_deliberation(profile, legs, window)
+                    : sched1_deliberation(profile, legs);
 }
 
 Sched1Outcome sched1_outcome(const PathProfile& profile, std::span<const double> legs) {

@@ -42,6 +42,15 @@ Schedule sched1_convex(const PathProfile& profile, std::span<const double> legs)
 // The optimal delta_i (legs validated by the caller), and the schedule's
 // completion and total deliberation without building it (Pr-III's inner loop).
 std::vector<double> sched1_deliberation(const PathProfile& profile, std::span<const double> legs);
+// The same DP with a terminal value: the delta_i minimising
+//   max(E_k, Delta_k + window) = E_k + max(0, window - q),  q = E_k - Delta_k,
+// the legs' end or, if later, the end of `window` more seconds of processor
+// work after their planning (Pr-III: the prefix, then its tour improvement,
+// which the robot waits for at l_k). Exact for any convex profile: the final
+// slack q is worth one second a second below `window`, nothing above it.
+// window = 0 is Sched-1.
+std::vector<double> sched1_deliberation(const PathProfile& profile, std::span<const double> legs,
+                                        double window);
 Schedule build(const PathProfile& profile, std::span<const double> legs,
                const std::vector<double>& delta);
 struct Sched1Outcome {

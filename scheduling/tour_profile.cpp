@@ -53,13 +53,49 @@ TourProfile::TourProfile(double optimal_length, std::vector<LambdaPoint> lambda_
   }
 }
 
+TourProfile TourProfile::with_optimal_lengths(std::vector<OptimalLengthPoint> table) const {
+  if (table.empty()) throw std::invalid_argument("optimal_length: the table is empty");
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const std::string at = "optimal_length[" + std::to_string(i) + "]";
+    if (!(std::isfinite(table[i].length) && table[i].length >= 0))
+      throw std::invalid_argument(at + ".length: must be a finite number >= 0, got " +
+                                  num(table[i].length));
+    if (i > 0 && table[i].n <= table[i - 1].n)
+      throw std::invalid_argument(at + ".n: must be greater than the previous n (" +
+                                  std::to_string(table[i - 1].n) + "), got " +
+                                  std::to_string(table[i].n));
+  }
+  TourProfile copy = *this;
+  copy.optimal_table_ = std::move(table);
+  return copy;
+}
+
 bool TourProfile::calibrated_for(std::size_t n) const {
-  return table_.empty() || (n >= table_.front().n && n <= table_.back().n);
+  const bool lambda = table_.empty() || (n >= table_.front().n && n <= table_.back().n);
+  const bool optimal = optimal_table_.empty() ||
+                       (n >= optimal_table_.front().n && n <= optimal_table_.back().n);
+  return lambda && optimal;
+}
+
+double TourProfile::optimal_length_for(std::size_t n, std::size_t whole) const {
+  if (n == whole) return optimal_length_;
+  if (optimal_table_.empty())
+    return optimal_length_ * std::sqrt(static_cast<double>(n) / static_cast<double>(whole));
+  const auto& t = optimal_table_;
+  if (n < t.front().n || n > t.back().n)
+    throw std::invalid_argument("no optimal_length for n = " + std::to_string(n) +
+                                ": calibrated for " + std::to_string(t.front().n) + ".." +
+                                std::to_string(t.back().n));
+  std::size_t i = 0;
+  while (t[i].n < n) ++i;
+  if (t[i].n == n) return t[i].length;
+  const double f = static_cast<double>(n - t[i - 1].n) / static_cast<double>(t[i].n - t[i - 1].n);
+  return t[i - 1].length + f * (t[i].length - t[i - 1].length);
 }
 
 double TourProfile::lambda_for(std::size_t n) const {
   if (table_.empty()) return lambda_;
-  if (!calibrated_for(n))
+  if (n < table_.front().n || n > table_.back().n)
     throw std::invalid_argument("no lambda for n = " + std::to_string(n) + ": calibrated for " +
                                 std::to_string(table_.front().n) + ".." +
                                 std::to_string(table_.back().n));

@@ -33,21 +33,21 @@ void TimelineBuilder::add_tour_improvement(double seconds) {
 }
 
 void TimelineBuilder::add_leg(double distance, double deliberation, bool expected) {
-  deliberation = std::clamp(deliberation, 0.0, profile_.max_useful_deliberation(distance));
+  deliberation = std::clamp(deliberation, 0.0, profile_->max_useful_deliberation(distance));
   LegPlan leg;
   leg.distance = distance;
   leg.deliberation = deliberation;
-  leg.segment_deliberation = split_by_segment(profile_, distance, deliberation);
+  leg.segment_deliberation = split_by_segment(*profile_, distance, deliberation);
   leg.expected = expected;
-  place(std::move(leg), profile_.travel_time(distance, deliberation));
+  place(std::move(leg), profile_->travel_time(distance, deliberation));
 }
 
 void TimelineBuilder::add_complete_leg(double distance) {
   LegPlan leg;
   leg.distance = distance;
-  leg.deliberation = profile_.complete_deliberation(distance);
+  leg.deliberation = profile_->complete_deliberation(distance);
   leg.until_complete = true;
-  place(std::move(leg), profile_.planned_travel(distance));
+  place(std::move(leg), profile_->planned_travel(distance));
 }
 
 void TimelineBuilder::place(LegPlan leg, double travel) {

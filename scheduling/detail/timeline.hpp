@@ -26,11 +26,15 @@ void validate_legs(std::span<const double> legs);
 class TimelineBuilder {
  public:
   TimelineBuilder(const PathProfile& profile, std::string scheduler, std::size_t legs = 0)
-      : profile_(profile) {
+      : profile_(&profile) {
     schedule_.scheduler = std::move(scheduler);
     schedule_.legs.reserve(legs);
     schedule_.processor.reserve(legs + 1);
   }
+  // Legs added from now on follow `profile` (Pr-III: its prefix keeps the
+  // given order, the improved tour's legs have their own profile). It must
+  // outlive the builder.
+  void use_profile(const PathProfile& profile) { profile_ = &profile; }
   double processor_time() const { return processor_; }
   double robot_time() const { return robot_; }
   // The processor idles until the robot has arrived (the greedy baseline).
@@ -47,7 +51,7 @@ class TimelineBuilder {
   // Its deliberation as the processor's next slice, then the travel.
   void place(LegPlan leg, double travel);
 
-  const PathProfile& profile_;
+  const PathProfile* profile_;
   Schedule schedule_;
   double processor_ = 0;
   double robot_ = 0;

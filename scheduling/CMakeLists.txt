@@ -9,7 +9,9 @@ add_library(courier_scheduling
   pr3.cpp
   baselines.cpp
   feasibility.cpp
-  scheduler.cpp)
+  scheduler.cpp
+  allotment.cpp
+  sampled_profile.cpp)
 add_library(courier::scheduling ALIAS courier_scheduling)
 target_include_directories(courier_scheduling PUBLIC ${PROJECT_SOURCE_DIR})
 courier_warnings(courier_scheduling)

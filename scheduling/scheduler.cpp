@@ -1,6 +1,8 @@
 #include "scheduling/scheduler.hpp"
 
-#include <array>
+#include <deque>
+#include <mutex>
+#include <shared_mutex>
 #include <stdexcept>
 
 #include "scheduling/baselines.hpp"
@@ -37,8 +39,10 @@ constexpr auto kGiven = ProfileVariant::given_order;
 constexpr auto kImproved = ProfileVariant::improved_order;
 
 // id, name, help, baseline, until complete, after arrival, everything first,
-// tour profile, profile variant, implementation.
-const std::array<SchedulerTraits, 6> kTable{{
+// tour profile, profile variant, implementation. Built on first use (rows
+// hold std::functions), so registration from static initialisers is safe.
+const std::vector<SchedulerTraits>& builtin() {
+  static const std::vector<SchedulerTraits> table{
     {SchedulerId::none, "none", "no path planning: the fallback navigator drives every leg", true,
      false, false, false, false, kGiven, make_none},
     {SchedulerId::plan_first, "plan-first",
@@ -53,29 +57,94 @@ const std::array<SchedulerTraits, 6> kTable{{
      false, false, false, false, true, kImproved, make_pr2},
     {SchedulerId::pr3, "pr3", "Pr-III: plan a prefix first, improve the rest of the tour meanwhile",
      false, false, false, false, true, kImproved, make_pr3},
-}};
+  };
+  return table;
+}
+
+// Registered rows own their name and help; a deque never moves its elements,
+// so the pointers find_scheduler hands out stay valid.
+struct Registered {
+  std::string name, help;
+  SchedulerTraits traits;
+};
+
+struct Registry {
+  std::shared_mutex mutex;
+  std::deque<Registered> rows;
+};
+
+Registry& registry() {
+  static Registry r;
+  return r;
+}
+
+constexpr int kFirstRegisteredId = 1000;
+
+bool valid_name(std::string_view name) {
+  if (name.empty()) return false;
+  for (const char c : name)
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+          c == '-' || c == '_' || c == '.'))
+      return false;
+  return true;
+}
 
 }  // namespace
 
-std::span<const SchedulerTraits> schedulers() { return kTable; }
+std::vector<SchedulerTraits> schedulers() {
+  std::vector<SchedulerTraits> all = builtin();
+  Registry& r = registry();
+  const std::shared_lock lock(r.mutex);
+  for (const Registered& row : r.rows) all.push_back(row.traits);
+  return all;
+}
 
 const SchedulerTraits* find_scheduler(std::string_view name) {
-  for (const SchedulerTraits& t : kTable)
+  for (const SchedulerTraits& t : builtin())
     if (t.name == name) return &t;
+  Registry& r = registry();
+  const std::shared_lock lock(r.mutex);
+  for (const Registered& row : r.rows)
+    if (row.traits.name == name) return &row.traits;
   return nullptr;
 }
 
 const SchedulerTraits& traits(SchedulerId id) {
-  for (const SchedulerTraits& t : kTable)
+  for (const SchedulerTraits& t : builtin())
     if (t.id == id) return t;
+  Registry& r = registry();
+  const std::shared_lock lock(r.mutex);
+  for (const Registered& row : r.rows)
+    if (row.traits.id == id) return row.traits;
   throw std::logic_error("scheduler id missing from the table");
 }
 
 std::string scheduler_list() {
   std::string known;
-  for (const SchedulerTraits& t : kTable)
+  for (const SchedulerTraits& t : schedulers())
     known += (known.empty() ? "" : ", ") + std::string(t.name);
   return known;
+}
+
+SchedulerId register_scheduler(const SchedulerTraits& traits) {
+  const std::string name(traits.name);
+  if (!valid_name(name))
+    throw std::invalid_argument("scheduler name '" + name +
+                                "' must be letters, digits, '-', '_' or '.'");
+  if (traits.help.find('\n') != std::string_view::npos)
+    throw std::invalid_argument("scheduler " + name + ": the help must be one line");
+  if (!traits.make) throw std::invalid_argument("scheduler " + name + " has no implementation");
+  Registry& r = registry();
+  const std::unique_lock lock(r.mutex);
+  bool taken = false;
+  for (const SchedulerTraits& t : builtin()) taken = taken || t.name == name;
+  for (const Registered& row : r.rows) taken = taken || row.name == name;
+  if (taken) throw std::invalid_argument("a scheduler named '" + name + "' exists already");
+  Registered& row = r.rows.emplace_back(Registered{name, std::string(traits.help), traits});
+  row.traits.name = row.name;
+  row.traits.help = row.help;
+  row.traits.id = static_cast<SchedulerId>(kFirstRegisteredId + static_cast<int>(r.rows.size()) - 1);
+  return row.traits.id;
 }
 
 Schedule make_schedule(std::string_view scheduler, const PathProfile& profile,

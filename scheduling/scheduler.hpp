@@ -2,7 +2,8 @@
 // program needs to know about it. Every list of schedulers (help text,
 // validation, compare, the soak, the stepper) reads this table, and code
 // asks a row's traits instead of comparing names. Adding a scheduler means
-// one row here and its implementation.
+// one row here and its implementation, or, from outside the sources,
+// register_scheduler() below (tools/examples/user_scheduler.cpp).
 //
 //   none | plan-first | greedy    baselines (scheduling/baselines.hpp)
 //   pr1                           Sched-1, optimal for a fixed tour
@@ -10,10 +11,12 @@
 //   pr3                           prefix planned, rest improved meanwhile (needs a tour profile)
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "scheduling/path_profile.hpp"
 #include "scheduling/schedule.hpp"
@@ -21,7 +24,8 @@
 
 namespace courier::scheduling {
 
-enum class SchedulerId { none, plan_first, greedy, pr1, pr2, pr3 };
+// The built-in rows; a registered scheduler gets a fresh id past them.
+enum class SchedulerId : int { none, plan_first, greedy, pr1, pr2, pr3 };
 
 // Which calibrated path profile a scheduler plans with by default.
 enum class ProfileVariant {
@@ -29,8 +33,10 @@ enum class ProfileVariant {
   improved_order  // legs in 2-opt's improved order (shorter, more detour per cell)
 };
 
-using ScheduleFunction = Schedule (*)(const PathProfile& profile, std::span<const double> legs,
-                                      const std::optional<TourProfile>& tour);
+// `tour` is set whenever the row needs_tour_profile. May throw
+// std::invalid_argument for legs or profiles it cannot schedule.
+using ScheduleFunction = std::function<Schedule(
+    const PathProfile& profile, std::span<const double> legs, const std::optional<TourProfile>& tour)>;
 
 struct SchedulerTraits {
   SchedulerId id;
@@ -50,10 +56,19 @@ struct SchedulerTraits {
   ScheduleFunction make = nullptr;
 };
 
-// Every scheduler, in the order above.
-std::span<const SchedulerTraits> schedulers();
-// The row named `name`, or null.
+// Every scheduler: the built-in rows in the order above, then the registered
+// ones in the order they were registered (a copy: the table may grow).
+std::vector<SchedulerTraits> schedulers();
+// The row named `name`, or null. Rows never move or change once added.
 const SchedulerTraits* find_scheduler(std::string_view name);
+// Adds a row (its name and help are copied; its id is assigned and
+// returned), so that a scheduler written outside the sources is known to
+// every list: help, validation, scenarios, run, plan, compare. Thread-safe.
+// Throws std::invalid_argument for a taken name, a name that is empty or
+// holds anything but letters, digits, '-', '_' and '.' (compare's
+// --schedulers splits at ',' and reads ":paper"), a help of more than one
+// line, or no `make`.
+SchedulerId register_scheduler(const SchedulerTraits& traits);
 const SchedulerTraits& traits(SchedulerId id);
 // "none, plan-first, ..." for messages and help.
 std::string scheduler_list();

@@ -57,6 +57,7 @@ Execution::Execution(const World& world, DeliberationPlan plan, ExecutionConfig 
   if (plan_.legs.size() != order_.size() || plan_.prefix > order_.size())
     throw std::invalid_argument("the plan has " + std::to_string(plan_.legs.size()) +
                                 " legs for a tour of " + std::to_string(order_.size()));
+  if (!config_.planner) config_.planner = astar_planner();
   visited_.assign(order_.size(), false);
   legs_.assign(order_.size(), {});
   deadline_.assign(order_.size(), 0);
@@ -156,17 +157,17 @@ void Execution::start_slice(int i) {
   // until-complete leg).
   leg.realised_allotment =
       config_.carry_over ? std::max(allot.deliberation, deadline_[i] - start) : allot.deliberation;
-  AStar<GridEnvironment> search(env_, leg.from, leg.to);
-  search.step(units(leg.realised_allotment, config_.expansion_cost));
-  if (search.outcome() == Outcome::exhausted || search.outcome() == Outcome::invalid)
+  const std::unique_ptr<PathSearch> search = config_.planner(env_, leg.from, leg.to);
+  search->step(units(leg.realised_allotment, config_.expansion_cost));
+  if (search->outcome() == Outcome::exhausted || search->outcome() == Outcome::invalid)
     violation("leg " + std::to_string(i + 1) + ": A* found no path, though the world promises one");
-  leg.expansions = search.work_done();
-  leg.path_complete = search.outcome() == Outcome::complete;
+  leg.expansions = search->work_done();
+  leg.path_complete = search->outcome() == Outcome::complete;
   leg.deliberation_start = start;
   leg.deliberation_end = start + static_cast<double>(leg.expansions) * config_.expansion_cost;
   processor_busy_ = true;
   sim_.schedule_at(leg.deliberation_end, static_cast<int>(EventKind::slice_end),
-                   [this, i, path = search.best_path()](Simulation&) mutable {
+                   [this, i, path = search->best_path()](Simulation&) mutable {
                      planned_[i] = std::move(path);
                      end_slice(i);
                    });

@@ -40,10 +40,10 @@
 #include <string>
 #include <vector>
 
-#include "planners/astar.hpp"
 #include "sim/grid_environment.hpp"
 #include "sim/motion_model.hpp"
 #include "sim/navigator.hpp"
+#include "sim/path_planner.hpp"
 #include "sim/simulation.hpp"
 #include "sim/world.hpp"
 
@@ -93,6 +93,7 @@ struct ExecutionConfig {
   MotionModel motion;            // unplanned travel
   NavigatorOptions navigator;
   bool carry_over = false;  // unused deliberation enlarges the next leg's allotment
+  PathPlanner planner;      // each leg's anytime path search; empty: A* (astar_planner())
 };
 
 // Everything measured about one leg.

@@ -21,6 +21,9 @@ add_subdirectory(planners)
 add_subdirectory(scheduling)
 add_subdirectory(cli)
 add_subdirectory(fuzz)
+add_subdirectory(package)
+add_subdirectory(extensions)
+add_subdirectory(python)
 
 # The layers (README.md, "Architecture"): every #include respects them, and
 # nothing refers to the sibling folder shared/. The self-test checks that the checker fails on

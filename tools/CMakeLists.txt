@@ -14,3 +14,7 @@ add_subdirectory(runs)
 add_subdirectory(experiments)
 add_subdirectory(cli)
 add_subdirectory(soak)
+add_subdirectory(examples)
+add_subdirectory(python)
+# Install rules and the CMake package (find_package(courier)).
+add_subdirectory(package)

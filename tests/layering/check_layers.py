@@ -12,6 +12,7 @@ Dependencies run one way (README.md, "Architecture"):
     tools/experiments             tools/runs and below
     tools/cli                     tools/experiments and below
     tools/soak, tools/benchmarks  tools/experiments and below
+    tools/examples, tools/python  tools/cli and below (examples: themselves too)
     fuzz/                         tools/scenario and below
     tests/                        anything
 
@@ -49,6 +50,8 @@ ALLOWED = {
     "tools/cli": CLI,
     "tools/soak": EXPERIMENTS,
     "tools/benchmarks": EXPERIMENTS,
+    "tools/examples": CLI | {"tools/examples"},
+    "tools/python": CLI,
     "fuzz": SCENARIO | {"fuzz"},
     "tests": None,  # anything
 }

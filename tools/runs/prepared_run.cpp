@@ -28,6 +28,12 @@ std::unique_ptr<PreparedRun> prepare_run(Scenario scenario) {
   config.exchange_cost = s.exchange_cost;
   config.motion = s.motion;
   config.carry_over = s.carry_over;
+  const NamedPathPlanner* planner = find_path_planner(s.planner);
+  if (planner == nullptr)
+    throw InputError(s.file, 0, 0,
+                     "unknown path planner '" + s.planner + "' (expected one of: " +
+                         path_planner_list() + ")");
+  config.planner = planner->make;
   run->execution = std::make_unique<Execution>(run->world, deliberation_plan(run->schedule), config,
                                                replanner_for(s));
   return run;

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "scheduling/scheduler.hpp"
+#include "sim/path_planner.hpp"
 #include "sim/rng.hpp"
 #include "sim/world_generator.hpp"
 #include "tools/scenario/map_files.hpp"
@@ -55,8 +56,8 @@ WorldSpec read_world(const YamlReader& node, const std::string& scenario_file) {
 Scenario parse_scenario(const std::string& text, const std::string& file) {
   const YamlReader root = YamlReader::parse(text, file);
   if (!root.is_map()) root.fail("a scenario must be a mapping of keys (name, seed, world, ...)");
-  root.allow_only({"name", "seed", "world", "robot", "deliveries", "legs", "scheduler", "planning",
-                   "motion", "profile", "tour_profile"});
+  root.allow_only({"name", "seed", "world", "robot", "deliveries", "legs", "scheduler", "planner",
+                   "planning", "motion", "profile", "tour_profile"});
 
   Scenario s;
   s.file = file;
@@ -69,6 +70,13 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     if (scheduling::find_scheduler(s.scheduler) == nullptr)
       scheduler.fail("unknown scheduler '" + s.scheduler +
                      "' (expected one of: " + scheduling::scheduler_list() + ")");
+  }
+  if (root.has("planner")) {
+    const YamlReader planner = root["planner"];
+    s.planner = planner.as_string();
+    if (find_path_planner(s.planner) == nullptr)
+      planner.fail("unknown path planner '" + s.planner +
+                   "' (expected one of: " + path_planner_list() + ")");
   }
   if (root.has("planning")) {
     const YamlReader planning = root["planning"];

@@ -49,6 +49,9 @@ struct Scenario {
   std::vector<double> legs;
 
   std::string scheduler = "pr1";
+  // The anytime path planner of every leg (sim/path_planner.hpp): "astar",
+  // or one registered with register_path_planner.
+  std::string planner = "astar";
 
   // Planning costs in simulated seconds per unit of work.
   // Defaults put standard worlds where planning pays: the calibrated

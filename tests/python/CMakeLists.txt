@@ -1,0 +1,24 @@
+# The Python module (tools/python) under pytest: results equal the CLI's,
+# byte for byte where it prints them; errors; NumPy arrays; a Python
+# scheduler in a compare beside pr1; the matplotlib example.
+if(NOT TARGET courier_python)
+  message(STATUS "courier: python_test not registered (no Python module built)")
+  return()
+endif()
+set(python_env
+  PYTHONPATH=$<TARGET_FILE_DIR:courier_python>
+  COURIER_BINARY=$<TARGET_FILE:courier>
+  COURIER_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+  MPLBACKEND=Agg)
+if(COURIER_SANITIZE)
+  # An instrumented module in an uninstrumented interpreter: the runtimes
+  # must come first; CPython's own allocations are not ours to leak-check.
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+    OUTPUT_VARIABLE asan OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so
+    OUTPUT_VARIABLE ubsan OUTPUT_STRIP_TRAILING_WHITESPACE)
+  list(APPEND python_env "LD_PRELOAD=${asan}:${ubsan}" ASAN_OPTIONS=detect_leaks=0)
+endif()
+add_test(NAME python_test COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+  ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(python_test PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 600)

@@ -72,4 +72,37 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   }
 }
 
+void check_output_path(const std::string& path, std::string_view option, bool folder) {
+  namespace fs = std::filesystem;
+  const std::string name(option);
+  auto refuse = [&](const std::string& why) {
+    throw InputError(name + " " + path, 0, 0, "cannot write here: " + why,
+                     InputError::Kind::usage);
+  };
+  if (path.empty()) refuse("the path is empty");
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (folder) {
+    if (fs::exists(status)) {
+      if (!fs::is_directory(status)) refuse("it exists and is not a folder");
+      if (::access(path.c_str(), W_OK | X_OK) != 0) refuse("the folder is not writable");
+      return;
+    }
+    // Created with its parents: the nearest folder that exists must be writable.
+    fs::path existing = fs::absolute(fs::path(path), ec).parent_path();
+    while (!existing.empty() && !fs::exists(existing, ec)) existing = existing.parent_path();
+    if (!fs::is_directory(existing, ec))
+      refuse("'" + existing.string() + "' is not a folder");
+    if (::access(existing.c_str(), W_OK | X_OK) != 0)
+      refuse("the folder '" + existing.string() + "' is not writable");
+    return;
+  }
+  if (fs::is_directory(status)) refuse("it is a folder, expected a file name");
+  const fs::path parent = fs::path(path).parent_path();
+  const std::string dir = parent.empty() ? std::string(".") : parent.string();
+  if (!fs::exists(dir, ec)) refuse("the folder '" + dir + "' does not exist");
+  if (!fs::is_directory(dir, ec)) refuse("'" + dir + "' is not a folder");
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) refuse("the folder '" + dir + "' is not writable");
+}
+
 }  // namespace courier

@@ -27,4 +27,10 @@ std::string read_text_file(const std::string& path, std::string_view what, std::
 // Throws InputError naming `path` when it cannot be written.
 void write_file_atomically(const std::string& path, const std::string& content);
 
+// Checks, before any work, that `option`'s output could be written: a file
+// whose folder exists and is writable and which is not itself a folder, or
+// (folder = true) a folder that exists or can be created. Throws InputError
+// (kind usage) naming the option, the path and what is wrong.
+void check_output_path(const std::string& path, std::string_view option, bool folder = false);
+
 }  // namespace courier

@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <istream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,12 @@ class TsplibInstance {
 // Reads a .tsp file; `file` names it in error messages.
 TsplibInstance read_tsplib(const std::string& path);
 TsplibInstance parse_tsplib(std::istream& in, const std::string& file);
+
+// The published optimal tour length (TSPLIB's `solutions` list, every value a
+// proven optimum; tests/data/README.md) when the instance is one of the
+// list's: its NAME is listed and the number NAME ends with is its DIMENSION,
+// as in every TSPLIB name (berlin52: 52 cities). Else nullopt.
+std::optional<std::int64_t> published_optimum(const TsplibInstance& instance);
 
 // Reads a TOUR file (cities from 0, in tour order; the tour is closed). If
 // `dimension` >= 0 the file's DIMENSION must equal it.

@@ -27,8 +27,22 @@ chmod 755 "$tmp"
 pids=()
 cleanup() {
   local status=$?
-  if [[ -n ${SLURM_CONF:-} ]]; then scancel --quiet --user root 2> /dev/null || true; fi
+  if [[ -n ${SLURM_CONF:-} ]]; then
+    # Our jobs first (their steps outlive a slurmd stopped under them), then the daemons.
+    scancel --quiet --user root 2> /dev/null || true
+    for _ in $(seq 20); do
+      squeue -h -o %i 2> /dev/null | grep -q . || break
+      sleep 0.5
+    done
+  fi
   for pid in "${pids[@]}"; do kill "$pid" 2> /dev/null || true; done
+  for _ in $(seq 10); do
+    alive=0
+    for pid in "${pids[@]}"; do kill -0 "$pid" 2> /dev/null && alive=1; done
+    ((alive)) || break
+    sleep 0.5
+  done
+  for pid in "${pids[@]}"; do kill -9 "$pid" 2> /dev/null || true; done
   for pid in "${pids[@]}"; do wait "$pid" 2> /dev/null || true; done
   if ((status != 0)); then
     for log in "$tmp"/*.log "$tmp"/work*/*.log; do

@@ -20,6 +20,7 @@ option(COURIER_WERROR "Treat warnings as errors" ON)
 option(COURIER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(COURIER_BENCHMARKS "Build the Google Benchmark suite" OFF)
 option(COURIER_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see tools/fuzz)" OFF)
+option(COURIER_DEBUG_INFO "Release builds carry debug info (-g), for gdb (tools/gdb)" ON)
 set(COURIER_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
     CACHE PATH "Reference data (TSPLIB, Moving AI maps)")
 
@@ -34,6 +35,12 @@ if(COURIER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The binary tools/run builds (Release) can be debugged as tools/gdb/README.md
+# says: -g adds debug sections and leaves the generated code as it is.
+if(COURIER_DEBUG_INFO)
+  add_compile_options($<$<CONFIG:Release>:-g>)
 endif()
 
 # Warnings are set per target, so that third-party headers stay theirs.

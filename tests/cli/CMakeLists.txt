@@ -3,12 +3,20 @@ courier_test(regression_test courier::cli)
 courier_test(step_test courier::cli)
 courier_test(error_test courier::cli)
 # gdb stops at --break-at-event and the pretty-printers show that event's
-# state: only in builds with debug info, and only where gdb is installed.
+# state: in every build with debug info (Release too, by COURIER_DEBUG_INFO),
+# where gdb is installed.
 find_program(COURIER_GDB gdb)
-if(COURIER_GDB AND CMAKE_BUILD_TYPE MATCHES "^(Debug|RelWithDebInfo)$")
+if(COURIER_GDB AND (CMAKE_BUILD_TYPE MATCHES "^(Debug|RelWithDebInfo)$" OR
+                    (CMAKE_BUILD_TYPE STREQUAL "Release" AND COURIER_DEBUG_INFO)))
   add_test(NAME gdb_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_test.sh ${COURIER_GDB}
     $<TARGET_FILE:courier> ${PROJECT_SOURCE_DIR})
   set_tests_properties(gdb_test PROPERTIES TIMEOUT 300)
 endif()
 courier_test(batch_test courier::cli)
 courier_test(compare_test courier::cli)
+
+# The stepper on a terminal (a pseudo-terminal): prompt, history, Enter repeats.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME step_tty_test COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/step_tty_test.py
+  $<TARGET_FILE:courier> ${PROJECT_SOURCE_DIR}/scenarios/default.yaml)
+set_tests_properties(step_tty_test PROPERTIES TIMEOUT 120)

@@ -6,7 +6,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -323,4 +325,162 @@ TEST_CASE("plan rejects bad abstract scenarios naming the file, line and key") {
   fails_at("scheduler: pr1\nprofile: {breakpoints: [[0, 2], [1, 1.5], [2, 0.5]]}\nlegs: [1]\n",
            ":2:", "convex");
   fails_at("scheduler: pr1\n" + profile + "legs: [1]\nlegz: [2]\n", ":4:1:", "unknown key");
+}
+
+// ---- Logging, CLI conventions (issue 14) ----
+
+namespace {
+
+const std::string kData = COURIER_DATA_DIR;
+
+std::string fmt_percent(double fraction) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%+.1f%%", 100 * fraction);
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("plan takes --scheduler and --seed as run does") {
+  const Result none = run_courier({"plan", kDefault, "--json", "--scheduler", "none"});
+  REQUIRE(none.status == 0);
+  CHECK(nlohmann::json::parse(none.out)["scheduler"] == "none");
+  for (const char* seed : {"1", "7"}) {
+    CAPTURE(seed);
+    const Result plan = run_courier({"plan", kDefault, "--json", "--seed", seed});
+    const Result run = run_courier({"run", kDefault, "--json", "--seed", seed});
+    REQUIRE(plan.status == 0);
+    REQUIRE(run.status == 0);
+    const auto p = nlohmann::json::parse(plan.out);
+    const auto r = nlohmann::json::parse(run.out);
+    CHECK(p["predicted_completion"] == r["predicted_completion"]);
+    CHECK(p["legs"] == r["legs"]);
+  }
+  CHECK(run_courier({"plan", kDefault, "--json", "--seed", "7"}).out !=
+        run_courier({"plan", kDefault, "--json"}).out);
+  CHECK(run_courier({"plan", kDefault, "--scheduler", "pr9"}).status == 2);
+}
+
+TEST_CASE("a mistyped subcommand or option is refused with the nearest name") {
+  const Result sub = run_courier({"compair"});
+  CHECK(sub.status == 2);
+  CHECK(sub.err.find("unknown subcommand 'compair' (did you mean 'compare'?)") !=
+        std::string::npos);
+  const Result option = run_courier({"run", kDefault, "--sed", "3"});
+  CHECK(option.status == 2);
+  CHECK(option.err.find("unknown option '--sed' for 'run' (did you mean '--seed'?)") !=
+        std::string::npos);
+  const Result tour = run_courier({"tour", kData + "/tsplib/burma14.tsp", "--methd=exact"});
+  CHECK(tour.status == 2);
+  CHECK(tour.err.find("did you mean '--method'?") != std::string::npos);
+  // Nothing near: no suggestion.
+  const Result far = run_courier({"frobnicate"});
+  CHECK(far.status == 2);
+  CHECK(far.err.find("did you mean") == std::string::npos);
+  CHECK(far.err.find("expected one of: ") != std::string::npos);
+}
+
+TEST_CASE("run's table has units in its headers and defines the error's sign") {
+  const Result text = run_courier({"run", kDefault});
+  const Result json = run_courier({"run", kDefault, "--json"});
+  REQUIRE(text.status == 0);
+  for (const char* header : {"d (cells)", "scheduled (s)", "used (s)", "expansions",
+                             "predicted (s)", "simulated (s)"})
+    CHECK_MESSAGE(text.out.find(header) != std::string::npos, header);
+  CHECK(text.out.find("delib sch") == std::string::npos);
+  const auto j = nlohmann::json::parse(json.out);
+  const double p = j["predicted_completion"], s = j["simulated_completion"];
+  CHECK(j["prediction_error"].get<double>() == doctest::Approx((p - s) / s));
+  CHECK(text.out.find(fmt_percent((p - s) / s) + " (predicted - simulated) / simulated") !=
+        std::string::npos);
+}
+
+TEST_CASE("world exports the generated grid: paths on the .map equal paths on the scenario") {
+  const TempFile map("", "world.map");
+  const Result r = run_courier({"world", kDefault, "--out", map.str()});
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("wrote " + map.str() + ": 64 x 64") != std::string::npos);
+  const std::string text = read_file(map.path);
+  CHECK(text.rfind("type octile\nheight 64\nwidth 64\nmap\n", 0) == 0);
+  // The start and every delivery, as printed, give the same A* paths on both.
+  std::istringstream lines(r.out);
+  std::string line, start;
+  std::vector<std::string> deliveries;
+  while (std::getline(lines, line)) {
+    std::istringstream words(line);
+    std::string first;
+    words >> first;
+    if (first == "start") words >> start;
+    if (first == "deliveries")
+      for (std::string w; words >> w;)
+        if (w.find(',') != std::string::npos) deliveries.push_back(w);
+  }
+  REQUIRE(!start.empty());
+  REQUIRE(deliveries.size() == 12);
+  for (const std::string& to : deliveries) {
+    CAPTURE(to);
+    const Result a = run_courier({"path", kDefault, "--from", start, "--to", to, "--json"});
+    const Result b = run_courier({"path", map.str(), "--from", start, "--to", to, "--json"});
+    REQUIRE(a.status == 0);
+    CHECK(a.out == b.out);
+  }
+  // --seed changes the world.
+  const TempFile other("", "other.map");
+  REQUIRE(run_courier({"world", kDefault, "--out", other.str(), "--seed", "9"}).status == 0);
+  CHECK(read_file(other.path) != text);
+  CHECK(run_courier({"world", kDefault}).status == 2);  // --out is required
+}
+
+TEST_CASE("path --scen solves Moving AI problems: ours equals BFS and lies between octile bounds") {
+  const std::string map = kData + "/movingai/dao/arena.map";
+  const Result r = run_courier({"path", map, "--scen", map + ".scen", "--json"});
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["problems"].size() > 100);
+  for (const auto& p : j["problems"]) {
+    CHECK(p["length"] == p["bfs"]);
+    CHECK(p["length"].get<double>() >= p["octile"].get<double>() - 1e-4);
+    CHECK(p["length"].get<double>() <= std::sqrt(2.0) * p["octile"].get<double>() + 1e-4);
+  }
+  CHECK(j["within_bounds"] == true);
+  const Result first = run_courier({"path", map, "--scen", map + ".scen", "--problems", "10"});
+  REQUIRE(first.status == 0);
+  CHECK(first.out.find("10 of ") != std::string::npos);
+  CHECK(first.out.find("every path equals BFS") != std::string::npos);
+  // Problems of another map: refused, naming the .scen file.
+  const std::string other = kData + "/movingai/mapf/random-32-32-20-random-1.scen";
+  const Result wrong = run_courier({"path", map, "--scen", other});
+  CHECK(wrong.status == 2);
+  CHECK(wrong.err.find(other) != std::string::npos);
+  CHECK(wrong.err.find("32 x 32") != std::string::npos);
+  CHECK(run_courier({"path", map, "--scen", map + ".scen", "--from", "1,1"}).status == 2);
+}
+
+TEST_CASE("tour shows the gap to TSPLIB's published optimum, and only for TSPLIB's instances") {
+  const Result exact = run_courier({"tour", kData + "/tsplib/burma14.tsp", "--method", "exact",
+                                    "--json"});
+  REQUIRE(exact.status == 0);
+  const auto e = nlohmann::json::parse(exact.out);
+  CHECK(e["optimum"] == 3323);
+  CHECK(e["gap"] == 0.0);
+  const Result two_opt = run_courier({"tour", kData + "/tsplib/berlin52.tsp", "--json"});
+  const auto t = nlohmann::json::parse(two_opt.out);
+  CHECK(t["optimum"] == 7542);
+  CHECK(t["gap"].get<double>() == doctest::Approx(t["length"].get<double>() / 7542 - 1));
+  CHECK(t["gap"].get<double>() >= 0);
+  const Result text = run_courier({"tour", kData + "/tsplib/berlin52.tsp"});
+  CHECK(text.out.find("published optimum 7542 (TSPLIB): gap +") != std::string::npos);
+  // The same cities under another name, or another size under a listed name: no optimum.
+  std::string renamed = read_file(kData + "/tsplib/berlin52.tsp");
+  renamed.replace(renamed.find("berlin52"), 8, "mycities");
+  const TempFile mine(renamed, "mine.tsp");
+  const Result unknown = run_courier({"tour", mine.str(), "--json"});
+  REQUIRE(unknown.status == 0);
+  CHECK(!nlohmann::json::parse(unknown.out).contains("optimum"));
+  const TempFile small("NAME: berlin52\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\n"
+                       "NODE_COORD_SECTION\n1 0 0\n2 3 0\n3 0 4\nEOF\n",
+                       "small.tsp");
+  const Result impostor = run_courier({"tour", small.str(), "--json"});
+  REQUIRE(impostor.status == 0);
+  CHECK(!nlohmann::json::parse(impostor.out).contains("optimum"));
 }

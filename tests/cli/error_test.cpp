@@ -587,3 +587,11 @@ TEST_CASE("dump_checked refuses a non-finite number, naming the input and the ke
   }
   CHECK(courier::dump_checked(courier::Json{{"x", 1.5}}, "in.yaml") == "{\"x\":1.5}");
 }
+
+TEST_CASE("a bad COURIER_LOG_LEVEL or --log-level is one line and status 2") {
+  expect_error({"--log-level", "loud", "run", kDefault}, "--log-level", "unknown log level 'loud'");
+  expect_error({"run", kDefault, "--log-level"}, "--log-level");
+  ::setenv("COURIER_LOG_LEVEL", "chatty", 1);
+  expect_error({"run", kDefault}, "COURIER_LOG_LEVEL", "unknown log level 'chatty'");
+  ::unsetenv("COURIER_LOG_LEVEL");
+}

@@ -5,6 +5,8 @@
 # robot's cell, the TraceEntry and the Simulation print as the --trace line
 # of event N says, and the kernel's next pending EventKey prints, not
 # earlier than event N; the schedule prints as `courier plan --json` would count it.
+# courier.gdb turns `set print pretty` on, and on a copy of the binary without
+# debug info says so plainly.
 # Usage: gdb_test.sh GDB COURIER SOURCE_DIR
 set -euo pipefail
 gdb=$1 courier=$2 source_dir=$3
@@ -28,6 +30,7 @@ r = json.load(open(sys.argv[1]))
 print(len(r["legs"]), repr(float(r["predicted_completion"])))' "$work/run.json")
 
 cat > "$work/commands.gdb" <<GDB
+show print pretty
 run
 printf "BREAK event=%d\n", event
 p context->execution->robot_
@@ -44,7 +47,11 @@ timeout 120 "$gdb" -batch -nx -x "$source_dir/tools/gdb/courier.gdb" -x "$work/c
 
 out=$work/gdb.out
 has() { grep -qF -- "$1" "$out" || fail "expected in gdb's output: $1"; }
-has "Breakpoint 1, courier_debug_break (event=event@entry=$event"
+has "Pretty formatting of structures is on."
+grep -qF "has no debug info" "$out" && fail "courier.gdb says the binary has no debug info"
+# -O2 and -O3 differ in how gdb shows the argument: event=40 or event=event@entry=40.
+grep -qE "Breakpoint 1, courier_debug_break \(event=(event@entry=)?$event," "$out" ||
+  fail "expected in gdb's output: Breakpoint 1, courier_debug_break (event=$event, ..."
 has "BREAK event=$event"
 has "= ($x, $y)"
 has "= event $event: t=$time $kind leg $leg robot ($x, $y) \"$detail\""
@@ -57,4 +64,10 @@ next_time=$(grep -oE 'contained value\] = t=[0-9.e+-]+ kind=[0-9] \((slice_end|d
   sed -E 's/.*t=([0-9.e+-]+) .*/\1/') || fail "expected the kernel's next EventKey"
 python3 -c 'import sys; sys.exit(0 if float(sys.argv[1]) >= float(sys.argv[2]) else 1)' "$next_time" "$time" ||
   fail "the next event (t=$next_time) is before event $event (t=$time)"
-echo "ok: stopped at event $event, t=$time, robot ($x, $y)"
+# Without debug info courier.gdb says so plainly, naming what to build.
+objcopy --strip-debug "$courier" "$work/courier-stripped"
+timeout 120 "$gdb" -batch -nx -x "$source_dir/tools/gdb/courier.gdb" \
+  --args "$work/courier-stripped" --version > "$work/gdb.out" 2>&1 || fail "gdb exited with status $?"
+has "courier.gdb: this courier binary has no debug info (symbol courier_debug_break not found)"
+has "build with tools/run"
+echo "ok: stopped at event $event, t=$time, robot ($x, $y); a binary without debug info is named"

@@ -360,17 +360,63 @@ TEST_CASE("schedule lists every leg with its prediction and what is realised so 
   CHECK(marked);
 }
 
-TEST_CASE("unknown commands and bad arguments print one error line each and the stepper goes on") {
-  const Result r =
-      step("bogus\nstep 2\nstep x\nstep 0\nstep 1 2\nuntil\nuntil soon\nnext nothing\nstep\n");
-  CHECK(r.status == 0);
-  const auto errors = lines_of(r.err);
-  CHECK(errors.size() == 7);
-  for (const auto& e : errors) CHECK(e.rfind("error: ", 0) == 0);
-  CHECK(r.err.find("unknown command 'bogus'") != std::string::npos);
-  const auto events = events_of(r.out);
-  REQUIRE(events.size() == 3);
-  CHECK(events.back().number == 3);
+TEST_CASE("a bad command in a script exits 2 naming the script's line, after what came before") {
+  for (const char* bad : {"bogus", "step x", "step 0", "step 1 2", "until", "until soon",
+                          "next nothing", "st", "state now"}) {
+    CAPTURE(bad);
+    const TempFile file(std::string("# a comment\nstep 2\n\n") + bad + "\nstep\n");
+    const Result r = run_courier({"step", kDefault, "--commands", file.str()});
+    CHECK(r.status == 2);
+    CHECK(lines_of(r.err).size() == 1);
+    CHECK(r.err.rfind("courier: " + file.str() + ":4: ", 0) == 0);
+    const auto events = events_of(r.out);
+    CHECK(events.size() == 2);  // the script stopped at line 4
+  }
+  CHECK(step("bogus\n").err.find("unknown command 'bogus' (try 'help')") != std::string::npos);
+  CHECK(step("st\n").err.find("ambiguous command 'st': step, state") != std::string::npos);
+}
+
+TEST_CASE("one-letter abbreviations and unambiguous prefixes do what the full commands do") {
+  const Result full = step("step 3\nuntil 40\nnext depart\nstate\nmap\nschedule\nsummary\nrun\n");
+  const Result letters = step("s 3\nu 40\nn depart\nt\nm\np\ny\nr\n");
+  const Result prefixes = step("ste 3\nun 40\nne depart\nsta\nma\nsc\nsu\nru\n");
+  REQUIRE(full.status == 0);
+  CHECK(letters.out == full.out);
+  CHECK(prefixes.out == full.out);
+  CHECK(step("q\nstep\n").out.find("slice_end") == std::string::npos);
+  CHECK(step("h\n").out == step("help\n").out);
+  CHECK(step("?\n").out == step("help\n").out);
+  CHECK(step("c\n").out == step("run\n").out);
+}
+
+TEST_CASE("summary mid-run reports only what has happened") {
+  // After the first event (leg 1's slice ends), leg 2's slice may have begun
+  // but has not ended, and nothing has been simulated to completion.
+  const Result r = step("step 1\nsummary\nrun\nsummary\n");
+  REQUIRE(r.status == 0);
+  const auto mid = r.out.find("completion: predicted");
+  REQUIRE(mid != std::string::npos);
+  const std::string first = r.out.substr(0, r.out.find('\n', mid));
+  CHECK(first.find("simulated not known yet") != std::string::npos);
+  CHECK(first.find("prediction error") == std::string::npos);
+  CHECK(first.find("totals so far") != std::string::npos);
+  // Leg 2's row: its deliberation used and expansions are '-', like its simulated begin and end.
+  bool leg2 = false;
+  for (const auto& line : lines_of(first)) {
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string x; words >> x;) w.push_back(x);
+    if (w.size() == 11 && w[0] == "2") {
+      leg2 = true;
+      CHECK(w[3] == "-");
+      CHECK(w[4] == "-");
+      CHECK(w[9] == "-");
+      CHECK(w[10] == "-");
+    }
+  }
+  CHECK(leg2);
+  // At the end: the error, as courier run prints it.
+  CHECK(r.out.find("prediction error", mid) != std::string::npos);
 }
 
 TEST_CASE("help lists every command") {
@@ -415,6 +461,20 @@ TEST_CASE("the binary reads piped stdin without a prompt and exits 0 at end of i
     CHECK(events_of(text).size() == 3);
     CHECK(text.find("\nrobot (") != std::string::npos);
   }
+}
+
+TEST_CASE("piped stdin is a script too: its first bad command exits 2 naming stdin and the line") {
+  const TempFile in("step\nstep 2\nfly\nstep\n");
+  const TempFile out("", "out.txt");
+  const TempFile err("", "err.txt");
+  const std::string command = std::string("'") + COURIER_BINARY + "' step '" + kDefault + "' < '" +
+                              in.str() + "' > '" + out.str() + "' 2> '" + err.str() + "'";
+  const int status = std::system(command.c_str());
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 2);
+  CHECK(courier::testing::read_file(err.path) ==
+        "courier: stdin:3: unknown command 'fly' (try 'help')\n");
+  CHECK(events_of(courier::testing::read_file(out.path)).size() == 3);
 }
 
 TEST_CASE("the binary exits 2 on a bad scenario") {

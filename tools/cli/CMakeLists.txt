@@ -9,10 +9,15 @@ add_library(courier_cli
   path_command.cpp
   tour_command.cpp
   calibrate_command.cpp
-  compare_command.cpp)
+  compare_command.cpp
+  world_command.cpp)
 add_library(courier::cli ALIAS courier_cli)
 target_include_directories(courier_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(courier_cli PUBLIC courier::experiments CLI11::CLI11 spdlog::spdlog)
+# libedit (BSD licence): the stepper's line editing and history on a terminal.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
+target_link_libraries(courier_cli PUBLIC courier::experiments CLI11::CLI11 spdlog::spdlog
+  PRIVATE PkgConfig::LIBEDIT)
 courier_warnings(courier_cli)
 
 add_executable(courier main.cpp)

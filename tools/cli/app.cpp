@@ -1,15 +1,19 @@
 #include "tools/cli/app.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <exception>
+#include <numeric>
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "sim/input_error.hpp"
 #include "tools/cli/commands.hpp"
+#include "tools/io/log.hpp"
 
 namespace courier {
 namespace {
@@ -53,16 +57,102 @@ void refuse_negative_unsigned(CLI::App& app) {
       if (option->get_type_name() == "UINT") option->check(unsigned_only);
 }
 
-// The usage error as one line naming the option or argument at fault.
+// Levenshtein distance: insertions, deletions and substitutions.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  std::iota(row.begin(), row.end(), std::size_t{0});
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// " (did you mean 'NAME'?)" for the known name nearest to `word`, when it is
+// near enough to be a typo (a third of its letters, at least 2); else "".
+std::string suggestion(std::string_view word, const std::vector<std::string>& names) {
+  const std::string* best = nullptr;
+  std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
+  for (const std::string& name : names)
+    if (const std::size_t d = edit_distance(word, name); d < best_distance)
+      best = &name, best_distance = d;
+  return best ? " (did you mean '" + *best + "'?)" : std::string();
+}
+
+std::vector<std::string> option_names(const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::Option* option : app.get_options()) {
+    for (const std::string& n : option->get_lnames()) names.push_back("--" + n);
+    for (const std::string& n : option->get_snames()) names.push_back("-" + n);
+  }
+  return names;
+}
+
+// The usage error as one line naming the option or argument at fault, with
+// the nearest known subcommand or option when the word looks mistyped.
 std::string usage_message(const CLI::App& app, const CLI::ParseError& e) {
-  if (app.get_subcommands().empty() && !app.remaining().empty()) {
-    std::string names;
-    for (const CLI::App* sub : app.get_subcommands({}))
-      names += (names.empty() ? "" : ", ") + sub->get_name();
-    return "unknown subcommand '" + app.remaining().front() + "' (expected one of: " + names + ")";
+  const std::vector<CLI::App*> chosen = app.get_subcommands();
+  if (chosen.empty() && !app.remaining().empty()) {
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+    const std::string word = app.remaining().front();
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    if (word.rfind('-', 0) == 0) {
+      const std::string name = word.substr(0, word.find('='));
+      return one_line("unknown option '" + name + "'" + suggestion(name, option_names(app)) +
+                      " before the subcommand (one of: " + list + ")");
+    }
+    return one_line("unknown subcommand '" + word + "'" + suggestion(word, names) +
+                    " (expected one of: " + list + ")");
+  }
+  if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
+    // What is left over: unknown options (of the subcommand or the app), or
+    // positional words nothing takes.
+    const CLI::App& where = chosen.empty() ? app : *chosen.front();
+    std::vector<std::string> left = app.remaining();
+    if (left.empty()) left = where.remaining();
+    std::vector<std::string> known = option_names(where);
+    if (&where != &app)
+      for (const std::string& n : option_names(app)) known.push_back(n);
+    std::string message;
+    for (const std::string& word : left) {
+      if (!message.empty()) message += "; ";
+      const std::string name = word.substr(0, word.find('='));
+      message += name.size() > 1 && name.front() == '-'
+                     ? "unknown option '" + name + "'" +
+                           (&where != &app ? " for '" + where.get_name() + "'" : "") +
+                           suggestion(name, known)
+                     : "unexpected argument '" + word + "'";
+    }
+    if (!message.empty()) return one_line(message);
   }
   return one_line(e.what());
 }
+
+// --log-level, or else COURIER_LOG_LEVEL: one of the log's level names.
+CLI::Validator log_level_name() {
+  return CLI::Validator(
+      [](std::string& text) {
+        if (parse_log_level(text)) return std::string();
+        return "unknown log level '" + text + "' (expected one of: " +
+               std::string(kLogLevelNames) + "; from --log-level or COURIER_LOG_LEVEL)";
+      },
+      "");
+}
+
+// The log goes to the app's stderr while it runs, and back to its default after.
+struct LogScope {
+  explicit LogScope(std::ostream& err) { configure_log(LogLevel::warn, err); }
+  ~LogScope() { reset_log(); }
+  LogScope(const LogScope&) = delete;
+  LogScope& operator=(const LogScope&) = delete;
+};
 
 }  // namespace
 
@@ -73,6 +163,23 @@ int courier_main(const std::vector<std::string>& args, std::ostream& out, std::o
       "courier"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "courier 0.1");
+  // Every option's help shows its default; app options (--log-level) may
+  // also follow the subcommand.
+  app.option_defaults()->always_capture_default();
+  app.fallthrough();
+  const LogScope log_scope(err);
+  std::string log_level = "warn";
+  app.add_option("--log-level", log_level,
+                 std::string("Diagnostics on stderr at this level and above: ") +
+                     std::string(kLogLevelNames) +
+                     " (debug: every kernel event of run; warn: doubtful input). Also read from "
+                     "the environment variable COURIER_LOG_LEVEL")
+      ->envname("COURIER_LOG_LEVEL")
+      ->type_name("LEVEL")
+      ->check(log_level_name());
+  // After parsing, before the subcommand runs.
+  app.parse_complete_callback(
+      [&] { configure_log(parse_log_level(log_level).value_or(LogLevel::warn), err); });
   const Streams io{out, err};
   add_run_command(app, io);
   add_path_command(app, io);
@@ -81,6 +188,7 @@ int courier_main(const std::vector<std::string>& args, std::ostream& out, std::o
   add_calibrate_command(app, io);
   add_compare_command(app, io);
   add_step_command(app, io);
+  add_world_command(app, io);
 
   refuse_negative_unsigned(app);
 

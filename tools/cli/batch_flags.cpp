@@ -15,14 +15,16 @@ namespace courier {
 void add_batch_flags(CLI::App& cmd, BatchFlags& f, const std::string& output_flag) {
   cmd.add_option("--threads", f.threads,
                  "Worker threads (default: every core); results do not depend on it")
-      ->check(CLI::Range(1u, 1024u));
+      ->check(CLI::Range(1u, 1024u))
+      ->default_str("");
   cmd.add_option("--shard", f.shard,
                  "Compute only part i of N (i/N, 1 <= i <= N) and write it as a shard file to " +
                      output_flag + "; combine the N files with --merge");
   cmd.add_option("--merge", f.merge,
                  "Combine these shard files (same options, every shard) instead of computing: "
                  "the result equals a single-machine run")
-      ->check(CLI::ExistingFile);
+      ->check(CLI::ExistingFile)
+      ->type_name("FILE");
   cmd.add_flag("--progress", f.progress,
                "Progress bar on stderr (default: when stderr is a terminal)");
   cmd.add_flag("--no-progress", f.no_progress, "No progress bar");

@@ -40,7 +40,7 @@ inline CLI::Validator scheduler_name() {
         return "unknown scheduler '" + text +
                "' (expected one of: " + scheduling::scheduler_list() + ")";
       },
-      "SCHEDULER");
+      "");
 }
 
 void add_run_command(CLI::App& app, Streams io);
@@ -50,5 +50,6 @@ void add_tour_command(CLI::App& app, Streams io);
 void add_calibrate_command(CLI::App& app, Streams io);
 void add_compare_command(CLI::App& app, Streams io);
 void add_step_command(CLI::App& app, Streams io);
+void add_world_command(CLI::App& app, Streams io);
 
 }  // namespace courier

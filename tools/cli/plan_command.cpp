@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <optional>
 #include <ostream>
 
 #include "sim/input_error.hpp"
@@ -20,6 +22,8 @@ struct PlanOptions {
   std::string scenario;
   bool json = false;
   int width = 64;
+  std::optional<std::uint64_t> seed;
+  std::string scheduler;
 };
 
 // A text Gantt chart like the paper's Figure 4: per leg, its deliberation
@@ -79,14 +83,22 @@ void add_plan_command(CLI::App& app, Streams io) {
   CLI::App* cmd = app.add_subcommand(
       "plan", "Compute a deliberation schedule from the profiles, without simulating it");
   cmd->add_option("scenario", o->scenario, "Scenario YAML (abstract: legs; or a grid scenario)")
-      ->required();
+      ->required()
+      ->type_name("FILE");
   cmd->add_flag(
       "--json", o->json,
       "Print {scheduler, predicted_completion, tour_improvement, legs, processor} as JSON");
   cmd->add_option("--width", o->width, "Columns of the text Gantt chart")
       ->check(CLI::Range(10, 1000));
+  cmd->add_option("--seed", o->seed,
+                  "Override the scenario's seed (grid scenarios: the world and its deliveries)");
+  cmd->add_option("--scheduler", o->scheduler, "Override the scenario's scheduler")
+      ->type_name("NAME")
+      ->check(scheduler_name());
   cmd->callback([o, io] {
-    const Scenario s = load_scenario(o->scenario);
+    Scenario s = load_scenario(o->scenario);
+    if (o->seed) s.seed = *o->seed;
+    if (!o->scheduler.empty()) s.scheduler = o->scheduler;
     const scheduling::Schedule schedule = plan_scenario(s);
     if (o->json)
       io.out << dump_checked(schedule_json(schedule), o->scenario) << '\n';

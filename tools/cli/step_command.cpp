@@ -3,21 +3,26 @@
 // Reads one command a line (from stdin, or --commands FILE) and drives the
 // scenario's Execution event by event, like a debugger: `step`, `until`,
 // `next`, `run` move the kernel forward; `state`, `map`, `schedule`,
-// `summary` look at it without moving it. The prompt "(courier) " appears
-// only when stdin is a terminal, so piped input gives a clean transcript.
-// End of input quits; blank lines and lines starting with '#' are skipped.
-// Bad commands print one line on stderr and the stepper goes on: only a bad
-// scenario or option ends it (InputError, status 2).
+// `summary` look at it without moving it. Each command has a one-letter
+// abbreviation, and any unambiguous prefix works.
+//
+// On a terminal: a prompt "(courier) ", line editing and history (libedit:
+// arrows, Ctrl-R), Enter alone repeats the last command, and a bad command
+// prints one line on stderr and the stepper goes on. A script (--commands
+// FILE, or piped stdin) has no prompt, skips blank lines, and stops at its
+// first bad command: "courier: FILE:LINE: ...", status 2. Lines starting
+// with '#' are comments; end of input quits.
 //
 // Event lines read: number, time, kind, leg, robot cell, detail, e.g.
-//      1      5.700 slice_end leg  0 (35,13) leg 1 planned: expansions=19 partial
+//      1      5.700 slice_end leg  1 (35,13) leg 1 planned: expansions=19 partial
 //     22     38.700 move      leg  1 (51,16) fallback, arrival
-// `leg` is the leg being travelled (0 before the first departure); a move
-// that completes a leg says ", arrival" after its detail.
+// `leg` is the event's leg (TraceEntry::leg); a move that completes a leg
+// says ", arrival" after its detail.
 //
 // Trap: the kernel only moves forward, so `until T` with T before now runs
 // nothing; there is no stepping back (restart instead: runs are
 // deterministic, so the same commands reproduce the same state).
+#include <editline/readline.h>
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -30,11 +35,14 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "sim/ascii_render.hpp"
 #include "sim/input_error.hpp"
 #include "tools/cli/commands.hpp"
+#include "tools/experiments/auto_profile.hpp"
 #include "tools/io/text_file.hpp"
 #include "tools/runs/prepared_run.hpp"
 #include "tools/scenario/scenario.hpp"
@@ -91,20 +99,82 @@ std::optional<double> parse_time(const std::string& s) {
 }
 
 const char* const kHelp =
-    "commands:\n"
-    "  step [N]      run N events (default 1), one line each: number, time, kind, leg, robot, "
-    "detail\n"
-    "  until T       run every event at simulated time <= T\n"
-    "  next KIND     run until an event of KIND has run; KIND: slice_end, depart (or leg), move,\n"
-    "                arrival (a move that completes a leg)\n"
-    "  state         clock, current leg and its record, robot, pending events\n"
-    "  map           the world with robot R, goal G, planned path *, deliveries left 1-9 a-z D\n"
+    "commands (the letter in brackets is the abbreviation; any unambiguous prefix works too):\n"
+    "  step [N]      [s] run N events (default 1), one line each: number, time, kind, leg, "
+    "robot, detail\n"
+    "  until T       [u] run every event at simulated time <= T\n"
+    "  next KIND     [n] run until an event of KIND has run; KIND: slice_end, depart (or leg),\n"
+    "                move, arrival (a move that completes a leg)\n"
+    "  state         [t] clock, current leg and its record, robot, pending events\n"
+    "  map           [m] the world with robot R, goal G, planned path *, deliveries left 1-9 a-z "
+    "D\n"
     "                (worlds over 64 cells wide or high: a 64 x 64 window around the robot)\n"
-    "  schedule      the predicted schedule beside what has been realised so far\n"
-    "  summary       the run summary (as `courier run` prints it) of the run so far\n"
-    "  run           run to the end\n"
-    "  help          this list\n"
-    "  quit, exit    leave (so does end of input)\n";
+    "  schedule      [p] the predicted schedule beside what has been realised so far\n"
+    "  summary       [y] the run summary (as `courier run` prints it): mid-run, only what has\n"
+    "                happened so far (no simulated completion before the last delivery)\n"
+    "  run           [r, c] run to the end\n"
+    "  help          [h, ?] this list\n"
+    "  quit, exit    [q] leave (so does end of input)\n"
+    "on a terminal: arrows and Ctrl-R recall earlier commands, Enter alone repeats the last one;\n"
+    "a script (--commands FILE, piped stdin) stops at its first bad command with status 2\n";
+
+// Full command names, and their abbreviations.
+constexpr std::string_view kCommands[] = {"step", "until",   "next", "state", "map",  "schedule",
+                                          "summary", "run", "help", "quit",  "exit"};
+constexpr std::pair<std::string_view, std::string_view> kAbbreviations[] = {
+    {"s", "step"}, {"u", "until"}, {"n", "next"}, {"t", "state"}, {"m", "map"}, {"p", "schedule"},
+    {"y", "summary"}, {"r", "run"}, {"c", "run"}, {"h", "help"}, {"?", "help"}, {"q", "quit"}};
+
+// The command `word` names: itself, its abbreviation's, or the one command it
+// is a prefix of. An error message instead when none or several match.
+std::string resolve_command(const std::string& word, std::string& error) {
+  for (const auto& [letter, name] : kAbbreviations)
+    if (word == letter) return std::string(name);
+  std::vector<std::string_view> matches;
+  for (const std::string_view name : kCommands) {
+    if (word == name) return word;
+    if (name.substr(0, word.size()) == word) matches.push_back(name);
+  }
+  if (matches.size() == 1) return std::string(matches.front());
+  if (matches.empty()) {
+    error = "unknown command '" + word + "' (try 'help')";
+  } else {
+    error = "ambiguous command '" + word + "': ";
+    for (std::size_t i = 0; i < matches.size(); ++i)
+      error += (i ? ", " : "") + std::string(matches[i]);
+  }
+  return {};
+}
+
+// Command lines: from a terminal through libedit (a prompt, line editing,
+// history), else read plainly from `in` with no prompt.
+class LineSource {
+ public:
+  LineSource(std::istream& in, bool terminal) : in_(in), terminal_(terminal) {}
+
+  // The next line, false at end of input.
+  bool next(std::string& line) {
+    ++line_number_;
+    if (!terminal_) return static_cast<bool>(std::getline(in_, line));
+    std::cout.flush();
+    char* text = ::readline("(courier) ");
+    if (text == nullptr) {
+      std::cout << '\n';
+      return false;
+    }
+    line = text;
+    std::free(text);
+    if (line.find_first_not_of(" \t") != std::string::npos) ::add_history(line.c_str());
+    return true;
+  }
+
+  std::size_t line_number() const { return line_number_; }
+
+ private:
+  std::istream& in_;
+  bool terminal_;
+  std::size_t line_number_ = 0;
+};
 
 class Stepper {
  public:
@@ -121,13 +191,18 @@ class Stepper {
         w.deliveries.size(), run_->schedule.scheduler, run_->schedule.predicted_completion);
   }
 
-  // Runs one command line; false when it asks to quit.
+  // Runs one command line; false when it asks to quit. A bad command leaves
+  // its message in last_error() (empty after a good one).
   bool execute(const std::string& line) {
+    last_error_.clear();
     std::istringstream words(line);
     std::string command;
     std::vector<std::string> args;
     if (!(words >> command) || command.front() == '#') return true;
     for (std::string a; words >> a;) args.push_back(a);
+    std::string unknown;
+    command = resolve_command(command, unknown);
+    if (command.empty()) return error(unknown);
     if (command == "quit" || command == "exit") return false;
     if (command == "step") {
       if (!expect_args(command, args, 1)) return true;
@@ -157,22 +232,31 @@ class Stepper {
     } else if (command == "schedule") {
       if (expect_args(command, args, 0)) schedule();
     } else if (command == "summary") {
-      if (expect_args(command, args, 0)) io_.out << run_summary(*run_);
+      if (expect_args(command, args, 0))
+        io_.out << run_summary(*run_, {slices_done_,
+                                       tour_done_ || run_->schedule.tour_improvement <= 0});
     } else if (command == "help") {
       io_.out << kHelp;
-    } else {
-      return error("unknown command '" + command + "' (try 'help')");
     }
     return true;
   }
+
+  const std::string& last_error() const { return last_error_; }
+
+  // On a terminal a bad command is reported and the session goes on; in a
+  // script the caller ends it with last_error().
+  void set_report_errors(bool report) { report_errors_ = report; }
 
  private:
   Execution& exec() { return *run_->execution; }
   const Execution& exec() const { return *run_->execution; }
 
   bool error(const std::string& message) {
-    io_.out.flush();
-    io_.err << "error: " << message << '\n';
+    if (last_error_.empty()) last_error_ = message;
+    if (report_errors_) {
+      io_.out.flush();
+      io_.err << "error: " << message << '\n';
+    }
     return true;
   }
 
@@ -416,8 +500,9 @@ class Stepper {
                                                "re-planned for the improved tour",
                                                e.tour_exchanges(), s.prefix)
                                  : "");
+    out += fmt::format("  {:10} {:^30} | {:^29}\n", "", "predicted (s)", "realised so far (s)");
     out += fmt::format("  {:>4} {:>5} {:>10} {:>9} {:>9} | {:>9} {:>9} {:>9}\n", "leg", "d",
-                       "delib sch", "pred beg", "pred end", "delib", "sim beg", "sim end");
+                       "delib", "begin", "end", "delib", "begin", "end");
     const std::size_t focus = focus_leg();
     for (std::size_t i = 0; i < e.legs().size(); ++i) {
       const LegRecord& leg = e.legs()[i];
@@ -430,12 +515,15 @@ class Stepper {
           seconds_or_dash(slices_done_ > i, leg.deliberation_end - leg.deliberation_start),
           seconds_or_dash(leg.started, leg.begin), seconds_or_dash(leg.finished, leg.end));
     }
-    out += "('>' the current leg; '-' not yet realised)\n";
+    out += "(d: Manhattan cells; delib: deliberation, 'full' until complete; '>' the current "
+           "leg; '-' not yet realised)\n";
     io_.out << out;
   }
 
   std::unique_ptr<PreparedRun> run_;
   Streams io_;
+  std::string last_error_;     // of the last command; empty if it was good
+  bool report_errors_ = true;  // print "error: ..." (a terminal session)
   std::vector<TraceEntry> traced_;  // entries of the event being run
   std::size_t slices_done_ = 0;     // path-planning slices ended (legs are taken in order)
   bool tour_done_ = false;
@@ -449,27 +537,41 @@ void add_step_command(CLI::App& app, Streams io) {
   CLI::App* cmd = app.add_subcommand(
       "step",
       "Step one simulation event by event: step, until, next, state, map, schedule, summary");
-  cmd->add_option("scenario", o->scenario, "Grid scenario YAML file")->required();
+  cmd->add_option("scenario", o->scenario, "Grid scenario YAML file")
+      ->required()
+      ->type_name("FILE");
   cmd->add_option("--seed", o->seed, "Override the scenario's seed");
   cmd->add_option("--scheduler", o->scheduler, "Override the scenario's scheduler")
+      ->type_name("NAME")
       ->check(scheduler_name());
-  cmd->add_option("--commands", o->commands, "Read the commands from FILE instead of stdin");
+  cmd->add_option("--commands", o->commands,
+                  "Read the commands from FILE instead of stdin (a script: its first bad command "
+                  "exits 2, naming FILE:LINE)")
+      ->type_name("FILE");
   cmd->footer(kHelp);
   cmd->callback([o, io] {
     Scenario s = load_scenario(o->scenario);
+    resolve_profile(s);  // `profile: auto` (auto_profile.hpp)
     if (o->seed) s.seed = *o->seed;
     if (!o->scheduler.empty()) s.scheduler = o->scheduler;
     std::istringstream file;
     if (!o->commands.empty()) file.str(read_text_file(o->commands, "command file", kMaxYamlBytes));
-    std::istream& in = o->commands.empty() ? std::cin : file;
-    const bool prompt = o->commands.empty() && ::isatty(STDIN_FILENO);
+    const bool terminal = o->commands.empty() && ::isatty(STDIN_FILENO);
+    LineSource in(o->commands.empty() ? std::cin : file, terminal);
+    const std::string source = o->commands.empty() ? "stdin" : o->commands;
     Stepper stepper(prepare_run(std::move(s)), io);
+    stepper.set_report_errors(terminal);
     stepper.banner();
-    for (std::string line;;) {
-      if (prompt) io.out << "(courier) " << std::flush;
-      if (!std::getline(in, line)) break;
-      if (!stepper.execute(line)) break;
+    std::string last;  // the last command, which Enter alone repeats on a terminal
+    for (std::string line; in.next(line);) {
+      if (terminal && line.find_first_not_of(" \t") == std::string::npos) line = last;
+      const bool go_on = stepper.execute(line);
       io.out.flush();
+      if (!stepper.last_error().empty() && !terminal)
+        throw InputError(source, static_cast<int>(in.line_number()), 0, stepper.last_error(),
+                         InputError::Kind::usage);
+      if (!go_on) break;
+      if (line.find_first_not_of(" \t") != std::string::npos) last = line;
     }
   });
 }

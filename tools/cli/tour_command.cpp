@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cstdint>
+#include <optional>
 #include <ostream>
 #include <random>
 
@@ -62,19 +64,26 @@ void run_tour(const TourOptions& o, Streams io) {
   std::int64_t length = 0;
   for (int i = 0; i < n; ++i) length += instance.distance(tour[i], tour[(i + 1) % n]);
 
+  // The gap to the published optimum, when the instance is TSPLIB's own.
+  const std::optional<std::int64_t> optimum = published_optimum(instance);
+  const double gap =
+      optimum && *optimum > 0 ? static_cast<double>(length - *optimum) / *optimum : 0.0;
+
   if (o.json) {
-    io.out << dump_checked(Json{{"name", instance.name()},
-                                {"cities", n},
-                                {"method", o.method},
-                                {"length", length},
-                                {"moves", work},
-                                {"tour", tour}},
-                           o.file)
-           << '\n';
+    Json j{{"name", instance.name()}, {"cities", n},   {"method", o.method},
+           {"length", length},        {"moves", work}, {"tour", tour}};
+    if (optimum) {
+      j["optimum"] = *optimum;
+      j["gap"] = gap;
+    }
+    io.out << dump_checked(j, o.file) << '\n';
     return;
   }
   io.out << fmt::format("{} ({} cities): {} tour of length {} ({} moves, {:.3f} s)\n",
                         instance.name(), n, o.method, length, work, seconds);
+  if (optimum)
+    io.out << fmt::format("published optimum {} (TSPLIB): gap {:+.2f}% (length / optimum - 1)\n",
+                          *optimum, 100 * gap);
   io.out << "tour:";
   for (int city : tour) io.out << ' ' << city;
   io.out << '\n';
@@ -87,14 +96,17 @@ void add_tour_command(CLI::App& app, Streams io) {
   CLI::App* cmd = app.add_subcommand(
       "tour", "Find a closed tour of a TSPLIB instance (cities numbered from 0 in file order)");
   cmd->add_option("file", o->file, "TSPLIB .tsp file (EUC_2D, CEIL_2D, ATT, GEO, EXPLICIT, ...)")
-      ->required();
+      ->required()
+      ->type_name("FILE");
   cmd->add_option("--method", o->method,
                   "two-opt: the paper's best-improvement 2-opt from a random tour; or-opt: "
                   "neighbour lists with Or-opt and 3-opt moves from a greedy tour; exact: "
                   "Held-Karp (at most 16 cities)")
       ->check(CLI::IsMember({"two-opt", "or-opt", "exact"}));
   cmd->add_option("--seed", o->seed, "Seed of the random initial tour (two-opt)");
-  cmd->add_flag("--json", o->json, "Print {name, cities, method, length, moves, tour} as JSON");
+  cmd->add_flag("--json", o->json,
+                "Print {name, cities, method, length, moves, tour} as JSON, with optimum and gap "
+                "(length / optimum - 1) when TSPLIB publishes the instance's optimum");
   cmd->callback([o, io] { run_tour(*o, io); });
 }
 

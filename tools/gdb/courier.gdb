@@ -2,7 +2,9 @@
 # in tools/gdb beside the folder of the source file that defines courier_debug_break, i.e. through the
 # program's debug info) and stops at courier_debug_break, which
 # `courier run ... --break-at-event N` / `--break-at-time T` calls.
-# Usage: gdb -x tools/gdb/courier.gdb --args build/debug/courier run SCENARIO --break-at-event 40
+# Says so plainly when the binary has no debug info, and turns on
+# `set print pretty`.
+# Usage: gdb -x tools/gdb/courier.gdb --args build/release/courier run SCENARIO --break-at-event 40
 # See tools/gdb/README.md.
 python
 import os, sys, gdb
@@ -24,6 +26,20 @@ def _courier_gdb_dir():
             return d
     return None
 
+def _courier_has_debug_info():
+    try:
+        return gdb.lookup_global_symbol("courier_debug_break") is not None
+    except gdb.error:
+        return False
+
+if gdb.current_progspace().filename is None:
+    print("courier.gdb: no program loaded: run gdb -x tools/gdb/courier.gdb --args "
+          "build/release/courier run SCENARIO --break-at-event N")
+elif not _courier_has_debug_info():
+    print("courier.gdb: this courier binary has no debug info (symbol courier_debug_break not "
+          "found): build with tools/run, or -DCMAKE_BUILD_TYPE=RelWithDebInfo or Debug; the "
+          "breakpoint still stops, but nothing prints by name")
+
 _dir = _courier_gdb_dir()
 if _dir is None:
     print("courier.gdb: courier_printers.py not found (load a courier binary with debug info, "
@@ -34,5 +50,7 @@ else:
     import courier_printers
     courier_printers.register()
 end
+# Structures one field a line, not one 3,000-character line.
+set print pretty on
 set breakpoint pending on
 break courier_debug_break

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/deliberation_plan.hpp"
@@ -77,10 +78,14 @@ Json run_json(const PreparedRun& run) {
   return j;
 }
 
-std::string run_summary(const PreparedRun& run) {
+std::string run_summary(const PreparedRun& run, const RunProgress& progress) {
   const Execution& e = *run.execution;
   const Scenario& s = run.scenario;
   const World& w = run.world;
+  // A finished run has nothing pending; mid-run, only what has happened shows.
+  const bool over = e.done();
+  const std::size_t slices_ended = over ? e.legs().size() : progress.slices_ended;
+  const bool tour_improved = over || progress.tour_improved;
   std::string out = fmt::format(
       "scenario {} (seed {}): {} x {} world{}, {} deliveries, scheduler {}\n", s.name, s.seed,
       w.grid.width(), w.grid.height(),
@@ -88,35 +93,58 @@ std::string run_summary(const PreparedRun& run) {
                                 : " from " + s.world->map_file,
       w.deliveries.size(), run.schedule.scheduler);
   if (run.schedule.tour_improvement > 0)
-    out += fmt::format("tour improvement: {:.4g} s scheduled, {} exchanges\n",
-                       run.schedule.tour_improvement, e.tour_exchanges());
-  out += fmt::format("{:>4} {:>5} {:>9} {:>9} {:>6} {:>7} {:>8} {:>9} {:>9} {:>9} {:>9}\n", "leg",
-                     "d", "delib sch", "delib", "exp", "planned", "fallback", "pred beg",
-                     "pred end", "sim beg", "sim end");
-  int i = 1;
+    out += fmt::format("tour improvement: {:.4g} s scheduled, {}\n", run.schedule.tour_improvement,
+                       tour_improved ? fmt::format("{} exchanges", e.tour_exchanges())
+                                     : std::string("not ended yet"));
+  const std::string dash = "-";
+  std::string groups = fmt::format("{:15} {:^34} {:^17} {:^19} {:^19}", "", "deliberation",
+                                   "cells", "predicted (s)", "simulated (s)");
+  out += groups.erase(groups.find_last_not_of(' ') + 1) + '\n';
+  out += fmt::format("{:>4} {:>10} {:>13} {:>8} {:>11} {:>8} {:>8} {:>9} {:>9} {:>9} {:>9}\n",
+                     "leg", "d (cells)", "scheduled (s)", "used (s)", "expansions", "planned",
+                     "fallback", "begin", "end", "begin", "end");
   int planned = 0, fallback = 0;
   double deliberation = 0;
-  for (const LegRecord& leg : e.legs()) {
+  for (std::size_t i = 0; i < e.legs().size(); ++i) {
+    const LegRecord& leg = e.legs()[i];
+    const bool deliberated = i < slices_ended;
     const double used = leg.deliberation_end - leg.deliberation_start;
     out += fmt::format(
-        "{:>4} {:>5} {:>9} {:>9.2f} {:>6} {:>6}{} {:>8} {:>9.2f} {:>9.2f} {:>9.2f} {:>9.2f}\n", i++,
+        "{:>4} {:>10} {:>13} {:>8} {:>11} {:>7}{} {:>8} {:>9.2f} {:>9.2f} {:>9} {:>9}\n", i + 1,
         leg.distance,
         std::isinf(leg.scheduled_allotment) ? std::string("full")
                                             : fmt::format("{:.2f}", leg.scheduled_allotment),
-        used, leg.expansions, leg.planned_cells, leg.path_complete ? '*' : ' ', leg.fallback_cells,
-        leg.predicted_begin, leg.predicted_end, leg.begin, leg.end);
-    planned += leg.planned_cells;
-    fallback += leg.fallback_cells;
-    deliberation += used;
+        deliberated ? fmt::format("{:.2f}", used) : dash,
+        deliberated ? std::to_string(leg.expansions) : dash,
+        leg.started ? std::to_string(leg.planned_cells) : dash,
+        deliberated && leg.path_complete ? '*' : ' ',
+        leg.started ? std::to_string(leg.fallback_cells) : dash, leg.predicted_begin,
+        leg.predicted_end, leg.started ? fmt::format("{:.2f}", leg.begin) : dash,
+        leg.finished ? fmt::format("{:.2f}", leg.end) : dash);
+    if (leg.started) planned += leg.planned_cells, fallback += leg.fallback_cells;
+    if (deliberated) deliberation += used;
   }
+  out += "('*': path planned to completion; 'full': planned until complete";
+  out += over ? ")\n" : "; '-': not happened yet)\n";
+  out += fmt::format(
+      "totals{}: deliberation {:.2f} s, {} planned cells, {} fallback cells, {} event{}\n",
+      over ? "" : " so far", deliberation, planned, fallback, e.simulation().executed(),
+      e.simulation().executed() == 1 ? "" : "s");
   const double predicted = run.schedule.predicted_completion;
-  const double simulated = e.simulated_completion();
-  out += fmt::format("('*': path planned to completion)\n");
-  out +=
-      fmt::format("totals: deliberation {:.2f} s, {} planned cells, {} fallback cells, {} events\n",
-                  deliberation, planned, fallback, e.simulation().executed());
-  out += fmt::format("completion: predicted {:.2f}, simulated {:.2f}, error {:+.1f}%\n", predicted,
-                     simulated, 100 * relative_error(predicted, simulated));
+  if (!over) {
+    const auto done = std::count_if(e.legs().begin(), e.legs().end(),
+                                    [](const LegRecord& l) { return l.finished; });
+    out += fmt::format(
+        "completion: predicted {:.2f} s; simulated not known yet (t = {:.2f} s, {} of {} legs "
+        "done)\n",
+        predicted, e.now(), done, e.legs().size());
+  } else {
+    const double simulated = e.simulated_completion();
+    out += fmt::format(
+        "completion: predicted {:.2f} s, simulated {:.2f} s; prediction error {:+.1f}% "
+        "(predicted - simulated) / simulated\n",
+        predicted, simulated, 100 * relative_error(predicted, simulated));
+  }
   for (const std::string& v : e.violations()) out += "INVARIANT VIOLATED: " + v + "\n";
   return out;
 }

@@ -3,6 +3,8 @@
 // and the tests.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <memory>
 
 #include "scheduling/schedule.hpp"
@@ -27,7 +29,19 @@ std::unique_ptr<PreparedRun> prepare_run(Scenario scenario);
 // `simulated_completion`, the error, and per leg the simulated record.
 Json run_json(const PreparedRun& run);
 
-// The readable summary of a finished run.
-std::string run_summary(const PreparedRun& run);
+// How far a run that may be unfinished has got (the stepper's view): the
+// execution fills a leg's deliberation figures when its slice starts, so
+// they count only once the slice has ended.
+struct RunProgress {
+  std::size_t slices_ended = SIZE_MAX;  // path-planning slices ended (legs are planned in order)
+  bool tour_improved = true;            // tour improvement, if any, has ended
+};
+
+// The readable summary: per leg, distance, deliberation (scheduled, used,
+// expansions), cells moved along the plan and by the fallback, predicted and
+// simulated begin and end; the prediction error (predicted - simulated) /
+// simulated. Mid-run, only what has happened: no simulated completion or
+// error before the last delivery, no figures of a slice that has not ended.
+std::string run_summary(const PreparedRun& run, const RunProgress& progress = {});
 
 }  // namespace courier

@@ -339,7 +339,85 @@ std::string fmt_percent(double fraction) {
   return text;
 }
 
+std::size_t count_of(const std::string& text, const std::string& word) {
+  std::size_t n = 0;
+  for (auto at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) ++n;
+  return n;
+}
+
 }  // namespace
+
+TEST_CASE("--log-level debug logs every kernel event on stderr and leaves --json's stdout as is") {
+  const Result plain = run_courier({"run", kDefault, "--json"});
+  REQUIRE(plain.status == 0);
+  CHECK(plain.err.empty());  // warn, the default, has nothing to say about the default scenario
+  const auto events = nlohmann::json::parse(plain.out)["simulation"]["events"].get<std::size_t>();
+  for (const auto& args : {std::vector<std::string>{"--log-level", "debug", "run", kDefault, "--json"},
+                           std::vector<std::string>{"run", kDefault, "--json", "--log-level", "debug"}}) {
+    const Result debug = run_courier(args);
+    REQUIRE(debug.status == 0);
+    CHECK(debug.out == plain.out);
+    CHECK(count_of(debug.err, "courier: debug: event ") == events);
+    CHECK(debug.err.find("courier: info: ") != std::string::npos);  // info is above debug
+  }
+  const Result off = run_courier({"run", kDefault, "--json", "--log-level", "off"});
+  CHECK(off.out == plain.out);
+  CHECK(off.err.empty());
+}
+
+TEST_CASE("COURIER_LOG_LEVEL chooses the level when --log-level is not given; bad levels exit 2") {
+  ::setenv("COURIER_LOG_LEVEL", "debug", 1);
+  const Result env = run_courier({"run", kDefault});
+  const Result overridden = run_courier({"run", kDefault, "--log-level", "warn"});
+  ::setenv("COURIER_LOG_LEVEL", "loud", 1);
+  const Result bad_env = run_courier({"run", kDefault});
+  ::unsetenv("COURIER_LOG_LEVEL");
+  CHECK(env.status == 0);
+  CHECK(env.err.find("courier: debug: event {\"event\":1,") != std::string::npos);
+  CHECK(overridden.err.empty());
+  CHECK(bad_env.status == 2);
+  CHECK(bad_env.err.find("COURIER_LOG_LEVEL") != std::string::npos);
+  const Result bad = run_courier({"run", kDefault, "--log-level", "verbose"});
+  CHECK(bad.status == 2);
+  CHECK(bad.err.find("--log-level") != std::string::npos);
+  CHECK(bad.err.find("trace, debug, info, warn, error, off") != std::string::npos);
+}
+
+TEST_CASE("calibrate warns on stderr below 2,000 legs, and --log-level error silences it") {
+  const std::vector<std::string> small{"calibrate",       "--legs",          "100",
+                                       "--tour-trials",   "2",               "--min-locations",
+                                       "4",               "--max-locations", "5",
+                                       "--threads",       "1"};
+  const Result r = run_courier(small);
+  REQUIRE(r.status == 0);
+  CHECK(r.err.find("courier: warning: ") != std::string::npos);
+  CHECK(r.err.find("--legs 100") != std::string::npos);
+  CHECK(r.out.find("courier: warning") == std::string::npos);
+  auto quiet_args = small;
+  quiet_args.insert(quiet_args.begin(), {"--log-level", "error"});
+  const Result quiet = run_courier(quiet_args);
+  CHECK(quiet.status == 0);
+  CHECK(quiet.err.find("warning") == std::string::npos);
+  CHECK(quiet.out == r.out);
+}
+
+TEST_CASE("every subcommand's --help shows the defaults and names file options FILE") {
+  for (const char* sub : {"run", "plan", "step", "path", "tour", "calibrate", "compare", "world"}) {
+    CAPTURE(sub);
+    const Result r = run_courier({sub, "--help"});
+    REQUIRE(r.status == 0);
+    CHECK(r.out.find("FILE") != std::string::npos);
+  }
+  CHECK(run_courier({"calibrate", "--help"}).out.find("=2400") != std::string::npos);
+  CHECK(run_courier({"plan", "--help"}).out.find("=64") != std::string::npos);
+  CHECK(run_courier({"tour", "--help"}).out.find("=two-opt") != std::string::npos);
+  CHECK(run_courier({"path", "--help"}).out.find("=larger-g") != std::string::npos);
+  CHECK(run_courier({"--help"}).out.find("LEVEL=warn") != std::string::npos);
+  CHECK(run_courier({"compare", "--help"}).out.find("20 per file") != std::string::npos);
+  const Result text = run_courier({"run", "--help"});
+  CHECK(text.out.find("TEXT") == std::string::npos);
+  CHECK(text.out.find("--trace FILE") != std::string::npos);
+}
 
 TEST_CASE("plan takes --scheduler and --seed as run does") {
   const Result none = run_courier({"plan", kDefault, "--json", "--scheduler", "none"});
@@ -378,6 +456,23 @@ TEST_CASE("a mistyped subcommand or option is refused with the nearest name") {
   CHECK(far.status == 2);
   CHECK(far.err.find("did you mean") == std::string::npos);
   CHECK(far.err.find("expected one of: ") != std::string::npos);
+}
+
+TEST_CASE("compare SCENARIO runs the documented 20 trials; one trial gives no interval or verdict") {
+  const Result r = run_courier({"compare", kDefault, "--schedulers", "none,pr1", "--threads", "1"});
+  REQUIRE(r.status == 0);
+  CHECK(r.out.rfind("20 trials (1 template", 0) == 0);
+  CHECK(r.out.find("+- ") != std::string::npos);
+  const Result one = run_courier(
+      {"compare", kDefault, "--schedulers", "none,pr1", "--trials", "1", "--threads", "1"});
+  REQUIRE(one.status == 0);
+  CHECK(one.out.rfind("1 trials", 0) == 0);
+  CHECK(one.out.find("+- ") == std::string::npos);
+  CHECK(one.out.find("better") == std::string::npos);
+  CHECK(one.out.find("WORSE") == std::string::npos);
+  CHECK(one.out.find("no worse") == std::string::npos);
+  CHECK(one.out.find("none (1 trial") != std::string::npos);
+  CHECK(r.out.find("bias = mean(predicted - simulated)") != std::string::npos);
 }
 
 TEST_CASE("run's table has units in its headers and defines the error's sign") {

@@ -588,6 +588,31 @@ TEST_CASE("dump_checked refuses a non-finite number, naming the input and the ke
   CHECK(courier::dump_checked(courier::Json{{"x", 1.5}}, "in.yaml") == "{\"x\":1.5}");
 }
 
+TEST_CASE("an output path that cannot be written is refused before any work, naming the option") {
+  const ScratchDir dir;
+  const std::string folder = dir.str();
+  const std::string missing = dir.str() + "/no-such-dir/out";
+  const std::string file = dir.write("file.txt", "x");
+  const std::vector<std::string> quick{"--trials", "2", "--schedulers", "none", "--threads", "1"};
+  auto compare = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args{"compare", kDefault};
+    args.insert(args.end(), quick.begin(), quick.end());
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  // Nothing on stdout: the report, printed before any file is written, never came.
+  expect_error(compare({"--csv", folder}), "--csv", "is a folder");
+  expect_error(compare({"--csv", missing + ".csv"}), "--csv", "does not exist");
+  expect_error(compare({"--plots", file}), "--plots", "not a folder");
+  expect_error(compare({"--csv", folder + "/trials.csv"}), "--csv", "not writable",
+               /*as_nobody=*/true);
+  expect_error({"run", kDefault, "--trace", folder}, "--trace", "is a folder");
+  expect_error({"world", kDefault, "--out", missing + ".map"}, "--out", "does not exist");
+  expect_error({"calibrate", "--legs", "100", "--out", folder}, "--out", "is a folder");
+  expect_error({"calibrate", "--legs", "100", "--plots", file}, "--plots", "not a folder");
+  CHECK(!fs::exists(folder + "/trials.csv.partial"));
+}
+
 TEST_CASE("a bad COURIER_LOG_LEVEL or --log-level is one line and status 2") {
   expect_error({"--log-level", "loud", "run", kDefault}, "--log-level", "unknown log level 'loud'");
   expect_error({"run", kDefault, "--log-level"}, "--log-level");

@@ -13,6 +13,7 @@
 #include "tools/experiments/calibration.hpp"
 #include "tools/experiments/plot.hpp"
 #include "tools/io/json.hpp"
+#include "tools/io/log.hpp"
 #include "tools/io/text_file.hpp"
 
 namespace courier {
@@ -248,7 +249,16 @@ void finish(const CalibrateOptions& o, const std::vector<std::string>& records, 
   }
 }
 
+// Fewer legs than this give wide intervals and a rough hull: a warning.
+constexpr int kAdvisedLegs = 2000;
+
 void run_calibrate(CalibrateOptions o, Streams io) {
+  if (!o.out.empty()) check_output_path(o.out, "--out");
+  if (!o.plots.empty()) check_output_path(o.plots, "--plots", /*folder=*/true);
+  if (o.path.legs < kAdvisedLegs)
+    log_warn("--legs {} is below the {} advised: the profile's intervals will be wide and its "
+             "hull rough (the standard profile measured 12,000)",
+             o.path.legs, kAdvisedLegs);
   o.tour.width = o.path.width;
   o.tour.height = o.path.height;
   o.tour.density = o.path.density;
@@ -285,7 +295,8 @@ void add_calibrate_command(CLI::App& app, Streams io) {
   cmd->add_option("--width", o->path.width, "World width")->check(CLI::Range(2, 4096));
   cmd->add_option("--height", o->path.height, "World height")->check(CLI::Range(2, 4096));
   cmd->add_option("--density", o->path.density, "Obstacle density")->check(CLI::Range(0.0, 0.9));
-  cmd->add_option("--legs", o->path.legs, "Legs to measure (at least 2,000 advised)")
+  cmd->add_option("--legs", o->path.legs,
+                  fmt::format("Legs to measure (at least {} advised: fewer warn)", kAdvisedLegs))
       ->check(CLI::Range(1, 100000000));
   cmd->add_option("--seed", o->path.seed, "Seed of the first world");
   cmd->add_option("--expansion-cost", o->expansion_cost, "Seconds per A* expansion")
@@ -302,9 +313,11 @@ void add_calibrate_command(CLI::App& app, Streams io) {
       ->check(CLI::Range(3, 200));
   cmd->add_option("--out", o->out,
                   "Write the profile YAML here (atomically; with --shard, the shard file). An "
-                  "interrupted run resumes from OUT.partial");
+                  "interrupted run resumes from OUT.partial")
+      ->type_name("FILE");
   cmd->add_option("--plots", o->plots,
-                  "Write path-profile.svg and tour-profile.svg (the paper's Figures 1 and 2) here");
+                  "Write path-profile.svg and tour-profile.svg (the paper's Figures 1 and 2) here")
+      ->type_name("DIR");
   add_batch_flags(*cmd, o->batch, "--out");
   cmd->callback([o, io] { run_calibrate(*o, io); });
 }

@@ -20,9 +20,15 @@
 namespace courier {
 namespace {
 
+// Trials when --trials is not given: the standard scenario's 200 (the
+// results in README.md), and 20 per scenario file: enough for intervals and
+// verdicts, quick enough to try.
+constexpr int kStandardTrials = 200;
+constexpr int kFileTrials = 20;
+
 struct CompareOptions {
   std::vector<std::string> scenarios;
-  int trials = 0;  // 0: 200 for the standard scenario, 1 per file
+  int trials = 0;  // 0: kStandardTrials for the standard scenario, kFileTrials per file
   std::optional<std::uint64_t> seed;
   std::string schedulers = "none,plan-first,greedy,pr1,pr2,pr3";
   std::optional<double> expansion_cost;
@@ -40,7 +46,7 @@ ComparisonSetup setup_of(const CompareOptions& o) {
       throw InputError(s.file, 0, 0,
                        "an abstract scenario (legs, no world) cannot be simulated; compare "
                        "needs grid scenarios");
-  setup.trials = o.trials > 0 ? o.trials : o.scenarios.empty() ? 200 : 1;
+  setup.trials = o.trials > 0 ? o.trials : o.scenarios.empty() ? kStandardTrials : kFileTrials;
   setup.seed = o.seed;
   setup.expansion_cost = o.expansion_cost;
   std::stringstream list(o.schedulers);
@@ -82,25 +88,34 @@ void print_report(const ComparisonSetup& setup, const ComparisonResult& r, std::
       trial_count(setup), setup.templates.size(), setup.templates.size() == 1 ? "" : "s",
       trial_seed(setup, 0), first.expansion_cost, profile.segments() ? profile.slope(0) : 0.0,
       mean_slope);
+  // One trial has no spread: no interval, no verdict.
+  const bool intervals = trial_count(setup) >= 2;
+  auto pm = [&](double half_width, int width) {
+    return intervals ? fmt::format("+- {:<{}.1f}", half_width, width) : std::string(width + 3, ' ');
+  };
   out << fmt::format("{:<14} {:>18} {:>8} {:>10} {:>16} {:>8} {:>9} {:>7}\n", "scheduler",
-                     "simulated (95% CI)", "sd", "predicted", "bias (95% CI)", "bias %", "MAE",
+                     "simulated s (95%)", "sd s", "predicted s", "bias s (95%)", "bias %", "MAE s",
                      "MAE %");
   for (const SchedulerSummary& m : r.summaries)
-    out << fmt::format(
-        "{:<14} {:>10.1f} +- {:<5.1f} {:>8.1f} {:>10.1f} {:>8.1f} +- {:<5.1f} "
-        "{:>+7.1f}% {:>9.1f} {:>6.1f}%\n",
-        m.label, m.simulated.value, m.simulated.half_width, m.simulated_sd, m.predicted.value,
-        m.bias.value, m.bias.half_width, 100 * m.bias_fraction, m.mean_absolute_error,
-        100 * m.mae_fraction);
+    out << fmt::format("{:<14} {:>10.1f} {} {:>8.1f} {:>10.1f} {:>8.1f} {} {:>+7.1f}% {:>9.1f} {:>6.1f}%\n",
+                       m.label, m.simulated.value, pm(m.simulated.half_width, 5), m.simulated_sd,
+                       m.predicted.value, m.bias.value, pm(m.bias.half_width, 5),
+                       100 * m.bias_fraction, m.mean_absolute_error, 100 * m.mae_fraction);
+  out << "bias = mean(predicted - simulated): negative when the prediction is too early; "
+         "MAE = mean |predicted - simulated|; % of the mean simulated completion\n";
   out << fmt::format("\n{:<26} {:>22} {:>9} {:>8}  {}\n", "paired (simulated)",
-                     "mean difference (95%)", "diff %", "wins", "verdict");
+                     "mean difference s (95%)", "diff %", "wins", "verdict");
   for (const PairedComparison& c : r.pairs)
-    out << fmt::format("{:<26} {:>12.1f} +- {:<6.1f} {:>+8.1f}% {:>7.1f}%  {}\n",
-                       c.a + " vs " + c.b, c.difference.value, c.difference.half_width,
+    out << fmt::format("{:<26} {:>12.1f} {} {:>+8.1f}% {:>7.1f}%  {}\n", c.a + " vs " + c.b,
+                       c.difference.value, pm(c.difference.half_width, 6),
                        100 * c.difference_fraction, 100 * c.win_rate,
-                       c.difference.value + c.difference.half_width < 0 ? "better"
-                       : c.no_worse()                                   ? "no worse (within CI)"
-                                                                        : "WORSE");
+                       !intervals ? "none (1 trial; use --trials 2 or more)"
+                       : c.difference.value + c.difference.half_width < 0 ? "better"
+                       : c.no_worse() ? "no worse (within CI)"
+                                      : "WORSE");
+  if (!r.pairs.empty())
+    out << "difference = mean(simulated a - simulated b): negative when a finishes first; wins: "
+           "trials a finishes first (ties count half)\n";
 }
 
 void write_plots(const CompareOptions& o, const ComparisonSetup& setup, const ComparisonResult& r,
@@ -175,6 +190,8 @@ void write_plots(const CompareOptions& o, const ComparisonSetup& setup, const Co
 }
 
 void run_compare(const CompareOptions& o, Streams io) {
+  if (!o.csv.empty()) check_output_path(o.csv, "--csv");
+  if (!o.plots.empty()) check_output_path(o.plots, "--plots", /*folder=*/true);
   const ComparisonSetup setup = setup_of(o);
   const std::string job = fingerprint(o, setup);
   const std::size_t count = trial_count(setup);
@@ -202,11 +219,15 @@ void add_compare_command(CLI::App& app, Streams io) {
       "paired differences and win rates, every trial as CSV (--csv), plots (--plots)");
   cmd->add_option("scenarios", o->scenarios,
                   "Grid scenario YAML files used as templates (default: the standard scenario, "
-                  "64 x 64, p = 0.2, 12 deliveries)");
+                  "64 x 64, p = 0.2, 12 deliveries)")
+      ->type_name("FILE")
+      ->default_str("");
   cmd->add_option("--trials", o->trials,
-                  "Trials per template, seeds seed, seed + 1, ... (default 200 for the standard "
-                  "scenario, 1 per file)")
-      ->check(CLI::Range(1, 100000000));
+                  fmt::format("Trials per template, seeds seed, seed + 1, ... (default {} for the "
+                              "standard scenario, {} per file; intervals and verdicts need 2)",
+                              kStandardTrials, kFileTrials))
+      ->check(CLI::Range(1, 100000000))
+      ->default_str("");
   cmd->add_option("--seed", o->seed, "Seed of the first trial (default: the template's own)");
   cmd->add_option("--schedulers", o->schedulers,
                   "Comma-separated: none, plan-first, greedy, pr1, pr2, pr3; NAME:paper plans "
@@ -218,9 +239,11 @@ void add_compare_command(CLI::App& app, Streams io) {
   cmd->add_option("--csv", o->csv,
                   "Write every trial here: trial,scenario,seed,scheduler,predicted,simulated "
                   "(atomically; with --shard, the shard file). An interrupted run resumes from "
-                  "CSV.partial");
+                  "CSV.partial")
+      ->type_name("FILE");
   cmd->add_option("--plots", o->plots,
-                  "Write predicted-vs-simulated.svg and schedule.svg (trial 0) here");
+                  "Write predicted-vs-simulated.svg and schedule.svg (trial 0) here")
+      ->type_name("DIR");
   add_batch_flags(*cmd, o->batch, "--csv");
   cmd->callback([o, io] { run_compare(*o, io); });
 }

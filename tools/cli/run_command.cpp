@@ -6,6 +6,7 @@
 #include "sim/input_error.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/io/json.hpp"
+#include "tools/io/log.hpp"
 #include "tools/io/text_file.hpp"
 #include "tools/runs/debug_break.hpp"
 #include "tools/runs/prepared_run.hpp"
@@ -36,21 +37,35 @@ void add_run_command(CLI::App& app, Streams io) {
   CLI::App* run = app.add_subcommand(
       "run",
       "Schedule deliberation for a scenario, simulate it, and compare predicted with simulated");
-  run->add_option("scenario", o->scenario, "Grid scenario YAML file")->required();
+  run->add_option("scenario", o->scenario, "Grid scenario YAML file")
+      ->required()
+      ->type_name("FILE");
   run->add_flag("--json", o->json, "Print one JSON object (the plan plus the simulated figures)");
-  run->add_option("--trace", o->trace, "Write every event to FILE.jsonl, one JSON object a line");
+  run->add_option("--trace", o->trace, "Write every event to FILE.jsonl, one JSON object a line")
+      ->type_name("FILE");
   run->add_option("--seed", o->seed, "Override the scenario's seed");
   run->add_option("--scheduler", o->scheduler, "Override the scenario's scheduler")
+      ->type_name("NAME")
       ->check(scheduler_name());
   add_debug_break_options(*run, o->break_at);
   run->callback([o, io] {
+    if (!o->trace.empty()) check_output_path(o->trace, "--trace");
     Scenario s = load_scenario(o->scenario);
     if (o->seed) s.seed = *o->seed;
     if (!o->scheduler.empty()) s.scheduler = o->scheduler;
     const auto prepared = prepare_run(std::move(s));
+    log_info("scenario {} (seed {}): scheduler {} predicts completion at {:.2f} s; simulating {} "
+             "legs",
+             prepared->scenario.name, prepared->scenario.seed, prepared->schedule.scheduler,
+             prepared->schedule.predicted_completion, prepared->schedule.legs.size());
     std::ostringstream trace;
     TraceSink sink;
     if (!o->trace.empty()) sink = [&trace](const TraceEntry& t) { trace << trace_line(t) << '\n'; };
+    if (log_enabled(LogLevel::debug))  // every kernel event, after its trace line
+      sink = [inner = std::move(sink)](const TraceEntry& t) {
+        if (inner) inner(t);
+        log_debug("event {}", trace_line(t));
+      };
     DebugBreak debug(o->break_at, *prepared->execution, &prepared->schedule);
     if (o->break_at.any()) sink = debug.wrap(std::move(sink));
     if (sink) prepared->execution->set_trace(std::move(sink));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -64,6 +65,44 @@ std::uint64_t exchange_bound(const Suffix& s, double unplanned, double t0) {
   return static_cast<std::uint64_t>(std::ceil(std::min(bound, 0x1p52))) + 1;
 }
 
+// The least m in [1, hi] where the monotone predicate holds (false ... false
+// true ... true; it holds at hi), searched outward from `guess` by doubling
+// steps, then by bisection: O(log |answer - guess|) evaluations.
+template <typename Predicate>
+std::uint64_t first_true(Predicate holds, std::uint64_t guess, std::uint64_t hi) {
+  guess = std::clamp<std::uint64_t>(guess, 1, hi);
+  std::uint64_t lo = 0, up = hi;  // holds(up); lo == 0 or !holds(lo)
+  std::uint64_t step = 1;
+  if (holds(guess)) {
+    up = guess;
+    while (up > 1) {
+      const std::uint64_t c = up > step ? up - step : 1;
+      if (!holds(c)) {
+        lo = c;
+        break;
+      }
+      up = c;
+      step *= 2;
+    }
+  } else {
+    lo = guess;
+    while (lo < hi) {
+      const std::uint64_t c = hi - lo > step ? lo + step : hi;
+      if (holds(c)) {
+        up = c;
+        break;
+      }
+      lo = c;
+      step *= 2;
+    }
+  }
+  while (up - lo > 1) {
+    const std::uint64_t mid = lo + (up - lo) / 2;
+    (holds(mid) ? up : lo) = mid;
+  }
+  return up;
+}
+
 }  // namespace
 
 namespace detail {
@@ -77,28 +116,35 @@ Pr3Choice pr3_choice(const PathProfile& profile, const PathProfile& given_order,
 
   // i = k: Pr-I of the whole given tour. Later options must be strictly better.
   Pr3Choice best{k, 0, sched1_outcome(given_order, legs).completion};
-  double unplanned = 0;  // W0 of the prefix legs 1..i
+  double unplanned = 0;    // W0 of the prefix legs 1..i
+  std::uint64_t guess = 1;  // the previous prefix's best m
   for (std::size_t i = 0; i < k; unplanned += given_order.unplanned_travel(legs[i]), ++i) {
     const std::optional<Suffix> suffix = suffix_at(profile, legs, tour, i);
     if (!suffix) continue;
     const Suffix& s = *suffix;
     const std::span<const double> prefix = legs.first(i);
+    std::map<std::uint64_t, double> known;  // the search asks for neighbours twice
     auto value = [&](std::uint64_t m) {
-      return prefix_value(given_order, prefix, static_cast<double>(m) * t0) +
-             s.alpha * s.length(m);
+      const auto [at, fresh] = known.try_emplace(m, 0.0);
+      if (fresh)
+        at->second = prefix_value(given_order, prefix, static_cast<double>(m) * t0) +
+                     s.alpha * s.length(m);
+      return at->second;
     };
     // value(m) is convex (F_i convex in w, G convex): the least m whose next
-    // difference is not negative is the least minimiser.
-    std::uint64_t lo = 1, hi = exchange_bound(s, unplanned, t0);
-    while (lo < hi) {
-      const std::uint64_t mid = lo + (hi - lo) / 2;
-      if (value(mid + 1) >= value(mid))
-        hi = mid;
-      else
-        lo = mid + 1;
-    }
-    const double v = value(lo);
-    if (v < best.value) best = {i, lo, v};
+    // difference is not negative is the least minimiser. Where G has
+    // converged and the prefix's idle time covers the exchanges, value is
+    // flat up to rounding: an exchange must gain more than that (ties: the
+    // fewest exchanges). m moves little from one prefix to the next: search
+    // from the last one.
+    const std::uint64_t hi = exchange_bound(s, unplanned, t0);
+    auto no_gain = [&](std::uint64_t x) {
+      return x >= hi || value(x + 1) >= value(x) * (1 - 1e-12);
+    };
+    const std::uint64_t m = first_true(no_gain, guess, hi);
+    guess = m;
+    const double v = value(m);
+    if (v < best.value) best = {i, m, v};
   }
   return best;
 }

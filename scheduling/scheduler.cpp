@@ -34,6 +34,10 @@ Schedule make_pr2(const PathProfile& p, std::span<const double> legs, const Tour
 Schedule make_pr3(const PathProfile& p, std::span<const double> legs, const Tour& tour) {
   return pr3(p, legs, *tour);
 }
+Schedule make_pr3_given_order(const PathProfile& p, const PathProfile& given,
+                              std::span<const double> legs, const Tour& tour) {
+  return pr3(p, given, legs, *tour);
+}
 
 constexpr auto kGiven = ProfileVariant::given_order;
 constexpr auto kImproved = ProfileVariant::improved_order;
@@ -56,7 +60,7 @@ const std::vector<SchedulerTraits>& builtin() {
     {SchedulerId::pr2, "pr2", "Sched-2: improve the tour with 2-opt first, then Sched-1 (Pr-II)",
      false, false, false, false, true, kImproved, make_pr2},
     {SchedulerId::pr3, "pr3", "Pr-III: plan a prefix first, improve the rest of the tour meanwhile",
-     false, false, false, false, true, kImproved, make_pr3},
+     false, false, false, false, true, kImproved, make_pr3, make_pr3_given_order},
   };
   return table;
 }
@@ -148,7 +152,8 @@ SchedulerId register_scheduler(const SchedulerTraits& traits) {
 }
 
 Schedule make_schedule(std::string_view scheduler, const PathProfile& profile,
-                       std::span<const double> legs, const std::optional<TourProfile>& tour) {
+                       std::span<const double> legs, const std::optional<TourProfile>& tour,
+                       const PathProfile* given_order) {
   const SchedulerTraits* t = find_scheduler(scheduler);
   if (t == nullptr)
     throw std::invalid_argument("unknown scheduler '" + std::string(scheduler) +
@@ -156,7 +161,9 @@ Schedule make_schedule(std::string_view scheduler, const PathProfile& profile,
   if (t->needs_tour_profile && !tour)
     throw std::invalid_argument("scheduler " + std::string(scheduler) +
                                 " needs a tour profile (tour_profile)");
-  Schedule schedule = t->make(profile, legs, tour);
+  Schedule schedule = given_order != nullptr && t->make_with_given_order
+                          ? t->make_with_given_order(profile, *given_order, legs, tour)
+                          : t->make(profile, legs, tour);
   schedule.scheduler = std::string(t->name);  // the row's name, whatever the implementation says
   return schedule;
 }

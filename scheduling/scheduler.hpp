@@ -37,6 +37,10 @@ enum class ProfileVariant {
 // std::invalid_argument for legs or profiles it cannot schedule.
 using ScheduleFunction = std::function<Schedule(
     const PathProfile& profile, std::span<const double> legs, const std::optional<TourProfile>& tour)>;
+// The same with the profile of legs in the given order as well.
+using GivenOrderScheduleFunction =
+    std::function<Schedule(const PathProfile& profile, const PathProfile& given_order,
+                           std::span<const double> legs, const std::optional<TourProfile>& tour)>;
 
 struct SchedulerTraits {
   SchedulerId id;
@@ -54,6 +58,10 @@ struct SchedulerTraits {
   bool needs_tour_profile = false;
   ProfileVariant profile = ProfileVariant::given_order;
   ScheduleFunction make = nullptr;
+  // Plans the legs it keeps in the given order (Pr-III's prefix) with the
+  // given-order profile, the rest with `profile`'s variant: make_schedule
+  // calls this instead of `make` when it is given both profiles.
+  GivenOrderScheduleFunction make_with_given_order = nullptr;
 };
 
 // Every scheduler: the built-in rows in the order above, then the registered
@@ -74,8 +82,11 @@ const SchedulerTraits& traits(SchedulerId id);
 std::string scheduler_list();
 
 // Throws std::invalid_argument for an unknown name (listing the known ones),
-// a missing tour profile, bad legs or an uncalibrated lambda.
+// a missing tour profile, bad legs or an uncalibrated lambda. `given_order`:
+// the profile of legs in the given order, for rows that plan some legs with
+// it (make_with_given_order); null: `profile` for every leg.
 Schedule make_schedule(std::string_view scheduler, const PathProfile& profile,
-                       std::span<const double> legs, const std::optional<TourProfile>& tour);
+                       std::span<const double> legs, const std::optional<TourProfile>& tour,
+                       const PathProfile* given_order = nullptr);
 
 }  // namespace courier::scheduling

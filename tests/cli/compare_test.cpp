@@ -81,6 +81,19 @@ TEST_CASE("compare writes one CSV row per trial and scheduler, predicted and sim
   CHECK_FALSE(std::filesystem::exists(s / "out.csv.partial"));  // the journal is gone
 }
 
+TEST_CASE("where tour improvement is slow, pr3 beats pr2: the paired interval is below zero") {
+  const std::string slow =
+      std::string(COURIER_SOURCE_DIR) + "/scenarios/examples/slow-improvement.yaml";
+  const Result r = run_courier(
+      {"compare", slow, "--trials", "100", "--seed", "1", "--schedulers", "pr2,pr3"});
+  REQUIRE(r.status == 0);
+  const std::size_t at = r.out.find("pr3 vs pr2");
+  REQUIRE(at != std::string::npos);
+  const std::string line = r.out.substr(at, r.out.find('\n', at) - at);
+  CAPTURE(line);
+  CHECK(line.find("better") != std::string::npos);  // mean + half-width < 0
+}
+
 TEST_CASE("compare gives the same bytes on 1 and 3 threads") {
   Scratch s;
   const Result one = run_courier(with(kCompare, {"--threads", "1", "--csv", s / "1.csv"}));

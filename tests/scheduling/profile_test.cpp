@@ -130,6 +130,29 @@ TEST_CASE("lambda(n) interpolates its table and refuses to extrapolate") {
   CHECK(message_of([&] { tour.lambda_for(9); }) == "no lambda for n = 9: calibrated for 10..30");
 }
 
+TEST_CASE("D* of part of the tour: a calibrated table D*(n), else sqrt(n / whole) of the whole's") {
+  const TourProfile plain(100.0, 0.3, 1.0);
+  CHECK(plain.optimal_length_for(13, 13) == 100.0);
+  CHECK(plain.optimal_length_for(4, 16) == doctest::Approx(50.0));  // sqrt(4 / 16)
+  CHECK(plain.calibrated_for(2));
+  const TourProfile table = plain.with_optimal_lengths({{4, 30.0}, {8, 50.0}, {16, 90.0}});
+  CHECK(table.optimal_length_for(16, 16) == 100.0);  // the whole tour's own D*
+  CHECK(table.optimal_length_for(8, 16) == 50.0);
+  CHECK(table.optimal_length_for(6, 16) == doctest::Approx(40.0));
+  CHECK(table.optimal_length_for(12, 16) == doctest::Approx(70.0));
+  CHECK(table.calibrated_for(4));
+  CHECK_FALSE(table.calibrated_for(3));
+  CHECK_FALSE(table.calibrated_for(17));
+  CHECK(message_of([&] { table.optimal_length_for(3, 16); }) ==
+        "no optimal_length for n = 3: calibrated for 4..16");
+  CHECK(table.lambda_for(3) == 0.3);  // lambda itself has no range
+  CHECK(mentions(message_of([&] { plain.with_optimal_lengths({}); }), "optimal_length"));
+  CHECK(mentions(message_of([&] { plain.with_optimal_lengths({{4, 1.0}, {4, 2.0}}); }),
+                 "optimal_length[1].n"));
+  CHECK(mentions(message_of([&] { plain.with_optimal_lengths({{4, -1.0}}); }),
+                 "optimal_length[0].length"));
+}
+
 TEST_CASE("invalid tour profiles are rejected naming the field") {
   CHECK(mentions(message_of([] { TourProfile(-1, 0.3, 1); }), "optimal_length"));
   CHECK(mentions(message_of([] { TourProfile(1, 0, 1); }), "lambda"));

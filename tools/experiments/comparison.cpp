@@ -136,9 +136,15 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
       for (const SchedulerTraits& baseline : scheduling::schedulers())
         if (baseline.baseline)
           if (auto b = index_of(baseline.id, false)) pair(a, *b);
-    // Tour improvers against Sched-1 on the tour as given.
-    if (t.needs_tour_profile)
+    // Tour improvers against Sched-1 on the tour as given, and against the
+    // tour improvers listed before them (pr3 vs pr2).
+    if (t.needs_tour_profile) {
       if (auto b = index_of(SchedulerId::pr1, spec.paper_profile)) pair(a, *b);
+      for (std::size_t b = 0; b < a; ++b)
+        if (setup.schedulers[b].traits().needs_tour_profile &&
+            setup.schedulers[b].paper_profile == spec.paper_profile)
+          pair(a, b);
+    }
     if (spec.paper_profile)
       if (auto b = index_of(t.id, false)) pair(*b, a);
   }

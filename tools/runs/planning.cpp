@@ -12,15 +12,18 @@
 namespace courier {
 
 scheduling::PathProfile scenario_profile(const Scenario& s) {
+  // pr2 and pr3 drive the improved tour's legs: its profile (default_profile.hpp).
+  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
+  return scenario_profile(s, t != nullptr ? t->profile : scheduling::ProfileVariant::given_order);
+}
+
+scheduling::PathProfile scenario_profile(const Scenario& s, scheduling::ProfileVariant variant) {
   if (s.profile) return *s.profile;
   if (s.abstract())
     throw InputError(s.file, 0, 0,
                      "an abstract scenario needs a 'profile' (paper or breakpoints form)");
-  // pr2 and pr3 drive the improved tour's legs: its profile (default_profile.hpp).
-  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
-  return default_path_profile(
-      s.expansion_cost, s.speed,
-      t != nullptr && t->profile == scheduling::ProfileVariant::improved_order);
+  return default_path_profile(s.expansion_cost, s.speed,
+                              variant == scheduling::ProfileVariant::improved_order);
 }
 
 std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour) {
@@ -83,11 +86,12 @@ void check_finite(const Scenario& s, const scheduling::Schedule& schedule) {
 
 scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& legs,
                                const Grid* grid) {
-  std::optional<scheduling::PathProfile> profile;
+  std::optional<scheduling::PathProfile> profile, given_order;
   std::optional<scheduling::TourProfile> tour;
   try {
     // The default profiles scale with speed and costs: extreme ones overflow.
     profile = scenario_profile(s);
+    given_order = scenario_profile(s, scheduling::ProfileVariant::given_order);
     tour = scenario_tour_profile(s, legs.size(), grid);
   } catch (const std::invalid_argument& e) {
     throw InputError(s.file, 0, 0,
@@ -97,7 +101,7 @@ scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& leg
   }
   scheduling::Schedule schedule;
   try {
-    schedule = scheduling::make_schedule(s.scheduler, *profile, legs, tour);
+    schedule = scheduling::make_schedule(s.scheduler, *profile, legs, tour, &*given_order);
   } catch (const std::invalid_argument& e) {
     throw InputError(s.file, 0, 0, e.what());
   }

@@ -7,6 +7,7 @@
 
 #include "scheduling/path_profile.hpp"
 #include "scheduling/schedule.hpp"
+#include "scheduling/scheduler.hpp"
 #include "sim/execution.hpp"
 #include "tools/io/json.hpp"
 #include "tools/scenario/scenario.hpp"
@@ -17,6 +18,9 @@ namespace courier {
 // for standard worlds rescaled to the scenario's expansion cost and speed
 // (for pr2 and pr3, the default measured on legs in 2-opt's improved order).
 scheduling::PathProfile scenario_profile(const Scenario& s);
+// The same for legs of one order, whatever the scheduler: Pr-III plans the
+// prefix it keeps in the given order with the given-order profile.
+scheduling::PathProfile scenario_profile(const Scenario& s, scheduling::ProfileVariant variant);
 
 // The tour profile pr2 and pr3 plan with: the scenario's, or for grid
 // scenarios (`grid` is their built world; null for abstract ones) the

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "tools/scenario/profile_yaml.hpp"
 
@@ -44,16 +45,24 @@ scheduling::TourProfile default_tour_profile(int locations, int width, int heigh
                        : ": calibrated for " + std::to_string(kappa.front().first) + ".." +
                              std::to_string(kappa.back().first)) +
         "; give a tour_profile");
-  double k = kappa.front().second;
-  for (std::size_t i = 0; i + 1 < kappa.size(); ++i)
-    if (kappa[i].first <= locations && locations <= kappa[i + 1].first) {
-      const double t = static_cast<double>(locations - kappa[i].first) /
-                       static_cast<double>(kappa[i + 1].first - kappa[i].first);
-      k = kappa[i].second + t * (kappa[i + 1].second - kappa[i].second);
-      break;
-    }
-  const double optimal = k * std::sqrt(static_cast<double>(locations) * width * height);
-  return scheduling::TourProfile(optimal, file.lambda, exchange_cost);
+  // D*(n) = kappa(n) sqrt(n W H), kappa interpolated between calibrated n.
+  auto optimal = [&](int n) {
+    double k = kappa.front().second;
+    for (std::size_t i = 0; i + 1 < kappa.size(); ++i)
+      if (kappa[i].first <= n && n <= kappa[i + 1].first) {
+        const double t = static_cast<double>(n - kappa[i].first) /
+                         static_cast<double>(kappa[i + 1].first - kappa[i].first);
+        k = kappa[i].second + t * (kappa[i + 1].second - kappa[i].second);
+        break;
+      }
+    return k * std::sqrt(static_cast<double>(n) * width * height);
+  };
+  // Every calibrated n, for Pr-III's suffixes (scheduling/tour_profile.hpp).
+  std::vector<scheduling::OptimalLengthPoint> table;
+  for (int n = kappa.front().first; n <= kappa.back().first; ++n)
+    table.push_back({static_cast<std::size_t>(n), optimal(n)});
+  return scheduling::TourProfile(optimal(locations), file.lambda, exchange_cost)
+      .with_optimal_lengths(std::move(table));
 }
 
 scheduling::PathProfile default_path_profile(double expansion_cost, double speed,

@@ -356,10 +356,14 @@ void check_default_profile(Case& c, const scheduling::SchedulerTraits& scheduler
   if (!same) fail("profile", "the soak's default profile differs from scenario_profile's");
 }
 
-// `feasible`: scheduling::check_feasible accepts the schedule.
+// `feasible`: scheduling::check_feasible accepts the schedule (Pr-III's
+// prefix keeps the given order and its profile).
 void check_feasibility(const PreparedRun& run, const scheduling::PathProfile& profile,
                        const Findings& fail) {
-  if (const auto bad = scheduling::check_feasible(run.schedule, profile)) fail("feasible", *bad);
+  const scheduling::PathProfile given =
+      scenario_profile(run.scenario, scheduling::ProfileVariant::given_order);
+  if (const auto bad = scheduling::check_feasible(run.schedule, profile, given))
+    fail("feasible", *bad);
 }
 
 // `tour`: the final tour is a permutation of the deliveries, the legs run

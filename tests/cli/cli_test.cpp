@@ -448,6 +448,7 @@ TEST_CASE("a mistyped subcommand or option is refused with the nearest name") {
   CHECK(option.status == 2);
   CHECK(option.err.find("unknown option '--sed' for 'run' (did you mean '--seed'?)") !=
         std::string::npos);
+  CHECK(option.err.find("'3'") == std::string::npos);  // --sed's value, not an argument
   const Result tour = run_courier({"tour", kData + "/tsplib/burma14.tsp", "--methd=exact"});
   CHECK(tour.status == 2);
   CHECK(tour.err.find("did you mean '--method'?") != std::string::npos);

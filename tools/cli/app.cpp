@@ -121,14 +121,17 @@ std::string usage_message(const CLI::App& app, const CLI::ParseError& e) {
     if (&where != &app)
       for (const std::string& n : option_names(app)) known.push_back(n);
     std::string message;
+    bool after_option = false;  // a word after an unknown option is taken as its value
     for (const std::string& word : left) {
-      if (!message.empty()) message += "; ";
       const std::string name = word.substr(0, word.find('='));
-      message += name.size() > 1 && name.front() == '-'
-                     ? "unknown option '" + name + "'" +
-                           (&where != &app ? " for '" + where.get_name() + "'" : "") +
-                           suggestion(name, known)
-                     : "unexpected argument '" + word + "'";
+      const bool option = name.size() > 1 && name.front() == '-';
+      if (!option && after_option) continue;
+      after_option = option;
+      if (!message.empty()) message += "; ";
+      message += option ? "unknown option '" + name + "'" +
+                              (&where != &app ? " for '" + where.get_name() + "'" : "") +
+                              suggestion(name, known)
+                        : "unexpected argument '" + word + "'";
     }
     if (!message.empty()) return one_line(message);
   }

@@ -1,7 +1,7 @@
 #include "sim/execution.hpp"
 
-#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "planners/tour.hpp"
@@ -18,11 +18,12 @@ std::uint64_t units(double seconds, double cost) {
   return static_cast<std::uint64_t>(std::floor(seconds / cost * (1 + 1e-12) + 1e-9));
 }
 
-// Seconds in the shortest form that reads back to the same double.
+// Seconds for people (`detail`): four significant digits, "5.7 s". The
+// exact figures are the entry's typed fields.
 std::string fmt_seconds(double t) {
   char buffer[32];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, t);
-  return ec == std::errc() ? std::string(buffer, end) : std::to_string(t);
+  std::snprintf(buffer, sizeof buffer, "%.4g s", t);
+  return buffer;
 }
 
 std::string cell_text(Cell c) {
@@ -105,6 +106,7 @@ void Execution::start_tour_improvement() {
   std::vector<Cell> improved(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(first));
   for (int k = 1; k < n; ++k) improved.push_back(city(improver.best()[k]));
   processor_busy_ = true;
+  improvement_start_ = sim_.now();
   const double end = sim_.now() + static_cast<double>(tour_exchanges_) * config_.exchange_cost;
   sim_.schedule_at(end, static_cast<int>(EventKind::slice_end),
                    [this, improved](Simulation&) { finish_tour_improvement(improved); });
@@ -134,7 +136,12 @@ void Execution::finish_tour_improvement(std::vector<Cell> improved) {
   TraceEntry typed;
   typed.tour_improvement = true;
   typed.exchanges = tour_exchanges_;
-  emit(EventKind::slice_end, "tour improvement: " + std::to_string(tour_exchanges_) + " exchanges",
+  typed.slice_start = improvement_start_;
+  typed.used = sim_.now() - improvement_start_;
+  typed.leg = 0;  // tour improvement belongs to no leg
+  emit(EventKind::slice_end,
+       "tour improvement: " + std::to_string(tour_exchanges_) + " exchanges in " +
+           fmt_seconds(typed.used),
        typed);
   start_slice(static_cast<int>(first));
   try_depart();
@@ -180,18 +187,21 @@ void Execution::end_slice(int i) {
   const LegRecord& leg = legs_[i];
   // Both allotments: what the schedule gave and what the processor could give.
   TraceEntry typed;
+  typed.leg = i + 1;
   typed.planned_leg = i + 1;
   typed.scheduled_allotment = leg.scheduled_allotment;
   typed.realised_allotment = leg.realised_allotment;
+  typed.slice_start = leg.deliberation_start;
   typed.used = leg.deliberation_end - leg.deliberation_start;
   typed.expansions = leg.expansions;
   typed.path_complete = leg.path_complete;
-  auto seconds = [](double t) { return std::isinf(t) ? std::string("full") : fmt_seconds(t); };
   emit(EventKind::slice_end,
-       "leg " + std::to_string(i + 1) + " planned: scheduled=" +
-           seconds(typed.scheduled_allotment) + " realised=" + seconds(typed.realised_allotment) +
-           " used=" + fmt_seconds(typed.used) + " expansions=" + std::to_string(typed.expansions) +
-           (typed.path_complete ? " complete" : " partial"),
+       "leg " + std::to_string(i + 1) + " planned: " + std::to_string(typed.expansions) +
+           " expansions in " + fmt_seconds(typed.used) + " of " +
+           (std::isinf(typed.scheduled_allotment)
+                ? std::string("a plan until complete")
+                : fmt_seconds(typed.scheduled_allotment) + " scheduled") +
+           (typed.path_complete ? ", complete" : ", partial"),
        typed);
   start_slice(next_slice_);
   try_depart();
@@ -217,6 +227,7 @@ void Execution::depart() {
   if (path_.empty() || path_.front() != robot_) path_.assign(1, robot_);
   navigator_.reset();
   TraceEntry typed;
+  typed.leg = leg_;
   typed.path_cells = static_cast<int>(path_.size() - 1);
   emit(EventKind::depart,
        "leg " + std::to_string(leg_) + " to " + cell_text(leg.to) + ", " +
@@ -270,7 +281,9 @@ void Execution::move() {
     LegRecord& current = legs_[leg_ - 1];
     (planned ? current.planned_cells : current.fallback_cells) += 1;
     TraceEntry typed;
+    typed.leg = leg_;
     typed.along_plan = planned;
+    typed.arrival = robot_ == current.to;
     emit(EventKind::move, planned ? "planned" : "fallback", typed);
     move();
   });
@@ -285,7 +298,6 @@ void Execution::emit(EventKind kind, const std::string& detail, TraceEntry entry
   entry.number = sim_.executed();
   entry.time = sim_.now();
   entry.kind = kind;
-  entry.leg = leg_;
   entry.cell = robot_;
   entry.detail = detail;
   trace_(entry);

@@ -112,14 +112,17 @@ struct LegRecord {
   bool started = false, finished = false;
 };
 
-// One executed event, for traces and the stepper.
+// One executed event, for traces and the stepper: one entry per kernel event.
 struct TraceEntry {
   std::uint64_t number = 0;
   double time = 0;
   EventKind kind = EventKind::move;
-  int leg = 0;         // 1-based leg index
+  // The event's leg (1-based): the leg whose path planning ended (slice_end),
+  // or the leg departed on or travelled (depart, move); 0 for the end of tour
+  // improvement, which belongs to no leg.
+  int leg = 0;
   Cell cell;           // robot position after the event
-  std::string detail;  // e.g. "planned", "fallback", "expansions=37 complete"
+  std::string detail;  // for people, e.g. "leg 2 planned: 37 expansions, ..., complete"
 
   // What `detail` says, typed: `detail` is text for people, code reads these.
   // A slice_end ends either tour improvement or one leg's path planning.
@@ -128,11 +131,13 @@ struct TraceEntry {
   int planned_leg = 0;             // slice_end of path planning: its leg (1-based); else 0
   double scheduled_allotment = 0;  // ... the leg's allotment (kUntilComplete: until complete)
   double realised_allotment = 0;   // ... what the processor gave it
-  double used = 0;                 // ... processor seconds it took
+  double slice_start = 0;          // slice_end: when the slice began
+  double used = 0;                 // ... processor seconds it took (time - slice_start)
   std::uint64_t expansions = 0;    // ... A* expansions
   bool path_complete = false;      // ... its path is complete
   int path_cells = 0;              // depart: cells of the planned path to follow
   bool along_plan = false;         // move: along the planned path (else the fallback navigator)
+  bool arrival = false;            // move: it reached the leg's delivery, which ends the leg
 };
 
 class Execution {
@@ -178,7 +183,8 @@ class Execution {
   void depart();
   void move();
   void violation(std::string what);
-  // Traces an event: `entry`'s typed fields, with number, time, leg and cell filled in.
+  // Traces an event: `entry`'s typed fields (leg included), with number, time and cell
+  // filled in.
   void emit(EventKind kind, const std::string& detail, TraceEntry entry = {});
 
   const World* world_;
@@ -198,6 +204,7 @@ class Execution {
   bool processor_busy_ = false;
   std::uint64_t tour_exchanges_ = 0;
   bool improvement_pending_ = false;
+  double improvement_start_ = 0;
 
   Cell robot_;
   int leg_ = 0;  // 1-based current leg; 0 = at l_0

@@ -14,6 +14,17 @@ if(COURIER_GDB AND (CMAKE_BUILD_TYPE MATCHES "^(Debug|RelWithDebInfo)$" OR
 endif()
 courier_test(batch_test courier::cli)
 courier_test(compare_test courier::cli)
+courier_test(replay_test courier::cli)
+# The JSON Schemas in docs/schemas against what run --json and --trace print
+# (Python's jsonschema: Debian's python3-jsonschema), and the replay and
+# comparison pages in Debian's headless Chromium (status 77, skipped, when it
+# is not installed; tools/setup installs it).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME schema_test COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/schema_test.py
+  $<TARGET_FILE:courier> ${PROJECT_SOURCE_DIR})
+add_test(NAME viewer_test COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.py
+  $<TARGET_FILE:courier> ${PROJECT_SOURCE_DIR})
+set_tests_properties(viewer_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 
 # The stepper on a terminal (a pseudo-terminal): prompt, history, Enter repeats.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -10,6 +10,7 @@ add_library(courier_cli
   tour_command.cpp
   calibrate_command.cpp
   compare_command.cpp
+  view_command.cpp
   world_command.cpp)
 add_library(courier::cli ALIAS courier_cli)
 target_include_directories(courier_cli PUBLIC ${PROJECT_SOURCE_DIR})

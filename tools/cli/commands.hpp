@@ -50,6 +50,7 @@ void add_tour_command(CLI::App& app, Streams io);
 void add_calibrate_command(CLI::App& app, Streams io);
 void add_compare_command(CLI::App& app, Streams io);
 void add_step_command(CLI::App& app, Streams io);
+void add_view_command(CLI::App& app, Streams io);
 void add_world_command(CLI::App& app, Streams io);
 
 }  // namespace courier

@@ -2,8 +2,11 @@
 // simulated completion; statistics on stdout, every trial as CSV, plots.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -11,6 +14,7 @@
 #include "tools/cli/batch_flags.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/experiments/comparison.hpp"
+#include "tools/experiments/comparison_page.hpp"
 #include "tools/experiments/plot.hpp"
 #include "tools/io/json.hpp"
 #include "tools/io/text_file.hpp"
@@ -34,6 +38,7 @@ struct CompareOptions {
   std::optional<double> expansion_cost;
   std::string csv;
   std::string plots;
+  std::string html;
   BatchFlags batch;
 };
 
@@ -118,22 +123,81 @@ void print_report(const ComparisonSetup& setup, const ComparisonResult& r, std::
            "trials a finishes first (ties count half)\n";
 }
 
+// Series styles: colours without yellow (hard to see on white), open markers
+// so that overlapping points stay visible.
+constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
+                                    "#ff7f0e", "#17becf", "#8c564b", "#e377c2"};
+constexpr int kPointTypes[] = {6, 4, 8, 12, 2, 1, 10, 14};
+
+// The same figures to rounding (plan-first and greedy differ in the last digit).
+bool coincide(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::abs(a[i] - b[i]) > 1e-9 * std::max({1.0, std::abs(a[i]), std::abs(b[i])}))
+      return false;
+  return true;
+}
+
+// The simulated processor slices and, per leg, when its last move along the
+// planned path ended (the rest of the leg is the fallback navigator's).
+struct SimulatedTimeline {
+  struct Slice {
+    double start = 0, end = 0;
+    bool tour = false;
+    int leg = 0;
+  };
+  std::vector<Slice> slices;
+  std::vector<double> last_planned_move;  // per leg (0-based); the leg's begin if none
+};
+
+SimulatedTimeline simulate_timeline(PreparedRun& run) {
+  SimulatedTimeline timeline;
+  std::vector<std::optional<double>> planned(run.execution->legs().size());
+  run.execution->set_trace([&](const TraceEntry& t) {
+    if (t.kind == EventKind::slice_end)
+      timeline.slices.push_back({t.slice_start, t.time, t.tour_improvement, t.leg});
+    if (t.kind == EventKind::move && t.along_plan && t.leg >= 1)
+      planned[static_cast<std::size_t>(t.leg - 1)] = t.time;
+  });
+  run.execution->run();
+  const auto& legs = run.execution->legs();
+  for (std::size_t i = 0; i < legs.size(); ++i)
+    timeline.last_planned_move.push_back(planned[i].value_or(legs[i].begin));
+  return timeline;
+}
+
 void write_plots(const CompareOptions& o, const ComparisonSetup& setup, const ComparisonResult& r,
                  std::ostream& out) {
   std::filesystem::create_directories(o.plots);
-  // Predicted against simulated, one series per scheduler.
+  // Predicted against simulated, one series per scheduler; schedulers whose
+  // trials all coincide (plan-first and greedy, pr2 and pr3 on standard
+  // worlds) share one series and are named together, so none hides another.
   std::string blocks, series;
   double high = 0;
+  std::vector<std::size_t> drawn;  // the first scheduler of each series
+  std::vector<std::string> names;
   for (std::size_t k = 0; k < setup.schedulers.size(); ++k) {
+    const std::string label = setup.schedulers[k].label();
+    bool merged = false;
+    for (std::size_t d = 0; d < drawn.size() && !merged; ++d)
+      if (coincide(r.simulated[drawn[d]], r.simulated[k]) &&
+          coincide(r.predicted[drawn[d]], r.predicted[k]))
+        names[d] += " = " + label, merged = true;
+    if (!merged) drawn.push_back(k), names.push_back(label);
+  }
+  for (std::size_t d = 0; d < drawn.size(); ++d) {
+    const std::size_t k = drawn[d];
     std::vector<std::vector<double>> rows;
     for (std::size_t t = 0; t < r.simulated[k].size(); ++t) {
       rows.push_back({r.simulated[k][t], r.predicted[k][t]});
       high = std::max({high, r.simulated[k][t], r.predicted[k][t]});
     }
-    const std::string name = fmt::format("s{}", k);
+    const std::string name = fmt::format("s{}", d);
     blocks += data_block(name, rows);
-    series += fmt::format(", ${} using 1:2 with points pt 7 ps 0.5 title '{} (bias {:+.1f}%)'",
-                          name, setup.schedulers[k].label(), 100 * r.summaries[k].bias_fraction);
+    series += fmt::format(
+        ", ${} using 1:2 with points pt {} ps 0.7 lw 1.2 lc rgb '{}' title '{} (bias {:+.1f}%)'",
+        name, kPointTypes[d % std::size(kPointTypes)], kColours[d % std::size(kColours)], names[d],
+        100 * r.summaries[k].bias_fraction);
   }
   const std::string scatter = o.plots + "/predicted-vs-simulated.svg";
   write_svg_plot(scatter,
@@ -145,53 +209,73 @@ void write_plots(const CompareOptions& o, const ComparisonSetup& setup, const Co
                                  "plot x with lines lc rgb 'gray' title 'predicted = simulated'",
                                  trial_count(setup), high * 1.05, high * 1.05) +
                      series + "\n");
-  // The deliberation schedule of trial 0 (Figure 4): processor slices and
-  // robot legs as planned, and the legs as simulated.
+  // The deliberation schedule of trial 0 (Figure 4): the processor's slices
+  // as planned and as used, the robot's legs as planned and as simulated
+  // (along the planned path, then by the fallback navigator).
   SchedulerSpec shown = setup.schedulers.front();
   for (const SchedulerSpec& s : setup.schedulers)
     if (s.traits().id == scheduling::SchedulerId::pr1 && !s.paper_profile) shown = s;
   const auto run = prepare_run(trial_scenario(setup, 0, shown));
-  run->execution->run();
-  std::vector<std::vector<double>> planning, tour, robot, simulated;
+  const SimulatedTimeline simulated = simulate_timeline(*run);
+  // Rows: [start, end, label, y]; one block per colour.
+  constexpr double kPlannedProcessor = 4, kUsedProcessor = 3, kPlannedRobot = 2,
+                   kSimulatedRobot = 1;
+  std::vector<std::vector<double>> planning, tour, travel, along, fallback;
   for (const auto& slice : run->schedule.processor)
     (slice.kind == scheduling::SliceKind::tour ? tour : planning)
-        .push_back({slice.start, slice.end, static_cast<double>(slice.leg + 1)});
+        .push_back({slice.start, slice.end, static_cast<double>(slice.leg + 1), kPlannedProcessor});
+  for (const auto& slice : simulated.slices)
+    (slice.tour ? tour : planning)
+        .push_back({slice.start, slice.end, static_cast<double>(slice.leg), kUsedProcessor});
   for (std::size_t i = 0; i < run->schedule.legs.size(); ++i)
-    robot.push_back(
-        {run->schedule.legs[i].begin, run->schedule.legs[i].end, static_cast<double>(i + 1)});
-  for (const LegRecord& leg : run->execution->legs()) simulated.push_back({leg.begin, leg.end, 0});
-  for (std::size_t i = 0; i < simulated.size(); ++i) simulated[i][2] = static_cast<double>(i + 1);
-  if (planning.empty()) planning.push_back({0, 0, 0});
-  if (tour.empty()) tour.push_back({0, 0, 0});
+    travel.push_back({run->schedule.legs[i].begin, run->schedule.legs[i].end,
+                      static_cast<double>(i + 1), kPlannedRobot});
+  const auto& legs = run->execution->legs();
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const double turn = std::clamp(simulated.last_planned_move[i], legs[i].begin, legs[i].end);
+    if (turn > legs[i].begin)
+      along.push_back({legs[i].begin, turn, static_cast<double>(i + 1), kSimulatedRobot});
+    if (legs[i].end > turn)
+      fallback.push_back({turn, legs[i].end, turn > legs[i].begin ? 0 : static_cast<double>(i + 1),
+                          kSimulatedRobot});
+  }
+  std::string data, plots, labels;
+  const auto add = [&](const std::string& name, const std::vector<std::vector<double>>& rows,
+                       const char* colour, const std::string& title) {
+    if (rows.empty()) return;  // nothing of this kind: no legend entry either
+    data += data_block(name, rows);
+    plots += fmt::format(
+        "{}${} using (($1+$2)/2):4:1:2:($4-0.3):($4+0.3) with boxxyerror lc rgb '{}' "
+        "fs solid 1.0 border lc rgb 'white' title '{}'",
+        plots.empty() ? "" : ", ", name, colour, title);
+    labels += fmt::format(
+        ", ${} using (($1+$2)/2):4:($3 > 0 && $2 > $1 ? sprintf('%d', $3) : '') with labels "
+        "tc rgb 'white' font ',9' notitle",
+        name);
+  };
+  add("planning", planning, "#1f77b4", "path planning");
+  add("tour", tour, "#d62728", "tour improvement");
+  add("travel", travel, "#2ca02c", "travel (planned)");
+  add("along", along, "#ff7f0e", "travel (simulated, along the plan)");
+  add("fallback", fallback, "#8c3b00", "travel (simulated, fallback)");
   const std::string gantt = o.plots + "/schedule.svg";
-  const std::string bars =
-      "using 1:({0}):1:2:({0}-0.3):({0}+0.3) with boxxyerror fs solid 0.6 border lc rgb '{1}' "
-      "title '{2}'";
   write_svg_plot(
       gantt,
-      data_block("planning", planning) + data_block("tour", tour) + data_block("robot", robot) +
-          data_block("simulated", simulated) +
+      data +
           fmt::format("set title '{}, trial 0 (seed {}): predicted {:.1f} s, simulated {:.1f} s'\n",
                       shown.label(), trial_seed(setup, 0), run->schedule.predicted_completion,
                       run->execution->simulated_completion()) +
-          "set xlabel 'time (s)'\nset ytics ('simulated robot' 1, 'robot (planned)' 2, "
-          "'processor' 3)\nset yrange [0.3:3.9]\nset grid x\nset key outside bottom center "
-          "horizontal\n"
-          "set style textbox opaque noborder\n" +
-          "plot $planning " + fmt::format(fmt::runtime(bars), 3, "#1f77b4", "path planning (leg)") +
-          ", $tour " + fmt::format(fmt::runtime(bars), 3, "#d62728", "tour improvement") +
-          ", $robot " + fmt::format(fmt::runtime(bars), 2, "#2ca02c", "travel (planned)") +
-          ", $simulated " + fmt::format(fmt::runtime(bars), 1, "#ff7f0e", "travel (simulated)") +
-          ", $robot using (($1+$2)/2):(2):(sprintf('%d', $3)) with labels notitle"
-          ", $simulated using (($1+$2)/2):(1):(sprintf('%d', $3)) with labels notitle"
-          ", $planning using (($1+$2)/2):(3):($2 > $1 ? sprintf('%d', $3) : '') with labels "
-          "notitle\n");
+          "set xlabel 'time (s)'\nset ytics ('robot (simulated)' 1, 'robot (planned)' 2, "
+          "'processor (used)' 3, 'processor (planned)' 4)\nset yrange [0.4:4.6]\nset grid x\n"
+          "set key outside bottom center horizontal\nplot " +
+          plots + labels + "\n");
   out << "wrote " << scatter << " and " << gantt << '\n';
 }
 
 void run_compare(const CompareOptions& o, Streams io) {
   if (!o.csv.empty()) check_output_path(o.csv, "--csv");
   if (!o.plots.empty()) check_output_path(o.plots, "--plots", /*folder=*/true);
+  if (!o.html.empty()) check_output_path(o.html, "--html");
   const ComparisonSetup setup = setup_of(o);
   const std::string job = fingerprint(o, setup);
   const std::size_t count = trial_count(setup);
@@ -202,6 +286,10 @@ void run_compare(const CompareOptions& o, Streams io) {
   const ComparisonResult result = summarise(setup, *records);
   print_report(setup, result, io.out);
   if (!o.plots.empty()) write_plots(o, setup, result, io.out);
+  if (!o.html.empty()) {
+    write_file_atomically(o.html, comparison_page(setup, result));
+    io.out << "wrote " << o.html << '\n';
+  }
   if (!o.csv.empty()) {
     write_file_atomically(o.csv, comparison_csv(setup, result));
     io.out << "wrote " << o.csv << '\n';
@@ -244,6 +332,10 @@ void add_compare_command(CLI::App& app, Streams io) {
   cmd->add_option("--plots", o->plots,
                   "Write predicted-vs-simulated.svg and schedule.svg (trial 0) here")
       ->type_name("DIR");
+  cmd->add_option("--html", o->html,
+                  "Write a self-contained HTML page here: predicted against simulated for every "
+                  "trial and scheduler, the per-scheduler summary and the paired differences")
+      ->type_name("FILE");
   add_batch_flags(*cmd, o->batch, "--csv");
   cmd->callback([o, io] { run_compare(*o, io); });
 }

@@ -9,7 +9,10 @@
 #include "tools/io/log.hpp"
 #include "tools/io/text_file.hpp"
 #include "tools/runs/debug_break.hpp"
+#include "tools/runs/leg_table.hpp"
 #include "tools/runs/prepared_run.hpp"
+#include "tools/runs/replay_page.hpp"
+#include "tools/runs/trace_record.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace courier {
@@ -19,16 +22,14 @@ struct RunOptions {
   std::string scenario;
   bool json = false;
   std::string trace;
+  std::string html;
+  std::string csv;
   std::optional<std::uint64_t> seed;
   std::string scheduler;
   DebugBreakAt break_at;
 };
 
-std::string trace_line(const TraceEntry& t) {
-  return Json{{"event", t.number}, {"time", t.time},           {"kind", to_string(t.kind)},
-              {"leg", t.leg},      {"robot", to_json(t.cell)}, {"detail", t.detail}}
-      .dump();
-}
+std::string trace_line(const TraceEntry& t) { return trace_event(t).dump(); }
 
 }  // namespace
 
@@ -43,6 +44,13 @@ void add_run_command(CLI::App& app, Streams io) {
   run->add_flag("--json", o->json, "Print one JSON object (the plan plus the simulated figures)");
   run->add_option("--trace", o->trace, "Write every event to FILE.jsonl, one JSON object a line")
       ->type_name("FILE");
+  run->add_option("--html", o->html,
+                  "Write the replay page here: one self-contained HTML file (grid, robot over "
+                  "time, Gantt chart, legs; open it in a browser)")
+      ->type_name("FILE");
+  run->add_option("--csv", o->csv,
+                  "Write the per-leg table here as CSV (the columns of --json's simulation.legs)")
+      ->type_name("FILE");
   run->add_option("--seed", o->seed, "Override the scenario's seed");
   run->add_option("--scheduler", o->scheduler, "Override the scenario's scheduler")
       ->type_name("NAME")
@@ -50,6 +58,8 @@ void add_run_command(CLI::App& app, Streams io) {
   add_debug_break_options(*run, o->break_at);
   run->callback([o, io] {
     if (!o->trace.empty()) check_output_path(o->trace, "--trace");
+    if (!o->html.empty()) check_output_path(o->html, "--html");
+    if (!o->csv.empty()) check_output_path(o->csv, "--csv");
     Scenario s = load_scenario(o->scenario);
     if (o->seed) s.seed = *o->seed;
     if (!o->scheduler.empty()) s.scheduler = o->scheduler;
@@ -60,7 +70,19 @@ void add_run_command(CLI::App& app, Streams io) {
              prepared->schedule.predicted_completion, prepared->schedule.legs.size());
     std::ostringstream trace;
     TraceSink sink;
-    if (!o->trace.empty()) sink = [&trace](const TraceEntry& t) { trace << trace_line(t) << '\n'; };
+    std::optional<ReplayPage> page;
+    if (!o->trace.empty() || !o->html.empty()) {
+      const Json header = trace_header(*prepared);
+      if (!o->trace.empty()) trace << dump_checked(header, o->scenario) << '\n';
+      if (!o->html.empty()) page.emplace(header);
+      sink = [&trace, &page, tracing = !o->trace.empty(), &e = *prepared->execution,
+              &file = o->scenario](const TraceEntry& t) {
+        for (const Json& record : trace_records(t, e)) {
+          if (tracing) trace << dump_checked(record, file) << '\n';
+          if (page) page->add(record);
+        }
+      };
+    }
     if (log_enabled(LogLevel::debug))  // every kernel event, after its trace line
       sink = [inner = std::move(sink)](const TraceEntry& t) {
         if (inner) inner(t);
@@ -71,6 +93,8 @@ void add_run_command(CLI::App& app, Streams io) {
     if (sink) prepared->execution->set_trace(std::move(sink));
     prepared->execution->run();
     if (!o->trace.empty()) write_file_atomically(o->trace, trace.str());
+    if (page) write_file_atomically(o->html, page->html());
+    if (!o->csv.empty()) write_file_atomically(o->csv, leg_table_csv(*prepared));
     if (const std::string missed = debug.unreached(); !missed.empty())
       io.err << "courier: never reached " << missed << '\n';
     if (o->json)

@@ -42,4 +42,17 @@ std::string dump_checked(const Json& j, const std::string& input, int indent) {
   return j.dump(indent);
 }
 
+std::string dump_for_html(const Json& j) {
+  const std::string json = j.dump();
+  std::string text;
+  text.reserve(json.size());
+  for (const char c : json) {
+    if (c == '<')
+      text += "\\u003c";
+    else
+      text.push_back(c);
+  }
+  return text;
+}
+
 }  // namespace courier

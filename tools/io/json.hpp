@@ -21,4 +21,9 @@ inline Json to_json(Cell c) { return Json::array({c.x, c.y}); }
 // key; it is never printed.
 std::string dump_checked(const Json& j, const std::string& input, int indent = -1);
 
+// The text of `j` to inline in an HTML page's <script> element: every '<'
+// (only ever inside strings) written as \u003c, which means the same to a
+// JSON reader, so the data can never end the element early.
+std::string dump_for_html(const Json& j);
+
 }  // namespace courier

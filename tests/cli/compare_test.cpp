@@ -63,7 +63,7 @@ TEST_CASE("compare writes one CSV row per trial and scheduler, predicted and sim
   REQUIRE(r.status == 0);
   const auto rows = lines(read_file(s / "out.csv"));
   REQUIRE(rows.size() == 1 + 6 * 5);
-  CHECK(rows[0] == "trial,scenario,seed,scheduler,predicted,simulated");
+  CHECK(rows[0] == "trial,scenario,seed,scheduler,predicted,simulated,predicted_low,predicted_high");
   CHECK(rows[1].rfind("0,standard,11,none,", 0) == 0);
   CHECK(rows[5].rfind("0,standard,11,pr1:paper,", 0) == 0);
   CHECK(rows[30].rfind("5,standard,16,pr1:paper,", 0) == 0);
@@ -188,7 +188,8 @@ TEST_CASE("the baselines' predictions use the mean cost of a complete plan") {
       run_courier({"compare", "--trials", "30", "--schedulers", "none,plan-first,pr1"});
   REQUIRE(r.status == 0);
   for (const auto& line : lines(r.out)) {
-    if (line.rfind("paired", 0) == 0) break;  // the summary table ends here
+    // The summary table ends at the prediction-quality table.
+    if (line.rfind("paired", 0) == 0 || line.rfind("prediction", 0) == 0) break;
     if (line.rfind("plan-first ", 0) != 0 && line.rfind("pr1 ", 0) != 0 &&
         line.rfind("none ", 0) != 0)
       continue;

@@ -12,6 +12,7 @@
 #include "tools/cli/commands.hpp"
 #include "tools/experiments/calibration.hpp"
 #include "tools/experiments/plot.hpp"
+#include "tools/experiments/profile_calibration.hpp"
 #include "tools/io/json.hpp"
 #include "tools/io/log.hpp"
 #include "tools/io/text_file.hpp"
@@ -20,74 +21,14 @@ namespace courier {
 namespace {
 
 struct CalibrateOptions {
-  PathCalibrationOptions path;
-  TourCalibrationOptions tour;
-  double expansion_cost = 0.3;  // the scenarios' default
+  CalibrationSetup setup;  // path, tour, expansion cost (0.3: the scenarios' default)
+  std::string scenario;    // --scenario: its kind of world instead of standard ones
   std::string out;
   std::string plots;
   BatchFlags batch;
+  const PathCalibrationOptions& path() const { return setup.path; }
+  const TourCalibrationOptions& tour() const { return setup.tour; }
 };
-
-// What determines the records (not the expansion cost: records hold
-// expansions, and seconds of travel only).
-std::string fingerprint(const CalibrateOptions& o) {
-  std::string budgets;
-  for (double e : o.path.expansions_per_cell) budgets += fmt::format("{},", e);
-  return fmt::format(
-      "calibrate v1 world={}x{} density={} legs={} seed={} speed={} motion={},{} budgets={} "
-      "tour_trials={} locations={}..{} orders=random,improved",
-      o.path.width, o.path.height, o.path.density, o.path.legs, o.path.seed, o.path.speed,
-      o.path.motion.unplanned_speed_factor, o.path.motion.wall_following_speed_factor, budgets,
-      o.tour.trials, o.tour.min_locations, o.tour.max_locations);
-}
-
-std::string profile_yaml(const CalibrateOptions& o, const PathCalibration& c,
-                         const scheduling::PathProfile& convex,
-                         const scheduling::PathProfile& paper,
-                         const scheduling::PathProfile& improved,
-                         const std::vector<TourCalibrationRow>& tour) {
-  std::ostringstream y;
-  y << "# Path-planning profile calibrated by `courier calibrate` (do not edit by hand).\n"
-    << "# Expected travel seconds per cell y against deliberation seconds per cell x:\n"
-    << "# the lower convex hull of the pooled sum(T_i) / sum(d_i) over " << c.legs << " legs;\n"
-    << "# complete_at: the mean deliberation per cell of a plan run to completion.\n";
-  y << "profile:\n  breakpoints:\n";
-  for (const auto& p : convex.breakpoints()) y << fmt::format("    - [{}, {}]\n", p.x, p.y);
-  y << fmt::format("  complete_at: {}\n", convex.complete_at());
-  y << "# The same worlds with the deliveries in 2-opt's improved order: the legs\n"
-    << "# driven after tour improvement (pr2, pr3) are shorter, with longer paths\n"
-    << "# and slower fallback per cell.\n"
-    << "improved_profile:\n  breakpoints:\n";
-  for (const auto& p : improved.breakpoints()) y << fmt::format("    - [{}, {}]\n", p.x, p.y);
-  y << fmt::format("  complete_at: {}\n", improved.complete_at());
-  const auto& pp = *paper.paper_parameters();
-  y << "# Tour improvement: D*(n) = kappa(n) sqrt(n W H) for n locations (start\n"
-    << "# included), the length 2-opt converges to (its local optimum), and\n"
-    << "# lambda(n) of the pooled 2-opt improvement 1 - e^{-lambda k}.\n"
-    << "tour_model:\n  kappa:\n";
-  for (const auto& r : tour) y << fmt::format("    - [{}, {}]\n", r.locations, r.limit_kappa.value);
-  y << "  lambda:\n";
-  for (const auto& r : tour) y << fmt::format("    - [{}, {}]\n", r.locations, r.lambda);
-  y << "calibration:\n"
-    << fmt::format("  world: {{width: {}, height: {}, obstacle_density: {}}}\n", o.path.width,
-                   o.path.height, o.path.density)
-    << fmt::format("  legs: {}\n  seed: {}\n", c.legs, o.path.seed)
-    << fmt::format("  expansion_cost: {}\n  speed: {}\n", o.expansion_cost, o.path.speed)
-    << fmt::format("  motion: {{unplanned_speed_factor: {}, wall_following_speed_factor: {}}}\n",
-                   o.path.motion.unplanned_speed_factor, o.path.motion.wall_following_speed_factor)
-    << fmt::format("  paper_form: {{a: {}, b: {}, tau_pt: {}, speed: {}}}\n", pp.a, pp.b, pp.tau_pt,
-                   pp.speed)
-    << fmt::format("  expansions_per_cell: {}\n  expansions_per_cell_cv: {}\n",
-                   c.expansions_ratio.value, c.expansions_cv)
-    << fmt::format("  fallback_length_ratio: {}\n", c.unplanned_length_ratio.value)
-    << fmt::format("  tour_trials: {}\n", o.tour.trials)
-    << fmt::format(
-           "  # optimal length / sqrt(n W H): Held-Karp up to n = {}, best of local "
-           "searches beyond\n  optimal_kappa:\n",
-           kExactTourMaxLocations);
-  for (const auto& r : tour) y << fmt::format("    - [{}, {}]\n", r.locations, r.kappa.value);
-  return y.str();
-}
 
 std::string ci(const Estimate& e, int digits = 3) {
   return fmt::format("{:.{}f} +- {:.{}f}", e.value, digits, e.half_width, digits);
@@ -99,13 +40,13 @@ void print_tables(const CalibrateOptions& o, const PathCalibration& c,
   out << fmt::format(
       "{} legs on {} worlds of {} x {}, density {}, seed {}; 95% confidence "
       "intervals over worlds\n\n",
-      c.legs, c.worlds, o.path.width, o.path.height, o.path.density, o.path.seed);
+      c.legs, c.worlds, o.path().width, o.path().height, o.path().density, o.path().seed);
   out << fmt::format("{:>12} {:>10} {:>20} {:>10}\n", "expansions/d", "x (s/cell)",
                      "travel/cell (s)", "complete");
   for (std::size_t j = 0; j < c.expansions_per_cell.size(); ++j)
     out << fmt::format("{:>12g} {:>10.4g} {:>20} {:>9.1f}%\n", c.expansions_per_cell[j],
-                       c.expansions_per_cell[j] * o.expansion_cost, ci(c.travel_per_cell[j], 4),
-                       100 * c.complete_fraction[j]);
+                       c.expansions_per_cell[j] * o.setup.expansion_cost,
+                       ci(c.travel_per_cell[j], 4), 100 * c.complete_fraction[j]);
   out << fmt::format("\n{:<36} {:>16} {:>10}  {}\n", "quantity", "ours", "paper",
                      "why ours differ");
   auto row = [&](const std::string& q, const std::string& ours, const std::string& paper,
@@ -124,7 +65,7 @@ void print_tables(const CalibrateOptions& o, const PathCalibration& c,
       "the motion model was chosen to give 3 (sim/motion_model.hpp)");
   row("  fallback length / d", ci(c.unplanned_length_ratio), "-", "");
   row("tau_pt = expansions/d * cost (s/cell)",
-      fmt::format("{:.3f}", c.expansions_ratio.value * o.expansion_cost), "-",
+      fmt::format("{:.3f}", c.expansions_ratio.value * o.setup.expansion_cost), "-",
       "complete_at of the convex profile");
   row("t0: seconds per 2-opt exchange", fmt::format("{}", "cost model"), "-",
       "every exchange is charged exchange_cost (scenario)");
@@ -136,8 +77,8 @@ void print_tables(const CalibrateOptions& o, const PathCalibration& c,
       "optimum by Held-Karp up to n = {}, beyond it the best of 8 Or-opt searches, marked *;\n"
       "kappa: optimal length / sqrt(n W H); D* kappa: 2-opt's local optimum, the profile's D*):\n"
       "{:>4} {:>18} {:>18} {:>8} {:>18} {:>16} {:>14}\n",
-      o.tour.trials, kExactTourMaxLocations, "n", "kappa", "D* kappa", "lambda", "2-opt / optimum",
-      "exchanges", "(0.61n-2)^1.1");
+      o.tour().trials, kExactTourMaxLocations, "n", "kappa", "D* kappa", "lambda",
+      "2-opt / optimum", "exchanges", "(0.61n-2)^1.1");
   for (const auto& r : tour)
     out << fmt::format("{:>3}{} {:>18} {:>18} {:>8.4f} {:>18} {:>16} {:>14.2f}\n", r.locations,
                        r.exact ? ' ' : '*', ci(r.kappa, 4), ci(r.limit_kappa, 4), r.lambda,
@@ -157,7 +98,7 @@ void print_improved(const CalibrateOptions& o, const PathCalibration& c,
       c.total_distance / c.legs);
   for (const auto& p : improved.breakpoints()) out << fmt::format(" [{:.4g}, {:.4g}]", p.x, p.y);
   out << fmt::format("\n  complete_at {:.4g} s/cell (expansion cost {})\n", improved.complete_at(),
-                     o.expansion_cost);
+                     o.setup.expansion_cost);
 }
 
 void write_plots(const CalibrateOptions& o, const PathCalibration& c,
@@ -167,15 +108,15 @@ void write_plots(const CalibrateOptions& o, const PathCalibration& c,
   std::filesystem::create_directories(o.plots);
   std::vector<std::vector<double>> measured, hull, one_slope;
   for (std::size_t j = 0; j < c.expansions_per_cell.size(); ++j)
-    measured.push_back({c.expansions_per_cell[j] * o.expansion_cost, c.travel_per_cell[j].value,
-                        c.travel_per_cell[j].half_width});
+    measured.push_back({c.expansions_per_cell[j] * o.setup.expansion_cost,
+                        c.travel_per_cell[j].value, c.travel_per_cell[j].half_width});
   for (const auto& p : convex.breakpoints()) hull.push_back({p.x, p.y});
-  const double right = c.expansions_per_cell.back() * o.expansion_cost;
+  const double right = c.expansions_per_cell.back() * o.setup.expansion_cost;
   hull.push_back({right, convex.breakpoints().back().y});
   std::vector<std::vector<double>> improved_hull;
   for (const auto& p : improved.breakpoints()) improved_hull.push_back({p.x, p.y});
   improved_hull.push_back(
-      {c.expansions_per_cell.back() * o.expansion_cost, improved.breakpoints().back().y});
+      {c.expansions_per_cell.back() * o.setup.expansion_cost, improved.breakpoints().back().y});
   for (const auto& p : paper.breakpoints()) one_slope.push_back({p.x, p.y});
   one_slope.push_back({right, paper.breakpoints().back().y});
   const std::string figure1 = o.plots + "/path-profile.svg";
@@ -222,29 +163,14 @@ void write_plots(const CalibrateOptions& o, const PathCalibration& c,
   out << "wrote " << figure1 << " and " << figure2 << '\n';
 }
 
-// Units: the path worlds in the random order, the same worlds in 2-opt's
-// improved order, then the tours.
-PathCalibrationOptions improved_options(const CalibrateOptions& o) {
-  PathCalibrationOptions improved = o.path;
-  improved.improved_order = true;
-  return improved;
-}
-
 void finish(const CalibrateOptions& o, const std::vector<std::string>& records, Streams io) {
-  const auto p = static_cast<long>(path_units(o.path));
-  const PathCalibration c = reduce_path_units(o.path, {records.begin(), records.begin() + p});
-  const PathCalibration c2 =
-      reduce_path_units(improved_options(o), {records.begin() + p, records.begin() + 2 * p});
-  const std::vector<TourCalibrationRow> tour =
-      reduce_tour_units(o.tour, {records.begin() + 2 * p, records.end()});
-  const scheduling::PathProfile convex = convex_profile(c, o.expansion_cost);
-  const scheduling::PathProfile improved = convex_profile(c2, o.expansion_cost);
-  const scheduling::PathProfile paper = paper_profile(c, o.expansion_cost, o.path.speed);
-  print_tables(o, c, convex, tour, io.out);
-  print_improved(o, c2, improved, io.out);
-  if (!o.plots.empty()) write_plots(o, c, convex, paper, improved, tour, io.out);
+  const CalibrationResult r = reduce_calibration(o.setup, records);
+  print_tables(o, r.path, r.convex, r.tour, io.out);
+  print_improved(o, r.improved, r.improved_convex, io.out);
+  if (!o.plots.empty())
+    write_plots(o, r.path, r.convex, r.paper, r.improved_convex, r.tour, io.out);
   if (!o.out.empty()) {
-    write_file_atomically(o.out, profile_yaml(o, c, convex, paper, improved, tour));
+    write_file_atomically(o.out, profile_file_text(o.setup, r));
     io.out << "wrote " << o.out << '\n';
   }
 }
@@ -255,30 +181,27 @@ constexpr int kAdvisedLegs = 2000;
 void run_calibrate(CalibrateOptions o, Streams io) {
   if (!o.out.empty()) check_output_path(o.out, "--out");
   if (!o.plots.empty()) check_output_path(o.plots, "--plots", /*folder=*/true);
-  if (o.path.legs < kAdvisedLegs)
-    log_warn("--legs {} is below the {} advised: the profile's intervals will be wide and its "
-             "hull rough (the standard profile measured 12,000)",
-             o.path.legs, kAdvisedLegs);
-  o.tour.width = o.path.width;
-  o.tour.height = o.path.height;
-  o.tour.density = o.path.density;
-  o.tour.seed = o.path.seed;
-  if (o.tour.min_locations > o.tour.max_locations)
+  if (o.setup.path.legs < kAdvisedLegs)
+    log_warn(
+        "--legs {} is below the {} advised: the profile's intervals will be wide and its "
+        "hull rough (the standard profile measured 12,000)",
+        o.setup.path.legs, kAdvisedLegs);
+  if (!o.scenario.empty()) {
+    const CalibrationSetup given = o.setup;
+    o.setup =
+        scenario_calibration_setup(load_scenario(o.scenario), given.path.legs, given.tour.trials);
+    o.setup.path.seed = given.path.seed;
+    o.setup.tour.min_locations = std::min(given.tour.min_locations, o.setup.tour.max_locations);
+  }
+  link_tour_options(o.setup);
+  if (o.tour().min_locations > o.tour().max_locations)
     throw InputError("--min-locations", 0, 0, "must not exceed --max-locations");
-  const std::size_t p = path_units(o.path);
-  const std::size_t count = 2 * p + tour_units(o.tour);
-  const std::string job = fingerprint(o);
-  const BatchOptions batch = batch_options(o.batch, job, o.out, io.err, "units");
-  const PathCalibrationOptions& path = o.path;
-  const PathCalibrationOptions improved = improved_options(o);
-  const TourCalibrationOptions& tour = o.tour;
+  const std::size_t count = calibration_units(o.setup);
+  const BatchOptions batch =
+      batch_options(o.batch, calibration_fingerprint(o.setup), o.out, io.err, "units");
+  const CalibrationSetup& setup = o.setup;
   const auto records = batch_records(
-      o.batch, batch, count,
-      [&](std::size_t u) {
-        return u < p       ? measure_path_unit(path, u)
-               : u < 2 * p ? measure_path_unit(improved, u - p)
-                           : measure_tour_unit(tour, u - 2 * p);
-      },
+      o.batch, batch, count, [&](std::size_t u) { return measure_calibration_unit(setup, u); },
       o.out, io.out);
   if (records) finish(o, *records, io);
   remove_journal(batch.journal);
@@ -292,23 +215,33 @@ void add_calibrate_command(CLI::App& app, Streams io) {
       "calibrate",
       "Measure the path-planning and tour-improvement profiles by Monte Carlo over standard "
       "worlds; write a profile YAML (--out) and plots (--plots)");
-  cmd->add_option("--width", o->path.width, "World width")->check(CLI::Range(2, 4096));
-  cmd->add_option("--height", o->path.height, "World height")->check(CLI::Range(2, 4096));
-  cmd->add_option("--density", o->path.density, "Obstacle density")->check(CLI::Range(0.0, 0.9));
-  cmd->add_option("--legs", o->path.legs,
+  CLI::Option* scenario =
+      cmd->add_option("--scenario", o->scenario,
+                      "Calibrate on this scenario's kind of world: its map (locations drawn "
+                      "afresh per world) or random worlds of its size and density, with its "
+                      "motion model, speed, expansion cost and deliveries per world (what "
+                      "`profile: auto` computes)")
+          ->type_name("FILE");
+  const std::vector<CLI::Option*> world_options{
+      cmd->add_option("--width", o->setup.path.width, "World width")->check(CLI::Range(2, 4096)),
+      cmd->add_option("--height", o->setup.path.height, "World height")->check(CLI::Range(2, 4096)),
+      cmd->add_option("--density", o->setup.path.density, "Obstacle density")
+          ->check(CLI::Range(0.0, 0.9)),
+      cmd->add_option("--expansion-cost", o->setup.expansion_cost, "Seconds per A* expansion")
+          ->check(positive_number()),
+      cmd->add_option("--speed", o->setup.path.speed, "Robot speed v, cells per second")
+          ->check(positive_number())};
+  for (CLI::Option* w : world_options) scenario->excludes(w);
+  cmd->add_option("--legs", o->setup.path.legs,
                   fmt::format("Legs to measure (at least {} advised: fewer warn)", kAdvisedLegs))
       ->check(CLI::Range(1, 100000000));
-  cmd->add_option("--seed", o->path.seed, "Seed of the first world");
-  cmd->add_option("--expansion-cost", o->expansion_cost, "Seconds per A* expansion")
-      ->check(positive_number());
-  cmd->add_option("--speed", o->path.speed, "Robot speed v, cells per second")
-      ->check(positive_number());
-  cmd->add_option("--tour-trials", o->tour.trials, "Random tours per number of locations")
+  cmd->add_option("--seed", o->setup.path.seed, "Seed of the first world");
+  cmd->add_option("--tour-trials", o->setup.tour.trials, "Random tours per number of locations")
       ->check(CLI::Range(1, 1000000));
-  cmd->add_option("--min-locations", o->tour.min_locations,
+  cmd->add_option("--min-locations", o->setup.tour.min_locations,
                   "Fewest locations (start included) of the tour calibration")
       ->check(CLI::Range(3, 200));
-  cmd->add_option("--max-locations", o->tour.max_locations,
+  cmd->add_option("--max-locations", o->setup.tour.max_locations,
                   "Most locations of the tour calibration (exact optimum up to 16)")
       ->check(CLI::Range(3, 200));
   cmd->add_option("--out", o->out,

@@ -13,6 +13,7 @@
 #include "sim/input_error.hpp"
 #include "tools/cli/batch_flags.hpp"
 #include "tools/cli/commands.hpp"
+#include "tools/experiments/auto_profile.hpp"
 #include "tools/experiments/comparison.hpp"
 #include "tools/experiments/comparison_page.hpp"
 #include "tools/experiments/plot.hpp"
@@ -44,7 +45,10 @@ struct CompareOptions {
 
 ComparisonSetup setup_of(const CompareOptions& o) {
   ComparisonSetup setup;
-  for (const std::string& file : o.scenarios) setup.templates.push_back(load_scenario(file));
+  for (const std::string& file : o.scenarios) {
+    setup.templates.push_back(load_scenario(file));
+    resolve_profile(setup.templates.back());  // `profile: auto`: once per template
+  }
   if (setup.templates.empty()) setup.templates.push_back(standard_scenario());
   for (const Scenario& s : setup.templates)
     if (s.abstract())
@@ -80,6 +84,19 @@ std::string fingerprint(const CompareOptions& o, const ComparisonSetup& setup) {
                      o.expansion_cost ? fmt::format("{}", *o.expansion_cost) : "own", o.schedulers);
 }
 
+// How good the predictions are, per scheduler: the 90% interval's coverage,
+// the per-trial error and R^2 of predicted against simulated.
+void print_prediction_quality(const ComparisonResult& r, std::ostream& out) {
+  out << fmt::format("\n{:<14} {:>14} {:>16} {:>8}\n", "prediction", "90% coverage",
+                     "per-trial |err| %", "R^2");
+  for (const SchedulerSummary& m : r.summaries)
+    out << fmt::format("{:<14} {:>14} {:>16.1f} {:>8.3f}\n", m.label,
+                       m.coverage ? fmt::format("{:.1f}%", 100 * *m.coverage) : std::string("-"),
+                       100 * m.trial_mae_fraction, m.r_squared);
+  out << "coverage: trials whose simulated completion lies in the central 90% prediction "
+         "interval (- : no measured spread); |err| = |predicted - simulated| / simulated\n";
+}
+
 void print_report(const ComparisonSetup& setup, const ComparisonResult& r, std::ostream& out) {
   const Scenario first = trial_scenario(
       setup, 0, {std::string(scheduling::traits(scheduling::SchedulerId::pr1).name), false});
@@ -108,6 +125,7 @@ void print_report(const ComparisonSetup& setup, const ComparisonResult& r, std::
                        100 * m.bias_fraction, m.mean_absolute_error, 100 * m.mae_fraction);
   out << "bias = mean(predicted - simulated): negative when the prediction is too early; "
          "MAE = mean |predicted - simulated|; % of the mean simulated completion\n";
+  print_prediction_quality(r, out);
   out << fmt::format("\n{:<26} {:>22} {:>9} {:>8}  {}\n", "paired (simulated)",
                      "mean difference s (95%)", "diff %", "wins", "verdict");
   for (const PairedComparison& c : r.pairs)
@@ -239,6 +257,9 @@ void write_plots(const CompareOptions& o, const ComparisonSetup& setup, const Co
       fallback.push_back({turn, legs[i].end, turn > legs[i].begin ? 0 : static_cast<double>(i + 1),
                           kSimulatedRobot});
   }
+  // Leg numbers only on bars wide enough to hold them.
+  const double narrowest =
+      std::max(run->schedule.predicted_completion, run->execution->simulated_completion()) / 45;
   std::string data, plots, labels;
   const auto add = [&](const std::string& name, const std::vector<std::vector<double>>& rows,
                        const char* colour, const std::string& title) {
@@ -249,15 +270,15 @@ void write_plots(const CompareOptions& o, const ComparisonSetup& setup, const Co
         "fs solid 1.0 border lc rgb 'white' title '{}'",
         plots.empty() ? "" : ", ", name, colour, title);
     labels += fmt::format(
-        ", ${} using (($1+$2)/2):4:($3 > 0 && $2 > $1 ? sprintf('%d', $3) : '') with labels "
+        ", ${} using (($1+$2)/2):4:($3 > 0 && $2 - $1 > {} ? sprintf('%d', $3) : '') with labels "
         "tc rgb 'white' font ',9' notitle",
-        name);
+        name, narrowest);
   };
   add("planning", planning, "#1f77b4", "path planning");
   add("tour", tour, "#d62728", "tour improvement");
   add("travel", travel, "#2ca02c", "travel (planned)");
-  add("along", along, "#ff7f0e", "travel (simulated, along the plan)");
-  add("fallback", fallback, "#8c3b00", "travel (simulated, fallback)");
+  add("along", along, "#ff7f0e", "simulated: along the plan");
+  add("fallback", fallback, "#8c3b00", "simulated: fallback");
   const std::string gantt = o.plots + "/schedule.svg";
   write_svg_plot(
       gantt,
@@ -267,7 +288,7 @@ void write_plots(const CompareOptions& o, const ComparisonSetup& setup, const Co
                       run->execution->simulated_completion()) +
           "set xlabel 'time (s)'\nset ytics ('robot (simulated)' 1, 'robot (planned)' 2, "
           "'processor (used)' 3, 'processor (planned)' 4)\nset yrange [0.4:4.6]\nset grid x\n"
-          "set key outside bottom center horizontal\nplot " +
+          "set key outside bottom center horizontal maxrows 2\nset bmargin 7\nplot " +
           plots + labels + "\n");
   out << "wrote " << scatter << " and " << gantt << '\n';
 }

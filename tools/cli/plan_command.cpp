@@ -11,8 +11,10 @@
 
 #include "sim/input_error.hpp"
 #include "tools/cli/commands.hpp"
+#include "tools/experiments/auto_profile.hpp"
 #include "tools/io/json.hpp"
 #include "tools/runs/planning.hpp"
+#include "tools/runs/prediction_interval.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace courier {
@@ -97,11 +99,15 @@ void add_plan_command(CLI::App& app, Streams io) {
       ->check(scheduler_name());
   cmd->callback([o, io] {
     Scenario s = load_scenario(o->scenario);
+    resolve_profile(s);  // `profile: auto` (auto_profile.hpp)
     if (o->seed) s.seed = *o->seed;
     if (!o->scheduler.empty()) s.scheduler = o->scheduler;
     const scheduling::Schedule schedule = plan_scenario(s);
     if (o->json)
-      io.out << dump_checked(schedule_json(schedule), o->scenario) << '\n';
+      io.out << dump_checked(schedule_json(schedule, prediction_interval(schedule, scenario_spread(s),
+                                                                        s.expansion_cost)),
+                             o->scenario)
+             << '\n';
     else
       print_plan(io.out, schedule, o->width);
   });

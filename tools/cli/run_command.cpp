@@ -5,6 +5,7 @@
 
 #include "sim/input_error.hpp"
 #include "tools/cli/commands.hpp"
+#include "tools/experiments/auto_profile.hpp"
 #include "tools/io/json.hpp"
 #include "tools/io/log.hpp"
 #include "tools/io/text_file.hpp"
@@ -61,6 +62,7 @@ void add_run_command(CLI::App& app, Streams io) {
     if (!o->html.empty()) check_output_path(o->html, "--html");
     if (!o->csv.empty()) check_output_path(o->csv, "--csv");
     Scenario s = load_scenario(o->scenario);
+    resolve_profile(s);  // `profile: auto` (auto_profile.hpp)
     if (o->seed) s.seed = *o->seed;
     if (!o->scheduler.empty()) s.scheduler = o->scheduler;
     const auto prepared = prepare_run(std::move(s));

@@ -42,6 +42,7 @@
 #include "sim/ascii_render.hpp"
 #include "sim/input_error.hpp"
 #include "tools/cli/commands.hpp"
+#include "tools/experiments/auto_profile.hpp"
 #include "tools/io/text_file.hpp"
 #include "tools/runs/prepared_run.hpp"
 #include "tools/scenario/scenario.hpp"
@@ -550,6 +551,7 @@ void add_step_command(CLI::App& app, Streams io) {
   cmd->footer(kHelp);
   cmd->callback([o, io] {
     Scenario s = load_scenario(o->scenario);
+    resolve_profile(s);  // `profile: auto` (auto_profile.hpp)
     if (o->seed) s.seed = *o->seed;
     if (!o->scheduler.empty()) s.scheduler = o->scheduler;
     std::istringstream file;

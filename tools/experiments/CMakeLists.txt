@@ -10,6 +10,8 @@ add_library(courier_experiments
   estimate.cpp
   plot.cpp
   calibration.cpp
+  profile_calibration.cpp
+  auto_profile.cpp
   comparison.cpp
   comparison_page.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/comparison_page_text.cpp)

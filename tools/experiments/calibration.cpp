@@ -21,11 +21,14 @@ namespace {
 
 int legs_per_world(const PathCalibrationOptions& o) { return o.locations_per_world - 1; }
 
-// Per-world sums, in record order.
+// Per-world sums, in record order, then per leg: d and the travel at each
+// budget (for the spread of single legs).
 struct PathSums {
   double legs = 0, distance = 0, planned = 0, fallback_time = 0, fallback_cells = 0;
   double expansions = 0, ratio_sum = 0, ratio_sq = 0;
   std::vector<double> time, complete;
+  std::vector<double> leg_distance, leg_complete;
+  std::vector<std::vector<double>> leg_time;  // [leg][budget]
   static constexpr std::size_t fixed = 8;
 
   std::vector<double> values() const {
@@ -33,18 +36,42 @@ struct PathSums {
                           fallback_cells, expansions, ratio_sum, ratio_sq};
     v.insert(v.end(), time.begin(), time.end());
     v.insert(v.end(), complete.begin(), complete.end());
+    for (std::size_t i = 0; i < leg_distance.size(); ++i) {
+      v.push_back(leg_distance[i]);
+      v.push_back(leg_complete[i]);
+      v.insert(v.end(), leg_time[i].begin(), leg_time[i].end());
+    }
     return v;
   }
   static PathSums from(const std::vector<double>& v, std::size_t budgets) {
-    if (v.size() != fixed + 2 * budgets) throw std::invalid_argument("path record of wrong size");
+    if (v.size() < fixed + 2 * budgets) throw std::invalid_argument("path record of wrong size");
     PathSums s;
     s.legs = v[0], s.distance = v[1], s.planned = v[2], s.fallback_time = v[3];
     s.fallback_cells = v[4], s.expansions = v[5], s.ratio_sum = v[6], s.ratio_sq = v[7];
-    s.time.assign(v.begin() + fixed, v.begin() + static_cast<long>(fixed + budgets));
-    s.complete.assign(v.begin() + static_cast<long>(fixed + budgets), v.end());
+    const auto at = [&](std::size_t i) { return v.begin() + static_cast<long>(i); };
+    s.time.assign(at(fixed), at(fixed + budgets));
+    s.complete.assign(at(fixed + budgets), at(fixed + 2 * budgets));
+    const auto legs = static_cast<std::size_t>(s.legs);
+    if (v.size() != fixed + 2 * budgets + legs * (2 + budgets))
+      throw std::invalid_argument("path record of wrong size");
+    for (std::size_t i = 0; i < legs; ++i) {
+      const std::size_t base = fixed + 2 * budgets + i * (2 + budgets);
+      s.leg_distance.push_back(v[base]);
+      s.leg_complete.push_back(v[base + 1]);
+      s.leg_time.emplace_back(at(base + 2), at(base + 2 + budgets));
+    }
     return s;
   }
 };
+
+// World `index` of a calibration: the map with fresh locations, or a random
+// world of the given size and density.
+World calibration_world(const std::shared_ptr<const Grid>& map, int width, int height,
+                        double density, int deliveries, std::uint64_t seed) {
+  if (!map) return random_world(width, height, density, deliveries, seed);
+  Rng rng(seed);
+  return place_locations(*map, deliveries, rng);
+}
 
 // The deliveries in the order of 2-opt's local optimum from the random order.
 std::vector<Cell> two_opt_order(Cell start, const std::vector<Cell>& deliveries) {
@@ -77,7 +104,8 @@ std::string measure_path_unit(const PathCalibrationOptions& o, std::size_t world
   s.time.assign(m, 0.0);
   s.complete.assign(m, 0.0);
   const std::size_t step_limit = static_cast<std::size_t>(o.width) * o.height * 64;
-  World w = random_world(o.width, o.height, o.density, per, o.seed * 1000003 + world_index);
+  World w =
+      calibration_world(o.map, o.width, o.height, o.density, per, o.seed * 1000003 + world_index);
   if (o.improved_order) w.deliveries = two_opt_order(w.start, w.deliveries);
   const GridEnvironment env(w.grid);
   Cell from = w.start;
@@ -86,6 +114,8 @@ std::string measure_path_unit(const PathCalibrationOptions& o, std::size_t world
     const double d = manhattan(from, to);
     s.distance += d;
     s.legs += 1;
+    s.leg_distance.push_back(d);
+    s.leg_time.emplace_back(m, 0.0);
     // One search, resumed budget after budget: the same as separate runs.
     AStar<GridEnvironment> search(env, from, to);
     for (std::size_t j = 0; j < m; ++j) {
@@ -98,6 +128,7 @@ std::string measure_path_unit(const PathCalibrationOptions& o, std::size_t world
       const double prefix = path.empty() ? 0 : static_cast<double>(path.size() - 1);
       const double unplanned = o.motion.unplanned_time(rest.steps, rest.wall_steps, o.speed);
       s.time[j] += prefix / o.speed + unplanned;
+      s.leg_time.back()[j] = prefix / o.speed + unplanned;
       if (search.outcome() == Outcome::complete) s.complete[j] += 1;
       if (j == 0) {
         s.fallback_time += unplanned;
@@ -109,6 +140,7 @@ std::string measure_path_unit(const PathCalibrationOptions& o, std::size_t world
     const double e = static_cast<double>(search.work_done());
     s.expansions += e;
     const double ratio = e / std::max(d, 1.0);
+    s.leg_complete.push_back(ratio);
     s.ratio_sum += ratio;
     s.ratio_sq += ratio * ratio;
     from = to;
@@ -157,7 +189,50 @@ PathCalibration reduce_path_units(const PathCalibrationOptions& o,
   const double mean_ratio = ratio_sum / legs;
   c.expansions_cv =
       std::sqrt(std::max(0.0, ratio_sq / legs - mean_ratio * mean_ratio)) / mean_ratio;
+  for (const auto& u : units) {
+    c.leg_distance.insert(c.leg_distance.end(), u.leg_distance.begin(), u.leg_distance.end());
+    c.leg_complete.insert(c.leg_complete.end(), u.leg_complete.begin(), u.leg_complete.end());
+    c.leg_travel.insert(c.leg_travel.end(), u.leg_time.begin(), u.leg_time.end());
+  }
+  if (!c.leg_distance.empty()) {
+    c.min_distance = *std::min_element(c.leg_distance.begin(), c.leg_distance.end());
+    c.max_distance = *std::max_element(c.leg_distance.begin(), c.leg_distance.end());
+  }
   return c;
+}
+
+LegSpread leg_spread(const PathCalibration& c) {
+  LegSpread spread;
+  std::vector<std::size_t> legs;  // legs with d > 0, by d (then by index: deterministic)
+  for (std::size_t i = 0; i < c.leg_distance.size(); ++i)
+    if (c.leg_distance[i] > 0) legs.push_back(i);
+  if (legs.empty()) return spread;
+  std::stable_sort(legs.begin(), legs.end(), [&](std::size_t a, std::size_t b) {
+    return c.leg_distance[a] < c.leg_distance[b];
+  });
+  // Tertiles of d, when there are enough legs for three classes.
+  const std::size_t classes = legs.size() >= 300 ? 3 : 1;
+  for (std::size_t k = 1; k < classes; ++k) {
+    const std::size_t at = legs.size() * k / classes;
+    spread.class_bounds.push_back(c.leg_distance[legs[at]]);
+  }
+  spread.budgets = c.expansions_per_cell;
+  spread.legs.assign(classes, {});
+  std::vector<std::vector<std::size_t>> members(classes);
+  for (std::size_t i : legs) members[spread.class_of(c.leg_distance[i])].push_back(i);
+  for (std::size_t cls = 0; cls < classes; ++cls) {
+    const std::vector<std::size_t>& m = members[cls];
+    const std::size_t n = std::min(kSpreadLegs, m.size());
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = m[k * m.size() / n];
+      LegSpread::Leg leg;
+      leg.complete = c.leg_complete[i];
+      for (std::size_t j = 0; j < c.expansions_per_cell.size(); ++j)
+        leg.travel.push_back(c.leg_travel[i][j] / (c.leg_distance[i] * c.travel_per_cell[j].value));
+      spread.legs[cls].push_back(std::move(leg));
+    }
+  }
+  return spread;
 }
 
 PathCalibration calibrate_path_profile(const PathCalibrationOptions& o) {
@@ -261,7 +336,7 @@ std::string measure_tour_unit(const TourCalibrationOptions& o, std::size_t unit)
   const int n = locations_of(o, unit);
   const auto t = static_cast<std::uint64_t>(unit % static_cast<std::size_t>(o.trials));
   const std::uint64_t seed = o.seed * 7919 + static_cast<std::uint64_t>(n) * 100003 + t;
-  const World w = random_world(o.width, o.height, o.density, n - 1, seed);
+  const World w = calibration_world(o.map, o.width, o.height, o.density, n - 1, seed);
   auto city = [&](int i) {
     return i == 0 ? w.start : w.deliveries[static_cast<std::size_t>(i - 1)];
   };

@@ -37,13 +37,16 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "scheduling/path_profile.hpp"
+#include "sim/grid.hpp"
 #include "sim/motion_model.hpp"
 #include "sim/navigator.hpp"
 #include "tools/experiments/estimate.hpp"
+#include "tools/scenario/leg_spread.hpp"
 
 namespace courier {
 
@@ -51,6 +54,9 @@ struct PathCalibrationOptions {
   int width = 64;
   int height = 64;
   double density = 0.2;
+  // A fixed map (a Moving AI grid): every world is this grid with its start
+  // and deliveries drawn afresh; null: random worlds of width x height.
+  std::shared_ptr<const Grid> map;
   int legs = 2400;               // at least 2,000: expansions per cell are heavy-tailed
   int locations_per_world = 13;  // start + 12 deliveries: 12 legs per world
   // Legs in the order 2-opt improves the random tour to (its local optimum,
@@ -80,7 +86,21 @@ struct PathCalibration {
   Estimate unplanned_length_ratio;  // fallback cells / d
   Estimate expansions_ratio;        // full A* expansions / d (ratio of means)
   double expansions_cv = 0;         // CV of per-leg full expansions per cell (the spread)
+  // Per leg (in record order): d and travel seconds at each budget, for the
+  // spread of leg outcomes (leg_spread()).
+  std::vector<double> leg_distance;
+  std::vector<double> leg_complete;             // expansions per cell of the complete plan
+  std::vector<std::vector<double>> leg_travel;  // [leg][budget]
+  double min_distance = 0, max_distance = 0;
 };
+
+// The measured spread of single legs around the pooled profile: per class of
+// d (tertiles of the measured legs), an evenly spaced sample of up to
+// kSpreadLegs legs (by d within the class), each with its complete plan's
+// expansions per cell and its travel over the pooled expected travel at every
+// budget. What prediction intervals resample (tools/scenario/leg_spread.hpp).
+inline constexpr std::size_t kSpreadLegs = 150;
+LegSpread leg_spread(const PathCalibration& c);
 
 // The batch's path units are its worlds.
 std::size_t path_units(const PathCalibrationOptions& options);
@@ -102,6 +122,7 @@ struct TourCalibrationOptions {
   int width = 64;
   int height = 64;
   double density = 0.2;
+  std::shared_ptr<const Grid> map;  // as in PathCalibrationOptions
   int trials = 300;
   std::uint64_t seed = 1;
   int min_locations = 4;

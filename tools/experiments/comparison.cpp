@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -68,8 +69,11 @@ std::string run_trial(const ComparisonSetup& setup, std::size_t trial) {
       throw std::runtime_error(
           fmt::format("trial {} ({}): the simulation violated its invariants: {}", trial,
                       spec.label(), run->execution->violations().front()));
-    record += fmt::format("{}{} {}", record.empty() ? "" : " ", run->schedule.predicted_completion,
-                          run->execution->simulated_completion());
+    // No measured spread (an inline or paper profile): a degenerate interval.
+    const double predicted = run->schedule.predicted_completion;
+    const std::array<double, 2> interval = run->interval.value_or(std::array{predicted, predicted});
+    record += fmt::format("{}{} {} {} {}", record.empty() ? "" : " ", predicted,
+                          run->execution->simulated_completion(), interval[0], interval[1]);
   }
   return record;
 }
@@ -79,12 +83,16 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
   ComparisonResult r;
   r.predicted.assign(k, {});
   r.simulated.assign(k, {});
+  r.low.assign(k, {});
+  r.high.assign(k, {});
   for (const std::string& record : records) {
     const std::vector<double> v = parse_numbers(record);
-    if (v.size() != 2 * k) throw std::invalid_argument("trial record of wrong size: " + record);
+    if (v.size() != 4 * k) throw std::invalid_argument("trial record of wrong size: " + record);
     for (std::size_t s = 0; s < k; ++s) {
-      r.predicted[s].push_back(v[2 * s]);
-      r.simulated[s].push_back(v[2 * s + 1]);
+      r.predicted[s].push_back(v[4 * s]);
+      r.simulated[s].push_back(v[4 * s + 1]);
+      r.low[s].push_back(v[4 * s + 2]);
+      r.high[s].push_back(v[4 * s + 3]);
     }
   }
   for (std::size_t s = 0; s < k; ++s) {
@@ -103,6 +111,22 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
     m.mean_absolute_error = error.empty() ? 0 : absolute / static_cast<double>(error.size());
     m.bias_fraction = m.simulated.value > 0 ? m.bias.value / m.simulated.value : 0;
     m.mae_fraction = m.simulated.value > 0 ? m.mean_absolute_error / m.simulated.value : 0;
+    // Per trial: the relative error, the interval's coverage, R^2.
+    const std::size_t n = r.simulated[s].size();
+    double relative = 0, covered = 0, with_interval = 0, sse = 0, sst = 0;
+    for (std::size_t t = 0; t < n; ++t) {
+      const double sim = r.simulated[s][t];
+      relative += sim > 0 ? std::abs(r.predicted[s][t] - sim) / sim : 0;
+      sse += (r.predicted[s][t] - sim) * (r.predicted[s][t] - sim);
+      sst += (sim - m.simulated.value) * (sim - m.simulated.value);
+      if (r.high[s][t] > r.low[s][t]) {
+        with_interval += 1;
+        covered += r.low[s][t] <= sim && sim <= r.high[s][t] ? 1 : 0;
+      }
+    }
+    m.trial_mae_fraction = n ? relative / static_cast<double>(n) : 0;
+    m.r_squared = sst > 0 ? 1 - sse / sst : 0;
+    if (with_interval == static_cast<double>(n) && n > 0) m.coverage = covered / with_interval;
     r.summaries.push_back(m);
   }
   auto index_of = [&](SchedulerId id, bool paper) -> std::optional<std::size_t> {
@@ -152,7 +176,8 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
 }
 
 std::string comparison_csv(const ComparisonSetup& setup, const ComparisonResult& result) {
-  std::string csv = "trial,scenario,seed,scheduler,predicted,simulated\n";
+  std::string csv =
+      "trial,scenario,seed,scheduler,predicted,simulated,predicted_low,predicted_high\n";
   const std::size_t trials = result.simulated.empty() ? 0 : result.simulated.front().size();
   for (std::size_t t = 0; t < trials; ++t) {
     const Scenario& s = setup.templates[t / static_cast<std::size_t>(setup.trials)];
@@ -160,9 +185,9 @@ std::string comparison_csv(const ComparisonSetup& setup, const ComparisonResult&
     for (char& c : name)
       if (c == ',' || c == '"' || c == '\n') c = '_';
     for (std::size_t k = 0; k < setup.schedulers.size(); ++k)
-      csv +=
-          fmt::format("{},{},{},{},{},{}\n", t, name, trial_seed(setup, t),
-                      setup.schedulers[k].label(), result.predicted[k][t], result.simulated[k][t]);
+      csv += fmt::format("{},{},{},{},{},{},{},{}\n", t, name, trial_seed(setup, t),
+                         setup.schedulers[k].label(), result.predicted[k][t],
+                         result.simulated[k][t], result.low[k][t], result.high[k][t]);
   }
   return csv;
 }

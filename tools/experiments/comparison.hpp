@@ -51,7 +51,8 @@ std::size_t trial_count(const ComparisonSetup& setup);
 std::uint64_t trial_seed(const ComparisonSetup& setup, std::size_t trial);
 // The scenario of `trial` as `spec` runs it.
 Scenario trial_scenario(const ComparisonSetup& setup, std::size_t trial, const SchedulerSpec& spec);
-// Record: predicted and simulated completion for each scheduler, in order.
+// Record: predicted and simulated completion and the interval's ends for each
+// scheduler, in order.
 std::string run_trial(const ComparisonSetup& setup, std::size_t trial);
 
 struct SchedulerSummary {
@@ -62,7 +63,12 @@ struct SchedulerSummary {
   Estimate bias;             // mean(predicted - simulated)
   double bias_fraction = 0;  // bias / mean simulated
   double mean_absolute_error = 0;
-  double mae_fraction = 0;  // / mean simulated
+  double mae_fraction = 0;        // / mean simulated
+  double trial_mae_fraction = 0;  // mean over trials of |predicted - simulated| / simulated
+  double r_squared = 0;           // 1 - sum (predicted - simulated)^2 / sum (simulated - mean)^2
+  // Share of trials whose simulated completion lies in the 90% prediction
+  // interval; none when the profile has no measured spread.
+  std::optional<double> coverage;
 };
 
 // a against b over the same trials.
@@ -76,6 +82,7 @@ struct PairedComparison {
 
 struct ComparisonResult {
   std::vector<std::vector<double>> predicted, simulated;  // [scheduler][trial]
+  std::vector<std::vector<double>> low, high;             // the 90% interval (low == high: none)
   std::vector<SchedulerSummary> summaries;
   std::vector<PairedComparison> pairs;
 };
@@ -85,7 +92,8 @@ struct ComparisonResult {
 // pr2 and pr3 against pr1, and every X:paper against X.
 ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::string>& records);
 
-// `trial,scenario,seed,scheduler,predicted,simulated`, one row per trial and scheduler.
+// `trial,scenario,seed,scheduler,predicted,simulated,predicted_low,predicted_high`, one
+// row per trial and scheduler (without a measured spread, low = high = predicted).
 std::string comparison_csv(const ComparisonSetup& setup, const ComparisonResult& result);
 
 }  // namespace courier

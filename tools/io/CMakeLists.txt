@@ -3,6 +3,7 @@
 # write_file_atomically; JSON printing; the log (spdlog, on stderr).
 add_library(courier_io
   text_file.cpp
+  file_cache.cpp
   json.cpp
   log.cpp)
 add_library(courier::io ALIAS courier_io)

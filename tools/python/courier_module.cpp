@@ -40,6 +40,7 @@
 #include "tools/runs/planning.hpp"
 #include "tools/runs/prepared_run.hpp"
 #include "tools/scenario/profile_yaml.hpp"
+#include "tools/experiments/auto_profile.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace py = pybind11;
@@ -121,10 +122,14 @@ Scenario scenario_of(const py::handle& source) {
     const std::string text = py::module_::import("json")
                                  .attr("dumps")(source, py::arg("indent") = 1)
                                  .cast<std::string>();
-    return parse_scenario(text, "<dict>");
+    Scenario s = parse_scenario(text, "<dict>");
+    resolve_profile(s);  // `profile: auto`, as the CLI does
+    return s;
   }
   const std::string path = py::str(py::module_::import("os").attr("fspath")(source));
-  return load_scenario(path);
+  Scenario s = load_scenario(path);
+  resolve_profile(s);  // `profile: auto`, as the CLI does
+  return s;
 }
 
 Scenario with_overrides(Scenario s, const std::optional<std::string>& scheduler,

@@ -1,6 +1,6 @@
 # One run: a scenario becomes a schedule (planning.hpp) and an execution
 # replaying it (prepared_run.hpp), and its report (JSON, summary, trace
-# records, the per-leg table, the replay page).
+# records, the replay page).
 set(replay_page ${CMAKE_CURRENT_SOURCE_DIR}/replay_page.html)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${replay_page})
 file(READ ${replay_page} COURIER_REPLAY_PAGE)
@@ -9,6 +9,7 @@ configure_file(replay_page_text.cpp.in replay_page_text.cpp @ONLY)
 add_library(courier_runs
   planning.cpp
   prepared_run.cpp
+  prediction_interval.cpp
   trace_record.cpp
   leg_table.cpp
   replay_page.cpp

@@ -18,12 +18,22 @@ scheduling::PathProfile scenario_profile(const Scenario& s) {
 }
 
 scheduling::PathProfile scenario_profile(const Scenario& s, scheduling::ProfileVariant variant) {
+  if (s.auto_profile && !s.profile_file)
+    throw std::logic_error("scenario_profile: `profile: auto` was not resolved (auto_profile.hpp)");
+  const bool improved = variant == scheduling::ProfileVariant::improved_order;
+  if (s.profile_file) return s.profile_file->path_profile(s.expansion_cost, s.speed, improved);
   if (s.profile) return *s.profile;
   if (s.abstract())
     throw InputError(s.file, 0, 0,
                      "an abstract scenario needs a 'profile' (paper or breakpoints form)");
-  return default_path_profile(s.expansion_cost, s.speed,
-                              variant == scheduling::ProfileVariant::improved_order);
+  return default_path_profile(s.expansion_cost, s.speed, improved);
+}
+
+const LegSpread* scenario_spread(const Scenario& s) {
+  if (s.profile_file) return s.profile_file->spread ? &*s.profile_file->spread : nullptr;
+  if (s.profile || s.abstract()) return nullptr;
+  const ProfileFile& builtin = default_profile_file();
+  return builtin.spread ? &*builtin.spread : nullptr;
 }
 
 std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour) {
@@ -44,8 +54,17 @@ std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, 
     throw InputError(s.file, 0, 0,
                      "scheduler " + s.scheduler +
                          " needs a 'tour_profile' {optimal_length, lambda, exchange_time}");
-  // Grid scenarios: the calibrated model for the world's size.
   const int locations = static_cast<int>(legs) + 1;
+  // A profile file's tour model: `tour_profile: {file}`, or auto's.
+  for (const auto& file : {s.tour_file, s.profile_file}) {
+    if (!file || file->kappa.empty()) continue;
+    if (auto tour = file->tour_for(locations, s.exchange_cost)) return tour;
+    throw InputError(s.file, 0, 0,
+                     "the tour model of " + file->name + " does not cover " +
+                         std::to_string(locations) + " locations; give a tour_profile",
+                     InputError::Kind::uncalibrated);
+  }
+  // Grid scenarios: the calibrated model for the world's size.
   if (!default_tour_calibrated(locations))
     throw InputError(s.file, 0, 0,
                      "no calibrated tour model for " + std::to_string(locations) +
@@ -117,7 +136,8 @@ scheduling::Schedule plan_scenario(const Scenario& s) {
 
 Replanner replanner_for(const Scenario& s) { return sched1_replanner(scenario_profile(s)); }
 
-Json schedule_json(const scheduling::Schedule& s) {
+Json schedule_json(const scheduling::Schedule& s,
+                   const std::optional<std::array<double, 2>>& interval) {
   Json legs = Json::array();
   for (const auto& leg : s.legs) {
     Json j{{"distance", leg.distance},
@@ -136,12 +156,13 @@ Json schedule_json(const scheduling::Schedule& s) {
     j["end"] = slice.end;
     processor.push_back(j);
   }
-  return {{"scheduler", s.scheduler},
-          {"predicted_completion", s.predicted_completion},
-          {"tour_improvement", {{"time", s.tour_improvement}}},
-          {"prefix", s.prefix},
-          {"legs", legs},
-          {"processor", processor}};
+  Json j{{"scheduler", s.scheduler}, {"predicted_completion", s.predicted_completion}};
+  if (interval) j["prediction_interval"] = Json::array({(*interval)[0], (*interval)[1]});
+  j["tour_improvement"] = {{"time", s.tour_improvement}};
+  j["prefix"] = s.prefix;
+  j["legs"] = legs;
+  j["processor"] = processor;
+  return j;
 }
 
 }  // namespace courier

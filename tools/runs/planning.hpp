@@ -2,6 +2,7 @@
 // default), its scheduler, its legs. Shared by `plan`, `run` and `step`.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -28,6 +29,11 @@ scheduling::PathProfile scenario_profile(const Scenario& s, scheduling::ProfileV
 std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, std::size_t legs,
                                                              const Grid* grid);
 
+// The measured spread of single legs that goes with scenario_profile (for
+// prediction intervals): its profile file's, or the built-in's; null for an
+// inline profile (nothing was measured).
+const LegSpread* scenario_spread(const Scenario& s);
+
 // Leg distances d_i (Manhattan) of a tour from `start` through `tour`.
 std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour);
 
@@ -43,6 +49,9 @@ scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& leg
 // plan through sim/deliberation_plan.hpp.
 Replanner replanner_for(const Scenario& s);
 
-Json schedule_json(const scheduling::Schedule& s);
+// The schedule's object (docs/contracts.md), with its prediction interval
+// (prediction_interval.hpp) when there is one.
+Json schedule_json(const scheduling::Schedule& s,
+                   const std::optional<std::array<double, 2>>& interval = std::nullopt);
 
 }  // namespace courier

@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scheduling/scheduler.hpp"
 #include "sim/deliberation_plan.hpp"
 #include "sim/input_error.hpp"
 #include "tools/io/json.hpp"
 #include "tools/runs/planning.hpp"
+#include "tools/runs/prediction_interval.hpp"
 
 namespace courier {
 
@@ -23,6 +25,7 @@ std::unique_ptr<PreparedRun> prepare_run(Scenario scenario) {
   run->world = build_world(s);
   run->schedule =
       plan_legs(s, leg_distances(run->world.start, run->world.deliveries), &run->world.grid);
+  run->interval = prediction_interval(run->schedule, scenario_spread(s), s.expansion_cost);
   ExecutionConfig config;
   config.speed = s.speed;
   config.expansion_cost = s.expansion_cost;
@@ -31,9 +34,9 @@ std::unique_ptr<PreparedRun> prepare_run(Scenario scenario) {
   config.carry_over = s.carry_over;
   const NamedPathPlanner* planner = find_path_planner(s.planner);
   if (planner == nullptr)
-    throw InputError(s.file, 0, 0,
-                     "unknown path planner '" + s.planner + "' (expected one of: " +
-                         path_planner_list() + ")");
+    throw InputError(
+        s.file, 0, 0,
+        "unknown path planner '" + s.planner + "' (expected one of: " + path_planner_list() + ")");
   config.planner = planner->make;
   run->execution = std::make_unique<Execution>(run->world, deliberation_plan(run->schedule), config,
                                                replanner_for(s));
@@ -48,9 +51,16 @@ double relative_error(double predicted, double simulated) {
 
 }  // namespace
 
+std::optional<double> predicted_after_improvement(const PreparedRun& run) {
+  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(run.schedule.scheduler);
+  const Execution& e = *run.execution;
+  if (t == nullptr || !t->needs_tour_profile || !e.done() || e.legs().empty()) return std::nullopt;
+  return e.legs().back().predicted_end;
+}
+
 Json run_json(const PreparedRun& run) {
   const Execution& e = *run.execution;
-  Json j = schedule_json(run.schedule);
+  Json j = schedule_json(run.schedule, run.interval);
   Json legs = Json::array();
   for (const LegRecord& leg : e.legs()) {
     legs.push_back({{"from", to_json(leg.from)},
@@ -72,6 +82,10 @@ Json run_json(const PreparedRun& run) {
   j["simulation"] = {{"scenario", run.scenario.name},        {"seed", run.scenario.seed},
                      {"tour_exchanges", e.tour_exchanges()}, {"events", e.simulation().executed()},
                      {"violations", e.violations()},         {"legs", legs}};
+  // pr2, pr3: predicted_completion is the up-front prediction; after the
+  // tour is improved, Sched-1 on its actual legs predicts again.
+  if (const std::optional<double> after = predicted_after_improvement(run))
+    j["predicted_after_improvement"] = *after;
   j["simulated_completion"] = e.simulated_completion();
   j["prediction_error"] =
       relative_error(run.schedule.predicted_completion, e.simulated_completion());
@@ -97,8 +111,8 @@ std::string run_summary(const PreparedRun& run, const RunProgress& progress) {
                        tour_improved ? fmt::format("{} exchanges", e.tour_exchanges())
                                      : std::string("not ended yet"));
   const std::string dash = "-";
-  std::string groups = fmt::format("{:15} {:^34} {:^17} {:^19} {:^19}", "", "deliberation",
-                                   "cells", "predicted (s)", "simulated (s)");
+  std::string groups = fmt::format("{:15} {:^34} {:^17} {:^19} {:^19}", "", "deliberation", "cells",
+                                   "predicted (s)", "simulated (s)");
   out += groups.erase(groups.find_last_not_of(' ') + 1) + '\n';
   out += fmt::format("{:>4} {:>10} {:>13} {:>8} {:>11} {:>8} {:>8} {:>9} {:>9} {:>9} {:>9}\n",
                      "leg", "d (cells)", "scheduled (s)", "used (s)", "expansions", "planned",

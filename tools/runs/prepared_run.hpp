@@ -3,9 +3,11 @@
 // and the tests.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "scheduling/schedule.hpp"
 #include "sim/execution.hpp"
@@ -18,12 +20,18 @@ namespace courier {
 struct PreparedRun {
   Scenario scenario;
   World world;
-  scheduling::Schedule schedule;         // the prediction
-  std::unique_ptr<Execution> execution;  // refers to `world`: keep them together
+  scheduling::Schedule schedule;                  // the prediction
+  std::optional<std::array<double, 2>> interval;  // its central 90% interval, if measured
+  std::unique_ptr<Execution> execution;           // refers to `world`: keep them together
 };
 
 // Throws InputError for bad scenarios (abstract ones included: they have no world).
 std::unique_ptr<PreparedRun> prepare_run(Scenario scenario);
+
+// For schedulers that improve the tour (pr2, pr3), once the run is done: the
+// completion Sched-1 predicts on the improved tour's actual legs (the leg
+// table's last predicted end). predicted_completion stays the up-front one.
+std::optional<double> predicted_after_improvement(const PreparedRun& run);
 
 // The simulated figures as JSON: the schedule's object (docs/contracts.md) plus
 // `simulated_completion`, the error, and per leg the simulated record.

@@ -12,6 +12,7 @@ add_library(courier_scenario
   default_profile.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_profile_text.cpp
   map_files.cpp
+  leg_spread.cpp
   tsplib.cpp
   world_source.cpp)
 add_library(courier::scenario ALIAS courier_scenario)

@@ -67,18 +67,19 @@ scheduling::TourProfile default_tour_profile(int locations, int width, int heigh
 
 scheduling::PathProfile default_path_profile(double expansion_cost, double speed,
                                              bool improved_tour) {
-  const ProfileFile& file = builtin();
-  const scheduling::PathProfile& measured =
-      improved_tour && file.improved_profile ? *file.improved_profile : file.profile;
-  const double cost_scale = expansion_cost / file.expansion_cost.value_or(expansion_cost);
-  const double time_scale = file.speed.value_or(speed) / speed;
-  std::vector<scheduling::Breakpoint> points;
-  for (const auto& p : measured.breakpoints())
-    points.push_back({p.x * cost_scale, p.y * time_scale});
-  scheduling::PathProfile profile = scheduling::PathProfile::piecewise(points);
-  if (measured.has_complete_at())
-    profile = profile.with_complete_at(measured.complete_at() * cost_scale);
-  return profile;
+  return builtin().path_profile(expansion_cost, speed, improved_tour);
+}
+
+const ProfileFile& default_profile_file() { return builtin(); }
+
+bool measured_by_default_profile(const Scenario& s) {
+  if (s.abstract() || !s.world->map_file.empty()) return false;
+  const ProfileFile::Domain& d = builtin().domain;
+  const MotionModel standard;
+  return s.world->width == d.width && s.world->height == d.height &&
+         s.world->obstacle_density == d.density &&
+         s.motion.unplanned_speed_factor == standard.unplanned_speed_factor &&
+         s.motion.wall_following_speed_factor == standard.wall_following_speed_factor;
 }
 
 }  // namespace courier

@@ -8,6 +8,8 @@
 
 #include "scheduling/path_profile.hpp"
 #include "scheduling/tour_profile.hpp"
+#include "tools/scenario/profile_yaml.hpp"
+#include "tools/scenario/scenario.hpp"
 
 namespace courier {
 
@@ -20,6 +22,14 @@ std::string_view default_profile_text();
 // legs, more detour and slower fallback per cell), for pr2 and pr3.
 scheduling::PathProfile default_path_profile(double expansion_cost, double speed,
                                              bool improved_tour = false);
+// The built-in profile file itself (its spread, its domain).
+const ProfileFile& default_profile_file();
+
+// Whether `s` is a grid scenario on the kind of world the built-in profile
+// was measured on (random, its size and density, the default motion model);
+// speed and costs rescale, so they may differ.
+bool measured_by_default_profile(const Scenario& s);
+
 // The paper's one-slope fit to the same calibration (its `paper_form`),
 // rescaled the same way: the profile the paper's method would plan with.
 scheduling::PathProfile default_paper_profile(double expansion_cost, double speed);

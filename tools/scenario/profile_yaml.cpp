@@ -1,5 +1,7 @@
 #include "tools/scenario/profile_yaml.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -15,6 +17,40 @@ auto located(const YamlReader& node, F&& make) {
   } catch (const std::invalid_argument& e) {
     node.fail(e.what());
   }
+}
+
+// `spread` (leg_spread.hpp): class_bounds, budgets, legs[class] of
+// [complete, travel at each budget].
+LegSpread read_leg_spread(const YamlReader& node) {
+  node.allow_only({"class_bounds", "budgets", "legs"});
+  auto numbers = [](const YamlReader& list) {
+    list.expect_sequence();
+    std::vector<double> v;
+    for (std::size_t i = 0; i < list.size(); ++i) v.push_back(list.at(i).as_double(0, 1e12));
+    return v;
+  };
+  LegSpread spread;
+  spread.class_bounds = numbers(node["class_bounds"]);
+  spread.budgets = numbers(node["budgets"]);
+  if (spread.budgets.empty()) node["budgets"].fail("expected at least one budget");
+  const YamlReader classes = node["legs"];
+  classes.expect_sequence();
+  if (classes.size() != spread.class_bounds.size() + 1)
+    classes.fail("expected one list of legs per class of d (class_bounds + 1)");
+  for (std::size_t c = 0; c < classes.size(); ++c) {
+    const YamlReader rows = classes.at(c);
+    rows.expect_sequence();
+    if (rows.size() == 0) rows.fail("expected at least one leg");
+    std::vector<LegSpread::Leg> legs;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const std::vector<double> row = numbers(rows.at(k));
+      if (row.size() != 1 + spread.budgets.size())
+        rows.at(k).fail("expected [complete, travel at each budget]");
+      legs.push_back({row.front(), {row.begin() + 1, row.end()}});
+    }
+    spread.legs.push_back(std::move(legs));
+  }
+  return spread;
 }
 
 }  // namespace
@@ -75,7 +111,8 @@ scheduling::TourProfile read_tour_profile(const YamlReader& node) {
 
 ProfileFile parse_profile_file(const std::string& text, const std::string& name) {
   const YamlReader root = YamlReader::parse(text, name);
-  root.allow_only({"profile", "improved_profile", "tour_profile", "tour_model", "calibration"});
+  root.allow_only(
+      {"profile", "improved_profile", "tour_profile", "tour_model", "spread", "calibration"});
   ProfileFile file{read_path_profile(root["profile"]),
                    std::nullopt,
                    std::nullopt,
@@ -83,7 +120,10 @@ ProfileFile parse_profile_file(const std::string& text, const std::string& name)
                    {},
                    {},
                    std::nullopt,
-                   std::nullopt};
+                   std::nullopt,
+                   std::nullopt,
+                   {},
+                   name};
   if (root.has("tour_model")) {
     const YamlReader model = root["tour_model"];
     model.allow_only({"kappa", "lambda"});
@@ -114,8 +154,66 @@ ProfileFile parse_profile_file(const std::string& text, const std::string& name)
     if (calibration.has("speed")) file.speed = calibration["speed"].as_double(1e-12, 1e12);
     if (calibration.has("paper_form"))
       file.paper_form = read_path_profile(calibration["paper_form"]);
+    if (calibration.has("world")) {
+      const YamlReader world = calibration["world"];
+      world.expect_map();
+      if (world.has("width"))
+        file.domain.width = static_cast<int>(world["width"].as_int(1, 1 << 20));
+      if (world.has("height"))
+        file.domain.height = static_cast<int>(world["height"].as_int(1, 1 << 20));
+      if (world.has("obstacle_density"))
+        file.domain.density = world["obstacle_density"].as_double(0, 1);
+      if (world.has("map_hash")) file.domain.map_hash = world["map_hash"].as_string();
+    }
+    if (calibration.has("distance")) {
+      const YamlReader d = calibration["distance"];
+      file.domain.min_distance = d["min"].as_double(0, 1e12);
+      file.domain.max_distance = d["max"].as_double(0, 1e12);
+    }
+    if (calibration.has("motion")) {
+      const YamlReader m = calibration["motion"];
+      if (m.has("unplanned_speed_factor"))
+        file.domain.unplanned_speed_factor = m["unplanned_speed_factor"].as_double(0, 1);
+      if (m.has("wall_following_speed_factor"))
+        file.domain.wall_following_speed_factor = m["wall_following_speed_factor"].as_double(0, 1);
+    }
   }
+  if (root.has("spread")) file.spread = read_leg_spread(root["spread"]);
   return file;
+}
+
+scheduling::PathProfile ProfileFile::path_profile(double cost, double v,
+                                                  bool improved_order) const {
+  const scheduling::PathProfile& measured =
+      improved_order && improved_profile ? *improved_profile : profile;
+  const double cost_scale = cost / expansion_cost.value_or(cost);
+  const double time_scale = speed.value_or(v) / v;
+  std::vector<scheduling::Breakpoint> points;
+  for (const auto& p : measured.breakpoints())
+    points.push_back({p.x * cost_scale, p.y * time_scale});
+  scheduling::PathProfile rescaled = scheduling::PathProfile::piecewise(points);
+  if (measured.has_complete_at())
+    rescaled = rescaled.with_complete_at(measured.complete_at() * cost_scale);
+  return rescaled;
+}
+
+std::optional<scheduling::TourProfile> ProfileFile::tour_for(int locations,
+                                                             double exchange_cost) const {
+  if (kappa.empty() || lambda.empty() || !domain.width || !domain.height) return std::nullopt;
+  if (locations < kappa.front().first || locations > kappa.back().first) return std::nullopt;
+  const scheduling::TourProfile probe(1, lambda, 1);
+  if (!probe.calibrated_for(static_cast<std::size_t>(locations))) return std::nullopt;
+  double k = kappa.front().second;
+  for (std::size_t i = 0; i + 1 < kappa.size(); ++i)
+    if (kappa[i].first <= locations && locations <= kappa[i + 1].first) {
+      const double t = static_cast<double>(locations - kappa[i].first) /
+                       static_cast<double>(kappa[i + 1].first - kappa[i].first);
+      k = kappa[i].second + t * (kappa[i + 1].second - kappa[i].second);
+      break;
+    }
+  const double optimal =
+      k * std::sqrt(static_cast<double>(locations) * *domain.width * *domain.height);
+  return scheduling::TourProfile(optimal, lambda, exchange_cost);
 }
 
 ProfileFile load_profile_file(const std::string& path) {

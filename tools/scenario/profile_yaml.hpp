@@ -5,6 +5,8 @@
 //   profile: {breakpoints: [[0, 2.34], [0.5, 1.96], [17, 1.05]]}  # general convex form
 //   profile: {breakpoints: [...], complete_at: 0.94}  # + mean cost of a complete plan
 //   profile: {file: profiles/standard.yaml}                      # a profile file
+//   profile: auto              # calibrated for this scenario's kind of world, cached
+//   tour_profile: {file: profiles/standard.yaml}                 # its tour model
 //   tour_profile: {optimal_length: 15.0, lambda: 0.29, exchange_time: 0.2}
 //   tour_profile: {optimal_length: 15.0, lambda: [[10, 0.4], [30, 0.2]], exchange_time: 0.2}
 //
@@ -19,6 +21,7 @@
 
 #include "scheduling/path_profile.hpp"
 #include "scheduling/tour_profile.hpp"
+#include "tools/scenario/leg_spread.hpp"
 #include "tools/scenario/yaml_reader.hpp"
 
 namespace courier {
@@ -43,6 +46,27 @@ struct ProfileFile {
   // `improved_profile`: the same calibration with the legs in 2-opt's
   // improved order, for the legs driven after tour improvement.
   std::optional<scheduling::PathProfile> improved_profile;
+  // `spread`: single legs around the profile, for prediction intervals.
+  std::optional<LegSpread> spread;
+  // From `calibration`: what it was measured on (its domain of validity).
+  struct Domain {
+    std::optional<int> width, height;
+    std::optional<double> density;
+    std::string map_hash;  // empty: random worlds
+    std::optional<double> min_distance, max_distance;
+    std::optional<double> unplanned_speed_factor, wall_following_speed_factor;
+  } domain;
+  std::string name;  // the file it was read from, for messages
+
+  // The tour profile of its tour model for `locations` locations (start
+  // included): D* = kappa(n) sqrt(n W H) on its world, lambda(n), t0 =
+  // exchange_cost. Null when it has no tour model or does not cover n.
+  std::optional<scheduling::TourProfile> tour_for(int locations, double exchange_cost) const;
+  // Its path profile (the improved-order one when asked and present)
+  // rescaled to another expansion cost and speed: deliberation per cell
+  // scales with the cost of an expansion, travel per cell with 1/v.
+  scheduling::PathProfile path_profile(double expansion_cost, double speed,
+                                       bool improved_order) const;
 };
 ProfileFile load_profile_file(const std::string& path);
 ProfileFile parse_profile_file(const std::string& text, const std::string& name);

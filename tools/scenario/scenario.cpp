@@ -5,6 +5,7 @@
 
 #include "scheduling/scheduler.hpp"
 #include "sim/path_planner.hpp"
+#include "sim/path_planner.hpp"
 #include "sim/rng.hpp"
 #include "sim/world_generator.hpp"
 #include "tools/scenario/map_files.hpp"
@@ -13,6 +14,13 @@
 
 namespace courier {
 namespace {
+
+// A file name relative to the scenario's folder.
+std::string resolve_against(const std::string& name, const std::string& scenario_file) {
+  std::filesystem::path path = name;
+  if (path.is_relative()) path = std::filesystem::path(scenario_file).parent_path() / path;
+  return path.lexically_normal().string();
+}
 
 constexpr long long kMaxSide = kMaxGridSide;
 constexpr long long kMaxCells = static_cast<long long>(kMaxGridCells);
@@ -78,6 +86,13 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
       planner.fail("unknown path planner '" + s.planner +
                    "' (expected one of: " + path_planner_list() + ")");
   }
+  if (root.has("planner")) {
+    const YamlReader planner = root["planner"];
+    s.planner = planner.as_string();
+    if (find_path_planner(s.planner) == nullptr)
+      planner.fail("unknown path planner '" + s.planner +
+                   "' (expected one of: " + path_planner_list() + ")");
+  }
   if (root.has("planning")) {
     const YamlReader planning = root["planning"];
     planning.allow_only({"expansion_cost", "exchange_cost", "carry_over"});
@@ -104,8 +119,28 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     factor("unplanned_speed_factor", s.motion.unplanned_speed_factor);
     factor("wall_following_speed_factor", s.motion.wall_following_speed_factor);
   }
-  if (root.has("profile")) s.profile = read_path_profile(root["profile"]);
-  if (root.has("tour_profile")) {
+  if (root.has("profile")) {
+    const YamlReader profile = root["profile"];
+    if (profile.is_scalar() && profile.as_string() == "auto") {
+      s.auto_profile = true;
+    } else if (profile.is_map() && profile.has("file")) {
+      profile.allow_only({"file"});
+      s.profile_file = std::make_shared<const ProfileFile>(
+          load_profile_file(resolve_against(profile["file"].as_string(), file)));
+      s.profile = s.profile_file->profile;
+    } else {
+      s.profile = read_path_profile(profile);
+    }
+  }
+  if (root.has("tour_profile") && root["tour_profile"].is_map() &&
+      root["tour_profile"].has("file")) {
+    const YamlReader tour = root["tour_profile"];
+    tour.allow_only({"file"});
+    s.tour_file = std::make_shared<const ProfileFile>(
+        load_profile_file(resolve_against(tour["file"].as_string(), file)));
+    if (s.tour_file->kappa.empty() || s.tour_file->lambda.empty() || !s.tour_file->domain.width)
+      tour["file"].fail("the profile file has no tour_model (kappa, lambda) with its world size");
+  } else if (root.has("tour_profile")) {
     s.tour_profile = read_tour_profile(root["tour_profile"]);
     // One t0: the tour profile's exchange_time is the cost of an exchange.
     if (root.has("planning") && root["planning"].has("exchange_cost") &&

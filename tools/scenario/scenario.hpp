@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "sim/grid.hpp"
 #include "sim/motion_model.hpp"
 #include "sim/world.hpp"
+#include "tools/scenario/profile_yaml.hpp"
 
 namespace courier {
 
@@ -64,6 +66,14 @@ struct Scenario {
   // Absent: the calibrated default (grid scenarios) or an error (abstract).
   std::optional<scheduling::PathProfile> profile;
   std::optional<scheduling::TourProfile> tour_profile;
+  // `profile: auto`: calibrated for this scenario's kind of world; resolved
+  // into profile_file before planning (tools/experiments/auto_profile.hpp).
+  bool auto_profile = false;
+  // The profile file behind `profile` (`profile: {file: F}` or auto): both
+  // leg orders, the tour model, the spread of legs, its domain.
+  std::shared_ptr<const ProfileFile> profile_file;
+  // `tour_profile: {file: F}`: the tour model of a profile file.
+  std::shared_ptr<const ProfileFile> tour_file;
 
   bool abstract() const { return !world.has_value(); }
 };

@@ -1,0 +1,1 @@
+courier_test(auto_profile_test courier::experiments)

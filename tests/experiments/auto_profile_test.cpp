@@ -1,0 +1,141 @@
+// profile: auto and its cache: keys change when any input changes and not
+// otherwise; a corrupt or truncated entry is rebuilt, never trusted; an auto
+// run equals a run with the profile file calibrate --scenario writes.
+#include "tools/experiments/auto_profile.hpp"
+
+#include <doctest/doctest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "tools/io/file_cache.hpp"
+#include "tools/io/text_file.hpp"
+#include "tools/scenario/scenario.hpp"
+
+namespace {
+
+using namespace courier;
+namespace fs = std::filesystem;
+
+struct TempDir {
+  fs::path path = fs::temp_directory_path() / ("courier_auto_test_" + std::to_string(::getpid()) +
+                                               "_" + std::to_string(std::random_device{}()));
+  TempDir() { fs::create_directories(path); }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+Scenario scenario(const std::string& yaml) { return parse_scenario(yaml, "test.yaml"); }
+
+std::string key_of(const std::string& yaml) {
+  return auto_profile_key(scenario_calibration_setup(scenario(yaml), kAutoLegs, kAutoTourTrials));
+}
+
+const std::string kBase =
+    "world: {width: 24, height: 20, obstacle_density: 0.2}\ndeliveries: 5\nseed: 3\n";
+
+}  // namespace
+
+TEST_CASE("the cache key changes with every input the calibration depends on, and only then") {
+  const std::string base = key_of(kBase);
+  // Not an input of the calibration: the scenario's own seed and scheduler.
+  CHECK(key_of("world: {width: 24, height: 20, obstacle_density: 0.2}\ndeliveries: 5\nseed: 9\n"
+               "scheduler: pr2\n") == base);
+  // Inputs: size, density, motion, speed, expansion cost, deliveries per world.
+  for (const std::string other : {
+           "world: {width: 25, height: 20, obstacle_density: 0.2}\ndeliveries: 5\n",
+           "world: {width: 24, height: 21, obstacle_density: 0.2}\ndeliveries: 5\n",
+           "world: {width: 24, height: 20, obstacle_density: 0.25}\ndeliveries: 5\n",
+           "world: {width: 24, height: 20, obstacle_density: 0.2}\ndeliveries: 5\n"
+           "motion: {unplanned_speed_factor: 0.2}\n",
+           "world: {width: 24, height: 20, obstacle_density: 0.2}\ndeliveries: 5\n"
+           "robot: {speed: 2}\n",
+           "world: {width: 24, height: 20, obstacle_density: 0.2}\ndeliveries: 5\n"
+           "planning: {expansion_cost: 0.2}\n",
+           "world: {width: 24, height: 20, obstacle_density: 0.2}\ndeliveries: 20\n",
+       }) {
+    INFO(other);
+    CHECK(key_of(other) != base);
+  }
+  // A map's bytes, not its name.
+  TempDir dir;
+  const std::string map = "type octile\nheight 3\nwidth 4\nmap\n....\n.@..\n....\n";
+  for (const char* name : {"a.map", "b.map"}) std::ofstream(dir.path / name) << map;
+  std::ofstream(dir.path / "c.map") << "type octile\nheight 3\nwidth 4\nmap\n....\n..@.\n....\n";
+  auto map_key = [&](const char* name) {
+    const fs::path file = dir.path / "s.yaml";
+    std::ofstream(file) << "world: {map: " << name << "}\ndeliveries: 2\n";
+    return auto_profile_key(
+        scenario_calibration_setup(load_scenario(file.string()), kAutoLegs, kAutoTourTrials));
+  };
+  CHECK(map_key("a.map") == map_key("b.map"));
+  CHECK(map_key("a.map") != map_key("c.map"));
+}
+
+TEST_CASE("a cache entry is returned only whole and for its own key") {
+  TempDir dir;
+  const FileCache cache(dir.path / "cache");
+  CHECK_FALSE(cache.get("k1"));
+  cache.put("k1", "content one\n");
+  REQUIRE(cache.get("k1"));
+  CHECK(*cache.get("k1") == "content one\n");
+  CHECK_FALSE(cache.get("k2"));
+  const fs::path entry = cache.entry_path("k1");
+  const std::string whole = read_text_file(entry.string(), "entry", 1 << 20);
+  SUBCASE("truncated") {
+    std::ofstream(entry, std::ios::trunc) << whole.substr(0, whole.size() - 3);
+    CHECK_FALSE(cache.get("k1"));
+  }
+  SUBCASE("corrupted content") {
+    std::string bad = whole;
+    bad[bad.size() - 3] = 'X';
+    std::ofstream(entry, std::ios::trunc) << bad;
+    CHECK_FALSE(cache.get("k1"));
+  }
+  SUBCASE("another key's entry under this name") {
+    fs::copy_file(entry, cache.entry_path("k2"));
+    CHECK_FALSE(cache.get("k2"));
+  }
+  SUBCASE("garbage") {
+    std::ofstream(entry, std::ios::trunc) << "not a cache entry";
+    CHECK_FALSE(cache.get("k1"));
+  }
+}
+
+TEST_CASE("profile: auto calibrates once, caches, rebuilds a corrupt entry, and equals calibrate") {
+  TempDir dir;
+  const FileCache cache(dir.path / "cache");
+  Scenario s = scenario(kBase);
+  CHECK(uses_auto_profile(s));  // 24 x 20 is not the built-in profile's world
+  resolve_profile(s, cache);
+  REQUIRE(s.profile_file);
+  const CalibrationSetup setup = scenario_calibration_setup(s, kAutoLegs, kAutoTourTrials);
+  const fs::path entry = cache.entry_path(auto_profile_key(setup));
+  REQUIRE(fs::exists(entry));
+  const auto first = s.profile_file->profile.breakpoints();
+  REQUIRE(s.profile_file->spread);
+  // The same bytes as calibrating directly.
+  std::vector<std::string> records;
+  for (std::size_t u = 0; u < calibration_units(setup); ++u)
+    records.push_back(measure_calibration_unit(setup, u));
+  const std::string direct = profile_file_text(setup, reduce_calibration(setup, records));
+  CHECK(*cache.get(auto_profile_key(setup)) == direct);
+  // A truncated entry is rebuilt to the same bytes.
+  const std::string whole = read_text_file(entry.string(), "entry", 1 << 24);
+  std::ofstream(entry, std::ios::trunc) << whole.substr(0, whole.size() / 2);
+  Scenario again = scenario(kBase);
+  resolve_profile(again, cache);
+  CHECK(read_text_file(entry.string(), "entry", 1 << 24) == whole);
+  CHECK(again.profile_file->profile.breakpoints().size() == first.size());
+  // The standard world keeps the built-in profile.
+  Scenario standard = scenario("world: {width: 64, height: 64}\ndeliveries: 12\n");
+  CHECK_FALSE(uses_auto_profile(standard));
+  resolve_profile(standard, cache);
+  CHECK_FALSE(standard.profile_file);
+}

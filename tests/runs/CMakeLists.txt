@@ -1,0 +1,1 @@
+courier_test(prediction_interval_test courier::runs)

@@ -1,0 +1,99 @@
+// Prediction intervals on synthetic spreads where the truth is known: when
+// legs really vary as the spread says, the central 90% interval covers about
+// 90% of completions; with no spread it collapses onto the prediction.
+#include "tools/runs/prediction_interval.hpp"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+
+#include "scheduling/scheduler.hpp"
+#include "sim/rng.hpp"
+
+namespace {
+
+using namespace courier;
+
+// Legs whose travel multipliers are evenly spread over [lo, hi] at every
+// budget, and whose plans never complete early (the allotment is all used).
+LegSpread uniform_spread(double lo, double hi) {
+  LegSpread s;
+  s.class_bounds = {20};
+  s.budgets = {0, 1, 4};
+  std::vector<LegSpread::Leg> legs;
+  const int n = 1000;
+  for (int i = 0; i < n; ++i) {
+    const double m = lo + (hi - lo) * (i + 0.5) / n;
+    legs.push_back({1e9, {m, m, m}});
+  }
+  s.legs.assign(2, legs);
+  return s;
+}
+
+// The completion of `schedule` when leg i's travel is scaled by m[i] (the
+// same timeline rules as the interval: wait for planning, then drive).
+double completion(const scheduling::Schedule& schedule, const std::vector<double>& m) {
+  std::vector<double> planned(schedule.legs.size(), 0.0);
+  for (const auto& slice : schedule.processor)
+    if (slice.kind == scheduling::SliceKind::path)
+      planned[slice.leg] = std::max(planned[slice.leg], slice.end);
+  double arrival = 0;
+  for (std::size_t i = 0; i < schedule.legs.size(); ++i) {
+    const auto& leg = schedule.legs[i];
+    const double begin = std::max(i == 0 ? leg.begin : arrival, planned[i]);
+    arrival = begin + (leg.end - leg.begin) * m[i];
+  }
+  return arrival;
+}
+
+}  // namespace
+
+TEST_CASE("the 90% interval covers about 90% of completions drawn from the true spread") {
+  const auto profile = scheduling::PathProfile::paper(1, 3, 0.5, 1);
+  const std::vector<double> legs{12, 30, 7, 25, 40, 9, 18, 33};
+  const scheduling::Schedule schedule =
+      scheduling::make_schedule("pr1", profile, legs, std::nullopt);
+  const LegSpread spread = uniform_spread(0.6, 1.8);
+  const auto interval = prediction_interval(schedule, &spread, 0.25);
+  REQUIRE(interval);
+  CHECK((*interval)[0] < (*interval)[1]);
+  Rng truth(987654321);  // another stream than the interval's
+  int covered = 0;
+  const int n = 4000;
+  for (int t = 0; t < n; ++t) {
+    std::vector<double> m;
+    for (std::size_t i = 0; i < legs.size(); ++i) m.push_back(0.6 + 1.2 * truth.uniform());
+    const double c = completion(schedule, m);
+    covered += (*interval)[0] <= c && c <= (*interval)[1] ? 1 : 0;
+  }
+  const double coverage = static_cast<double>(covered) / n;
+  CHECK(coverage > 0.87);
+  CHECK(coverage < 0.93);
+}
+
+TEST_CASE("a spread of exactly 1 gives the prediction itself; none gives no interval") {
+  const auto profile = scheduling::PathProfile::paper(1, 3, 0.5, 1);
+  const std::vector<double> legs{10, 4, 7};
+  const scheduling::Schedule schedule =
+      scheduling::make_schedule("pr1", profile, legs, std::nullopt);
+  const LegSpread exact = uniform_spread(1, 1);
+  const auto interval = prediction_interval(schedule, &exact, 0.25);
+  REQUIRE(interval);
+  CHECK((*interval)[0] == doctest::Approx(schedule.predicted_completion));
+  CHECK((*interval)[1] == doctest::Approx(schedule.predicted_completion));
+  // Plans that complete at once: the robot leaves earlier than scheduled.
+  LegSpread quick = exact;
+  for (auto& cls : quick.legs)
+    for (auto& leg : cls) leg.complete = 0;
+  const auto early = prediction_interval(schedule, &quick, 0.25);
+  REQUIRE(early);
+  CHECK((*early)[1] < schedule.predicted_completion);
+  CHECK_FALSE(prediction_interval(schedule, nullptr, 0.25));
+  // Wider spread, wider interval, and the same bytes every time.
+  const LegSpread wide = uniform_spread(0.5, 2.5);
+  const auto a = prediction_interval(schedule, &wide, 0.25);
+  const auto b = prediction_interval(schedule, &wide, 0.25);
+  REQUIRE(a);
+  CHECK(*a == *b);
+  CHECK((*a)[1] - (*a)[0] > 0.5 * schedule.predicted_completion);
+}

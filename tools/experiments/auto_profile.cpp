@@ -1,0 +1,96 @@
+#include "tools/experiments/auto_profile.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "tools/experiments/batch.hpp"
+#include "tools/io/log.hpp"
+#include "tools/scenario/default_profile.hpp"
+
+namespace courier {
+namespace {
+
+// Bumped whenever calibration computes something different for the same inputs.
+constexpr const char* kCalibrationVersion = "courier calibration 2";
+
+// One warning per mismatch between a profile file's domain and the scenario.
+void warn_outside_domain(const Scenario& s) {
+  const ProfileFile& f = *s.profile_file;
+  const ProfileFile::Domain& d = f.domain;
+  const WorldSpec& w = *s.world;
+  std::string why;
+  if (!d.map_hash.empty() && w.map_file.empty())
+    why = "it was measured on a map, the scenario has a random world";
+  else if (d.map_hash.empty() && !w.map_file.empty())
+    why = "it was measured on random worlds, the scenario uses the map " + w.map_file;
+  else if (w.map_file.empty() &&
+           ((d.width && *d.width != w.width) || (d.height && *d.height != w.height)))
+    why = fmt::format("it was measured on {} x {} worlds, the scenario's is {} x {}",
+                      d.width.value_or(0), d.height.value_or(0), w.width, w.height);
+  else if (w.map_file.empty() && d.density && *d.density != w.obstacle_density)
+    why = fmt::format("it was measured at obstacle density {}, the scenario's is {}", *d.density,
+                      w.obstacle_density);
+  else if ((d.unplanned_speed_factor &&
+            *d.unplanned_speed_factor != s.motion.unplanned_speed_factor) ||
+           (d.wall_following_speed_factor &&
+            *d.wall_following_speed_factor != s.motion.wall_following_speed_factor))
+    why = "it was measured with another motion model";
+  if (!why.empty())
+    log_warn("{}: profile {} used outside what it was measured on: {}", s.file, f.name, why);
+}
+
+}  // namespace
+
+bool uses_auto_profile(const Scenario& s) {
+  if (s.auto_profile) return true;
+  return !s.abstract() && !s.profile && !s.profile_file && !measured_by_default_profile(s);
+}
+
+std::string auto_profile_key(const CalibrationSetup& setup) {
+  return fmt::format("{}\n{}\nexpansion_cost={}", kCalibrationVersion,
+                     calibration_fingerprint(setup), setup.expansion_cost);
+}
+
+void resolve_profile(Scenario& s, const FileCache& cache) {
+  if (s.profile_file && !s.auto_profile) {
+    if (!s.abstract()) warn_outside_domain(s);
+    return;
+  }
+  if (!uses_auto_profile(s) || s.profile_file) return;
+  if (s.abstract())
+    throw InputError(s.file, 0, 0,
+                     "`profile: auto` needs a grid scenario (a world to calibrate on)");
+  // The scenario's own world first: its errors (blocked or unreachable
+  // cells, too few free cells) are the scenario's, not the calibration's.
+  (void)build_world(s);
+  const CalibrationSetup setup = scenario_calibration_setup(s, kAutoLegs, kAutoTourTrials);
+  const std::string key = auto_profile_key(setup);
+  std::optional<std::string> text = cache.get(key);
+  if (!text) {
+    log_info("{}: calibrating profiles for this kind of world ({} legs; cached in {})", s.file,
+             kAutoLegs, cache.folder().string());
+    BatchOptions batch;
+    batch.fingerprint = calibration_fingerprint(setup);
+    const std::vector<std::string> records = run_batch(
+        calibration_units(setup),
+        [&setup](std::size_t u) { return measure_calibration_unit(setup, u); }, batch);
+    try {
+      text = profile_file_text(setup, reduce_calibration(setup, records));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(s.file, 0, 0,
+                       std::string("the profile calibrated for this world, robot speed and "
+                                   "planning costs is not valid (") +
+                           e.what() + "): check the scenario's magnitudes",
+                       InputError::Kind::value);
+    }
+    cache.put(key, *text);
+  }
+  s.profile_file = std::make_shared<const ProfileFile>(
+      parse_profile_file(*text, cache.entry_path(key).string()));
+  s.auto_profile = true;
+}
+
+void resolve_profile(Scenario& s) { resolve_profile(s, FileCache::from_environment()); }
+
+}  // namespace courier

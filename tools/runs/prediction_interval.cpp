@@ -1,0 +1,73 @@
+#include "tools/runs/prediction_interval.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "scheduling/scheduler.hpp"
+#include "sim/rng.hpp"
+
+namespace courier {
+
+std::optional<std::array<double, 2>> prediction_interval(const scheduling::Schedule& schedule,
+                                                         const LegSpread* spread,
+                                                         double expansion_cost) {
+  if (spread == nullptr || spread->empty() || schedule.legs.empty()) return std::nullopt;
+  const scheduling::SchedulerTraits* traits = scheduling::find_scheduler(schedule.scheduler);
+  const bool on_arrival = traits != nullptr && traits->departs_after_arrival;
+  const bool everything_first = traits != nullptr && traits->plans_everything_first;
+  const std::size_t k = schedule.legs.size();
+  // Path planning starts where the schedule's first path slice does (after
+  // tour improvement, or a Pr-III prefix's own planning).
+  double planning_start = schedule.legs[0].begin;
+  for (const scheduling::Slice& slice : schedule.processor)
+    if (slice.kind == scheduling::SliceKind::path) {
+      planning_start = slice.start;
+      break;
+    }
+  const double fully_planned = spread->budgets.back();
+  Rng rng(0x1b7e4a9d2c3f5e61ULL);
+  std::vector<double> completion;
+  completion.reserve(kIntervalDraws);
+  std::vector<double> slice_end(k), travel_of(k);
+  for (int draw = 0; draw < kIntervalDraws; ++draw) {
+    // Draw each leg from its class: how much planning it needs, and its
+    // travel given what it gets (work-conserving: a leg's slice ends when
+    // its path is complete, and the next starts at once).
+    double processor = planning_start;
+    for (std::size_t i = 0; i < k; ++i) {
+      const scheduling::LegPlan& leg = schedule.legs[i];
+      const LegSpread::Leg& measured = spread->draw(leg.distance, rng.uniform());
+      const double need = measured.complete * expansion_cost * leg.distance;
+      const double allotted = leg.until_complete ? need : leg.deliberation;
+      const double used = std::min(allotted, need);
+      const double per_cell = leg.distance > 0 ? allotted / expansion_cost / leg.distance : 0;
+      const double e = used >= need ? fully_planned : per_cell;
+      travel_of[i] = (leg.end - leg.begin) * spread->travel_at(measured, e);
+      if (leg.until_complete)
+        travel_of[i] = (leg.end - leg.begin) * spread->travel_at(measured, fully_planned);
+      slice_end[i] = processor + used;
+      if (!on_arrival) processor = slice_end[i];
+    }
+    double arrival = 0;
+    for (std::size_t i = 0; i < k; ++i) {
+      const scheduling::LegPlan& leg = schedule.legs[i];
+      double ready = slice_end[i];
+      if (on_arrival) ready = arrival + (slice_end[i] - planning_start);
+      if (everything_first && i == 0) ready = slice_end[k - 1];
+      const double begin = std::max(i == 0 ? std::min(leg.begin, ready) : arrival, ready);
+      arrival = begin + travel_of[i];
+    }
+    completion.push_back(arrival);
+  }
+  std::sort(completion.begin(), completion.end());
+  auto quantile = [&](double q) {
+    const double at = q * static_cast<double>(completion.size() - 1);
+    const auto lo = static_cast<std::size_t>(at);
+    const std::size_t hi = std::min(lo + 1, completion.size() - 1);
+    return completion[lo] + (at - static_cast<double>(lo)) * (completion[hi] - completion[lo]);
+  };
+  return std::array<double, 2>{quantile(0.05), quantile(0.95)};
+}
+
+}  // namespace courier

@@ -1,0 +1,29 @@
+// The central 90% interval of a schedule's completion time.
+//
+// The schedule predicts each leg's expected travel; single legs spread
+// around it as calibration measured (tools/scenario/leg_spread.hpp). The
+// interval resamples that spread: each of kDraws draws gives every leg a
+// travel of (predicted travel) x (a multiplier drawn for its length and its
+// deliberation per cell), replays the schedule's timeline (a leg starts when
+// the robot has arrived and its planning has ended; greedy plans only on
+// arrival), and takes the 5% and 95% quantiles of the completions. The draws
+// come from a fixed seed, so the interval is the same bytes on every run.
+#pragma once
+
+#include <array>
+#include <optional>
+
+#include "scheduling/schedule.hpp"
+#include "tools/scenario/leg_spread.hpp"
+
+namespace courier {
+
+inline constexpr int kIntervalDraws = 2000;
+
+// `expansion_cost` converts deliberation seconds to expansions (the spread's
+// budgets). Null spread or an empty schedule: no interval.
+std::optional<std::array<double, 2>> prediction_interval(const scheduling::Schedule& schedule,
+                                                         const LegSpread* spread,
+                                                         double expansion_cost);
+
+}  // namespace courier

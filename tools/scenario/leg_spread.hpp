@@ -1,0 +1,37 @@
+// The spread of single legs around the pooled path profile, as calibration
+// measured it: what a prediction interval resamples.
+//
+// The profile predicts a leg's expected travel; a real leg deviates (A*'s
+// expansions per cell are heavy-tailed, so a path may be complete long
+// before its allotment ends or far from complete when it ends; the fallback
+// may wall-follow). For each class of leg length d (upper bounds chosen from
+// the data: tertiles), `legs` keeps a sample of measured legs, each with the
+// expansions per cell its complete plan took and, at each calibration budget
+// e (expansions per cell), its travel over the pooled expected travel for its
+// d. Resampling whole legs keeps the two together. Stored in profile files as
+// `spread` (tools/scenario/profile_yaml.hpp).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace courier {
+
+struct LegSpread {
+  struct Leg {
+    double complete = 0;         // expansions per cell of its complete plan
+    std::vector<double> travel;  // per budget: travel / (d * pooled travel per cell)
+  };
+  std::vector<double> class_bounds;    // increasing upper bounds of d; the last class is open
+  std::vector<double> budgets;         // expansions per cell, increasing
+  std::vector<std::vector<Leg>> legs;  // [class] sampled legs
+
+  bool empty() const { return budgets.empty() || legs.empty(); }
+  std::size_t class_of(double d) const;
+  // A measured leg of d's class, for a uniform draw u in [0, 1).
+  const Leg& draw(double d, double u) const;
+  // A leg's travel multiplier at e expansions per cell, between budgets.
+  double travel_at(const Leg& leg, double e) const;
+};
+
+}  // namespace courier

@@ -12,7 +12,7 @@ namespace courier {
 namespace {
 
 // Bumped whenever calibration computes something different for the same inputs.
-constexpr const char* kCalibrationVersion = "courier calibration 2";
+constexpr const char* kCalibrationVersion = "courier calibration 3";
 
 // One warning per mismatch between a profile file's domain and the scenario.
 void warn_outside_domain(const Scenario& s) {
@@ -67,6 +67,14 @@ void resolve_profile(Scenario& s, const FileCache& cache) {
   const CalibrationSetup setup = scenario_calibration_setup(s, kAutoLegs, kAutoTourTrials);
   const std::string key = auto_profile_key(setup);
   std::optional<std::string> text = cache.get(key);
+  // An entry that does not parse (written by another version) is rebuilt.
+  if (text) {
+    try {
+      (void)parse_profile_file(*text, cache.entry_path(key).string());
+    } catch (const InputError&) {
+      text.reset();
+    }
+  }
   if (!text) {
     log_info("{}: calibrating profiles for this kind of world ({} legs; cached in {})", s.file,
              kAutoLegs, cache.folder().string());

@@ -30,7 +30,8 @@ std::optional<Suffix> suffix_at(const PathProfile& profile, std::span<const doub
   const std::size_t k = legs.size();
   const std::size_t rest = k - i;
   const std::size_t n = rest + 1;
-  if (rest < 2 || !tour.calibrated_for(n)) return std::nullopt;  // nothing to reorder, or uncalibrated
+  if (rest < 2 || !tour.calibrated_for(n))
+    return std::nullopt;  // nothing to reorder, or uncalibrated
   Suffix s{};
   for (double d : legs.subspan(i)) s.d_s += d;
   s.d_star = tour.optimal_length_for(n, k + 1);
@@ -116,7 +117,7 @@ Pr3Choice pr3_choice(const PathProfile& profile, const PathProfile& given_order,
 
   // i = k: Pr-I of the whole given tour. Later options must be strictly better.
   Pr3Choice best{k, 0, sched1_outcome(given_order, legs).completion};
-  double unplanned = 0;    // W0 of the prefix legs 1..i
+  double unplanned = 0;     // W0 of the prefix legs 1..i
   std::uint64_t guess = 1;  // the previous prefix's best m
   for (std::size_t i = 0; i < k; unplanned += given_order.unplanned_travel(legs[i]), ++i) {
     const std::optional<Suffix> suffix = suffix_at(profile, legs, tour, i);
@@ -127,8 +128,8 @@ Pr3Choice pr3_choice(const PathProfile& profile, const PathProfile& given_order,
     auto value = [&](std::uint64_t m) {
       const auto [at, fresh] = known.try_emplace(m, 0.0);
       if (fresh)
-        at->second = prefix_value(given_order, prefix, static_cast<double>(m) * t0) +
-                     s.alpha * s.length(m);
+        at->second =
+            prefix_value(given_order, prefix, static_cast<double>(m) * t0) + s.alpha * s.length(m);
       return at->second;
     };
     // value(m) is convex (F_i convex in w, G convex): the least m whose next

@@ -47,20 +47,21 @@ constexpr auto kImproved = ProfileVariant::improved_order;
 // hold std::functions), so registration from static initialisers is safe.
 const std::vector<SchedulerTraits>& builtin() {
   static const std::vector<SchedulerTraits> table{
-    {SchedulerId::none, "none", "no path planning: the fallback navigator drives every leg", true,
-     false, false, false, false, kGiven, make_none},
-    {SchedulerId::plan_first, "plan-first",
-     "plan every path to completion, then drive (planning pipelined before departure)", true, true,
-     false, true, false, kGiven, make_plan_first},
-    {SchedulerId::greedy, "greedy",
-     "plan each leg's path to completion on arrival at its start, then drive it", true, true, true,
-     false, false, kGiven, make_greedy},
-    {SchedulerId::pr1, "pr1", "Sched-1: optimal deliberation for the fixed tour (Pr-I)", false,
-     false, false, false, false, kGiven, make_pr1},
-    {SchedulerId::pr2, "pr2", "Sched-2: improve the tour with 2-opt first, then Sched-1 (Pr-II)",
-     false, false, false, false, true, kImproved, make_pr2},
-    {SchedulerId::pr3, "pr3", "Pr-III: plan a prefix first, improve the rest of the tour meanwhile",
-     false, false, false, false, true, kImproved, make_pr3, make_pr3_given_order},
+      {SchedulerId::none, "none", "no path planning: the fallback navigator drives every leg", true,
+       false, false, false, false, kGiven, make_none},
+      {SchedulerId::plan_first, "plan-first",
+       "plan every path to completion, then drive (planning pipelined before departure)", true,
+       true, false, true, false, kGiven, make_plan_first},
+      {SchedulerId::greedy, "greedy",
+       "plan each leg's path to completion on arrival at its start, then drive it", true, true,
+       true, false, false, kGiven, make_greedy},
+      {SchedulerId::pr1, "pr1", "Sched-1: optimal deliberation for the fixed tour (Pr-I)", false,
+       false, false, false, false, kGiven, make_pr1},
+      {SchedulerId::pr2, "pr2", "Sched-2: improve the tour with 2-opt first, then Sched-1 (Pr-II)",
+       false, false, false, false, true, kImproved, make_pr2},
+      {SchedulerId::pr3, "pr3",
+       "Pr-III: plan a prefix first, improve the rest of the tour meanwhile", false, false, false,
+       false, true, kImproved, make_pr3, make_pr3_given_order},
   };
   return table;
 }
@@ -87,8 +88,8 @@ constexpr int kFirstRegisteredId = 1000;
 bool valid_name(std::string_view name) {
   if (name.empty()) return false;
   for (const char c : name)
-    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-          c == '-' || c == '_' || c == '.'))
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
+          c == '_' || c == '.'))
       return false;
   return true;
 }
@@ -147,7 +148,8 @@ SchedulerId register_scheduler(const SchedulerTraits& traits) {
   Registered& row = r.rows.emplace_back(Registered{name, std::string(traits.help), traits});
   row.traits.name = row.name;
   row.traits.help = row.help;
-  row.traits.id = static_cast<SchedulerId>(kFirstRegisteredId + static_cast<int>(r.rows.size()) - 1);
+  row.traits.id =
+      static_cast<SchedulerId>(kFirstRegisteredId + static_cast<int>(r.rows.size()) - 1);
   return row.traits.id;
 }
 

@@ -35,8 +35,9 @@ enum class ProfileVariant {
 
 // `tour` is set whenever the row needs_tour_profile. May throw
 // std::invalid_argument for legs or profiles it cannot schedule.
-using ScheduleFunction = std::function<Schedule(
-    const PathProfile& profile, std::span<const double> legs, const std::optional<TourProfile>& tour)>;
+using ScheduleFunction =
+    std::function<Schedule(const PathProfile& profile, std::span<const double> legs,
+                           const std::optional<TourProfile>& tour)>;
 // The same with the profile of legs in the given order as well.
 using GivenOrderScheduleFunction =
     std::function<Schedule(const PathProfile& profile, const PathProfile& given_order,

@@ -72,8 +72,8 @@ TourProfile TourProfile::with_optimal_lengths(std::vector<OptimalLengthPoint> ta
 
 bool TourProfile::calibrated_for(std::size_t n) const {
   const bool lambda = table_.empty() || (n >= table_.front().n && n <= table_.back().n);
-  const bool optimal = optimal_table_.empty() ||
-                       (n >= optimal_table_.front().n && n <= optimal_table_.back().n);
+  const bool optimal =
+      optimal_table_.empty() || (n >= optimal_table_.front().n && n <= optimal_table_.back().n);
   return lambda && optimal;
 }
 

@@ -44,7 +44,6 @@
 #include "sim/motion_model.hpp"
 #include "sim/navigator.hpp"
 #include "sim/path_planner.hpp"
-#include "sim/path_planner.hpp"
 #include "sim/simulation.hpp"
 #include "sim/world.hpp"
 

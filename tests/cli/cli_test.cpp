@@ -352,8 +352,9 @@ TEST_CASE("--log-level debug logs every kernel event on stderr and leaves --json
   REQUIRE(plain.status == 0);
   CHECK(plain.err.empty());  // warn, the default, has nothing to say about the default scenario
   const auto events = nlohmann::json::parse(plain.out)["simulation"]["events"].get<std::size_t>();
-  for (const auto& args : {std::vector<std::string>{"--log-level", "debug", "run", kDefault, "--json"},
-                           std::vector<std::string>{"run", kDefault, "--json", "--log-level", "debug"}}) {
+  for (const auto& args :
+       {std::vector<std::string>{"--log-level", "debug", "run", kDefault, "--json"},
+        std::vector<std::string>{"run", kDefault, "--json", "--log-level", "debug"}}) {
     const Result debug = run_courier(args);
     REQUIRE(debug.status == 0);
     CHECK(debug.out == plain.out);
@@ -384,10 +385,9 @@ TEST_CASE("COURIER_LOG_LEVEL chooses the level when --log-level is not given; ba
 }
 
 TEST_CASE("calibrate warns on stderr below 2,000 legs, and --log-level error silences it") {
-  const std::vector<std::string> small{"calibrate",       "--legs",          "100",
-                                       "--tour-trials",   "2",               "--min-locations",
-                                       "4",               "--max-locations", "5",
-                                       "--threads",       "1"};
+  const std::vector<std::string> small{"calibrate", "--legs",          "100", "--tour-trials",
+                                       "2",         "--min-locations", "4",   "--max-locations",
+                                       "5",         "--threads",       "1"};
   const Result r = run_courier(small);
   REQUIRE(r.status == 0);
   CHECK(r.err.find("courier: warning: ") != std::string::npos);
@@ -459,7 +459,8 @@ TEST_CASE("a mistyped subcommand or option is refused with the nearest name") {
   CHECK(far.err.find("expected one of: ") != std::string::npos);
 }
 
-TEST_CASE("compare SCENARIO runs the documented 20 trials; one trial gives no interval or verdict") {
+TEST_CASE(
+    "compare SCENARIO runs the documented 20 trials; one trial gives no interval or verdict") {
   const Result r = run_courier({"compare", kDefault, "--schedulers", "none,pr1", "--threads", "1"});
   REQUIRE(r.status == 0);
   CHECK(r.out.rfind("20 trials (1 template", 0) == 0);
@@ -480,8 +481,8 @@ TEST_CASE("run's table has units in its headers and defines the error's sign") {
   const Result text = run_courier({"run", kDefault});
   const Result json = run_courier({"run", kDefault, "--json"});
   REQUIRE(text.status == 0);
-  for (const char* header : {"d (cells)", "scheduled (s)", "used (s)", "expansions",
-                             "predicted (s)", "simulated (s)"})
+  for (const char* header :
+       {"d (cells)", "scheduled (s)", "used (s)", "expansions", "predicted (s)", "simulated (s)"})
     CHECK_MESSAGE(text.out.find(header) != std::string::npos, header);
   CHECK(text.out.find("delib sch") == std::string::npos);
   const auto j = nlohmann::json::parse(json.out);
@@ -553,8 +554,8 @@ TEST_CASE("path --scen solves Moving AI problems: ours equals BFS and lies betwe
 }
 
 TEST_CASE("tour shows the gap to TSPLIB's published optimum, and only for TSPLIB's instances") {
-  const Result exact = run_courier({"tour", kData + "/tsplib/burma14.tsp", "--method", "exact",
-                                    "--json"});
+  const Result exact =
+      run_courier({"tour", kData + "/tsplib/burma14.tsp", "--method", "exact", "--json"});
   REQUIRE(exact.status == 0);
   const auto e = nlohmann::json::parse(exact.out);
   CHECK(e["optimum"] == 3323);
@@ -573,9 +574,10 @@ TEST_CASE("tour shows the gap to TSPLIB's published optimum, and only for TSPLIB
   const Result unknown = run_courier({"tour", mine.str(), "--json"});
   REQUIRE(unknown.status == 0);
   CHECK(!nlohmann::json::parse(unknown.out).contains("optimum"));
-  const TempFile small("NAME: berlin52\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\n"
-                       "NODE_COORD_SECTION\n1 0 0\n2 3 0\n3 0 4\nEOF\n",
-                       "small.tsp");
+  const TempFile small(
+      "NAME: berlin52\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\n"
+      "NODE_COORD_SECTION\n1 0 0\n2 3 0\n3 0 4\nEOF\n",
+      "small.tsp");
   const Result impostor = run_courier({"tour", small.str(), "--json"});
   REQUIRE(impostor.status == 0);
   CHECK(!nlohmann::json::parse(impostor.out).contains("optimum"));

@@ -63,7 +63,8 @@ TEST_CASE("compare writes one CSV row per trial and scheduler, predicted and sim
   REQUIRE(r.status == 0);
   const auto rows = lines(read_file(s / "out.csv"));
   REQUIRE(rows.size() == 1 + 6 * 5);
-  CHECK(rows[0] == "trial,scenario,seed,scheduler,predicted,simulated,predicted_low,predicted_high");
+  CHECK(rows[0] ==
+        "trial,scenario,seed,scheduler,predicted,simulated,predicted_low,predicted_high");
   CHECK(rows[1].rfind("0,standard,11,none,", 0) == 0);
   CHECK(rows[5].rfind("0,standard,11,pr1:paper,", 0) == 0);
   CHECK(rows[30].rfind("5,standard,16,pr1:paper,", 0) == 0);
@@ -84,8 +85,8 @@ TEST_CASE("compare writes one CSV row per trial and scheduler, predicted and sim
 TEST_CASE("where tour improvement is slow, pr3 beats pr2: the paired interval is below zero") {
   const std::string slow =
       std::string(COURIER_SOURCE_DIR) + "/scenarios/examples/slow-improvement.yaml";
-  const Result r = run_courier(
-      {"compare", slow, "--trials", "100", "--seed", "1", "--schedulers", "pr2,pr3"});
+  const Result r =
+      run_courier({"compare", slow, "--trials", "100", "--seed", "1", "--schedulers", "pr2,pr3"});
   REQUIRE(r.status == 0);
   const std::size_t at = r.out.find("pr3 vs pr2");
   REQUIRE(at != std::string::npos);

@@ -16,7 +16,6 @@
 #include "tools/io/log.hpp"
 
 namespace courier {
-namespace {
 
 // Messages are one line on stderr: newlines and other control characters
 // (from a YAML scalar quoted in a message, say) are written as \n, \xNN.
@@ -36,6 +35,8 @@ std::string one_line(std::string_view text) {
   while (!out.empty() && out.back() == ' ') out.pop_back();
   return out;
 }
+
+namespace {
 
 // CLI11 2.1 reads unsigned options with strtoull, which turns "-1" into
 // 2^64 - 1 and 2^70 into 2^64 - 1 silently: every unsigned option of every
@@ -143,8 +144,8 @@ CLI::Validator log_level_name() {
   return CLI::Validator(
       [](std::string& text) {
         if (parse_log_level(text)) return std::string();
-        return "unknown log level '" + text + "' (expected one of: " +
-               std::string(kLogLevelNames) + "; from --log-level or COURIER_LOG_LEVEL)";
+        return "unknown log level '" + text + "' (expected one of: " + std::string(kLogLevelNames) +
+               "; from --log-level or COURIER_LOG_LEVEL)";
       },
       "");
 }

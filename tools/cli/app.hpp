@@ -6,6 +6,9 @@
 // tests can drive it in-process.
 #pragma once
 
+#include <string>
+#include <string_view>
+
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -13,5 +16,9 @@
 namespace courier {
 
 int courier_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+// A message as the CLI prints it: on one line, newlines and other control
+// characters escaped (\n, \xNN), trailing blanks dropped.
+std::string one_line(std::string_view text);
 
 }  // namespace courier

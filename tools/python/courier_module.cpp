@@ -36,11 +36,11 @@
 #include "sim/input_error.hpp"
 #include "sim/path_planner.hpp"
 #include "tools/cli/app.hpp"
+#include "tools/experiments/auto_profile.hpp"
 #include "tools/io/json.hpp"
 #include "tools/runs/planning.hpp"
 #include "tools/runs/prepared_run.hpp"
 #include "tools/scenario/profile_yaml.hpp"
-#include "tools/experiments/auto_profile.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace py = pybind11;
@@ -49,25 +49,6 @@ namespace courier {
 namespace {
 
 using scheduling::PathProfile;
-
-// The CLI's one-line form of a message (tools/cli/app.cpp): newlines and
-// other control characters escaped, trailing blanks dropped.
-std::string one_line(std::string_view text) {
-  constexpr char kHex[] = "0123456789abcdef";
-  std::string out;
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '\n') {
-      out += "\\n";
-    } else if (byte < 32 || byte == 127) {
-      out += std::string("\\x") + kHex[byte >> 4] + kHex[byte & 15];
-    } else {
-      out += c;
-    }
-  }
-  while (!out.empty() && out.back() == ' ') out.pop_back();
-  return out;
-}
 
 PyObject* input_error_type = nullptr;
 
@@ -108,9 +89,7 @@ void set_input_error(const std::string& message, const char* kind, const std::st
 
 Json to_json_value(const std::string& text) { return Json::parse(text); }
 
-py::object to_python(const Json& j) {
-  return py::module_::import("json").attr("loads")(j.dump());
-}
+py::object to_python(const Json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
 // ---------------------------------------------------------------- sources
 
@@ -146,10 +125,10 @@ Scenario with_overrides(Scenario s, const std::optional<std::string>& scheduler,
   if (seed) s.seed = *seed;
   if (planner) {
     if (find_path_planner(*planner) == nullptr)
-      throw InputError("planner", 0, 0,
-                       "unknown path planner '" + *planner + "' (expected one of: " +
-                           path_planner_list() + ")",
-                       InputError::Kind::usage);
+      throw InputError(
+          "planner", 0, 0,
+          "unknown path planner '" + *planner + "' (expected one of: " + path_planner_list() + ")",
+          InputError::Kind::usage);
     s.planner = *planner;
   }
   return s;
@@ -226,13 +205,15 @@ Run simulate(const Scenario& scenario) {
       column<double>(legs, [](const LegRecord& l) { return l.scheduled_allotment; });
   r.legs["realised_deliberation"] = column<double>(
       legs, [](const LegRecord& l) { return l.deliberation_end - l.deliberation_start; });
-  r.legs["expansions"] = column<std::uint64_t>(legs, [](const LegRecord& l) { return l.expansions; });
+  r.legs["expansions"] =
+      column<std::uint64_t>(legs, [](const LegRecord& l) { return l.expansions; });
   r.legs["path_complete"] = column<bool>(legs, [](const LegRecord& l) { return l.path_complete; });
   r.legs["planned_cells"] = column<int>(legs, [](const LegRecord& l) { return l.planned_cells; });
   r.legs["fallback_cells"] = column<int>(legs, [](const LegRecord& l) { return l.fallback_cells; });
   r.legs["predicted_begin"] =
       column<double>(legs, [](const LegRecord& l) { return l.predicted_begin; });
-  r.legs["predicted_end"] = column<double>(legs, [](const LegRecord& l) { return l.predicted_end; });
+  r.legs["predicted_end"] =
+      column<double>(legs, [](const LegRecord& l) { return l.predicted_end; });
   r.legs["begin"] = column<double>(legs, [](const LegRecord& l) { return l.begin; });
   r.legs["end"] = column<double>(legs, [](const LegRecord& l) { return l.end; });
   r.trace["event"] =
@@ -248,7 +229,8 @@ Run simulate(const Scenario& scenario) {
   r.trace["y"] = trace_column<int>(entries, [](const TraceEntry& t) { return t.cell.y; });
   r.trace["expansions"] =
       trace_column<std::uint64_t>(entries, [](const TraceEntry& t) { return t.expansions; });
-  r.trace["along_plan"] = trace_column<bool>(entries, [](const TraceEntry& t) { return t.along_plan; });
+  r.trace["along_plan"] =
+      trace_column<bool>(entries, [](const TraceEntry& t) { return t.along_plan; });
   return r;
 }
 
@@ -386,8 +368,9 @@ void register_python_scheduler(const std::string& name, py::function function,
 
 PYBIND11_MODULE(courier, m) {
   using namespace courier;
-  m.doc() = "courier: Boddy & Dean's robot courier -- scenarios, runs, plans, comparisons, "
-            "calibrations and schedulers from Python (docs/contracts.md, tools/python/README.md)";
+  m.doc() =
+      "courier: Boddy & Dean's robot courier -- scenarios, runs, plans, comparisons, "
+      "calibrations and schedulers from Python (docs/contracts.md, tools/python/README.md)";
 
   static py::exception<InputError> error_type(m, "InputError", PyExc_ValueError);
   input_error_type = error_type.ptr();
@@ -455,8 +438,7 @@ PYBIND11_MODULE(courier, m) {
       .def_property_readonly("segments", &PathProfile::segments)
       .def("slope", &PathProfile::slope, py::arg("segment"))
       .def("per_cell_travel", &PathProfile::per_cell_travel, py::arg("x"))
-      .def("travel_time", &PathProfile::travel_time, py::arg("distance"),
-           py::arg("deliberation"))
+      .def("travel_time", &PathProfile::travel_time, py::arg("distance"), py::arg("deliberation"))
       .def("max_useful_deliberation", &PathProfile::max_useful_deliberation, py::arg("distance"))
       .def("__repr__", [](const PathProfile& p) {
         return "<courier.Profile with " + std::to_string(p.breakpoints().size()) + " breakpoints>";
@@ -583,7 +565,8 @@ PYBIND11_MODULE(courier, m) {
     }
     return rows;
   });
-  m.def("planners", [] { return path_planner_list(); }, "The path planners' names");
+  m.def(
+      "planners", [] { return path_planner_list(); }, "The path planners' names");
 
   // Python callables held by registered schedulers are dropped while the
   // interpreter still runs.

@@ -5,7 +5,6 @@
 
 #include "scheduling/scheduler.hpp"
 #include "sim/path_planner.hpp"
-#include "sim/path_planner.hpp"
 #include "sim/rng.hpp"
 #include "sim/world_generator.hpp"
 #include "tools/scenario/map_files.hpp"
@@ -78,13 +77,6 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     if (scheduling::find_scheduler(s.scheduler) == nullptr)
       scheduler.fail("unknown scheduler '" + s.scheduler +
                      "' (expected one of: " + scheduling::scheduler_list() + ")");
-  }
-  if (root.has("planner")) {
-    const YamlReader planner = root["planner"];
-    s.planner = planner.as_string();
-    if (find_path_planner(s.planner) == nullptr)
-      planner.fail("unknown path planner '" + s.planner +
-                   "' (expected one of: " + path_planner_list() + ")");
   }
   if (root.has("planner")) {
     const YamlReader planner = root["planner"];

@@ -14,6 +14,7 @@ import re
 import select
 import subprocess
 import sys
+import termios
 import time
 
 EVENT = re.compile(r"^\s*(\d+)\s+[0-9.]+\s+(slice_end|depart|move)\s+leg", re.M)
@@ -54,13 +55,32 @@ def main():
         proc.kill()
         sys.exit(1)
 
+    def line_editing():
+        """Whether libedit has the terminal: canonical mode and echo off.
+
+        Keys typed while the terminal is still cooked (between a prompt and
+        libedit taking the terminal, or while a command runs) are echoed by
+        the kernel itself, `^[[A` for the Up arrow; a real user cannot type
+        that fast, so the test waits as a user would."""
+        lflag = termios.tcgetattr(master)[3]  # the slave's modes, read through the master
+        return not (lflag & termios.ICANON) and not (lflag & termios.ECHO)
+
+    def prompt(count):
+        """Waits for the count-th prompt and for libedit to read the keys."""
+        wait_for(lambda out: out.count(b"(courier) ") >= count)
+        deadline = time.monotonic() + 30.0
+        while not line_editing():
+            if time.monotonic() > deadline:
+                fail("the terminal never left canonical mode at the prompt")
+            time.sleep(0.01)
+
     def send(keys):
         """Types `keys` and waits for the next prompt."""
         seen = output.count(b"(courier) ")
         os.write(master, keys)
-        wait_for(lambda out: out.count(b"(courier) ") > seen)
+        prompt(seen + 1)
 
-    wait_for(lambda out: b"(courier) " in out)
+    prompt(1)
     send(b"step\r")       # event 1
     send(b"\r")           # Enter repeats: event 2
     send(b"\x1b[A\r")     # Up recalls "step": event 3

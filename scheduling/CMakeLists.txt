@@ -5,6 +5,7 @@ add_library(courier_scheduling
   tour_profile.cpp
   detail/timeline.cpp
   sched1.cpp
+  run_state.cpp
   sched2.cpp
   pr3.cpp
   baselines.cpp

@@ -76,6 +76,23 @@ PathProfile PathProfile::with_complete_at(double x) const {
   return profile;
 }
 
+PathProfile PathProfile::after(double x) const {
+  require(std::isfinite(x) && x >= 0, "after: must be a finite number >= 0, got " + num(x));
+  PathProfile profile;
+  // Breakpoints past x, shifted left by x; the slopes carry over unchanged
+  // (recomputing them from nearly equal points would lose their digits).
+  // A breakpoint within rounding of x is x itself.
+  std::size_t j = 0;
+  while (j + 1 < points_.size() && points_[j + 1].x <= x * (1 + 1e-12)) ++j;
+  profile.points_.push_back({0.0, j + 1 < points_.size() ? per_cell_travel(x) : points_.back().y});
+  for (std::size_t n = j; n + 1 < points_.size(); ++n) {
+    profile.points_.push_back({points_[n + 1].x - x, points_[n + 1].y});
+    profile.slopes_.push_back(slopes_[n]);
+  }
+  if (complete_at_) profile.complete_at_ = std::max(0.0, *complete_at_ - x);
+  return profile;
+}
+
 double PathProfile::per_cell_travel(double x) const {
   for (std::size_t j = 0; j + 1 < points_.size(); ++j)
     if (x < points_[j + 1].x) return points_[j].y - slopes_[j] * (x - points_[j].x);

@@ -82,6 +82,10 @@ class PathProfile {
   double complete_deliberation(double distance) const { return distance * complete_at(); }
   // A copy with complete_at() = x. Requires finite x >= 0 (std::invalid_argument).
   PathProfile with_complete_at(double x) const;
+  // The profile of a leg that has had x seconds per cell of planning already:
+  // y'(u) = y(x + u), so T'(d, delta) = T(d, x d + delta). For a search
+  // suspended mid-way (closed-loop rescheduling). Requires finite x >= 0.
+  PathProfile after(double x) const;
 
  private:
   PathProfile() = default;

@@ -5,6 +5,8 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "scheduling/detail/timeline.hpp"
@@ -137,11 +139,13 @@ Step backward_step(const PathProfile& profile, double d, const std::vector<Piece
   lambda.clear();
   const std::size_t m = profile.segments();
   const std::size_t n = next.size();
-  if (d <= 0 || m == 0) {
+  if (d <= 0) {
     for (const Piece& p : next) append(step.tail, {p.len, p.val, 0});
     lambda = step.tail;
     return step;
   }
+  // A leg planning cannot shorten (m = 0) passes on its travel as slack:
+  // lambda_i(S) = lambda_{i+1}(S + T), the general step with no segments.
   std::vector<double> start(n + 1, 0.0);
   for (std::size_t p = 0; p < n; ++p) start[p + 1] = start[p] + next[p].len;
   double u = profile.unplanned_travel(d);  // slack passed on while delta = S: u = T(S)
@@ -149,7 +153,7 @@ Step backward_step(const PathProfile& profile, double d, const std::vector<Piece
   std::size_t p = 0;
   while (p < n && start[p + 1] < u) ++p;
   std::size_t seg = 0;
-  double rem = d * profile.width(0);
+  double rem = m > 0 ? d * profile.width(0) : 0;
   double s_total = 0;
   while (seg < m) {
     const double s = profile.slope(seg);
@@ -215,7 +219,9 @@ double delta_for_r(const PathProfile& profile, double d, double from, double r) 
 
 }  // namespace
 
-std::vector<double> convex_deliberation(const PathProfile& profile, std::span<const double> legs,
+// `profile_of(i)`: leg i's profile (one for all legs, or one per leg).
+template <typename ProfileOf>
+std::vector<double> convex_deliberation(const ProfileOf& profile_of, std::span<const double> legs,
                                         double window = 0) {
   const std::size_t k = legs.size();
   std::vector<Step> steps(k);
@@ -224,7 +230,7 @@ std::vector<double> convex_deliberation(const PathProfile& profile, std::span<co
   // the window is a second less waiting at the end.
   if (window > 0) next.push_back({window, 1.0, 0});
   for (std::size_t i = k; i-- > 0;) {
-    steps[i] = backward_step(profile, legs[i], next, lambda);
+    steps[i] = backward_step(profile_of(i), legs[i], next, lambda);
     std::swap(next, lambda);
   }
   // Wait while slack is worth more than the second it costs (ties: no wait).
@@ -233,6 +239,7 @@ std::vector<double> convex_deliberation(const PathProfile& profile, std::span<co
     if (p.val > 1) slack += p.len;
   std::vector<double> delta(k, 0.0);
   for (std::size_t i = 0; i < k; ++i) {
+    const PathProfile& profile = profile_of(i);
     const double d = legs[i];
     const Step& st = steps[i];
     double x;
@@ -257,6 +264,12 @@ std::vector<double> convex_deliberation(const PathProfile& profile, std::span<co
   return delta;
 }
 
+std::vector<double> convex_deliberation(const PathProfile& profile, std::span<const double> legs,
+                                        double window = 0) {
+  return convex_deliberation([&](std::size_t) -> const PathProfile& { return profile; }, legs,
+                             window);
+}
+
 Schedule sched1_two_point(const PathProfile& profile, std::span<const double> legs) {
   return build(profile, legs, two_point_deliberation(profile, legs));
 }
@@ -276,6 +289,15 @@ std::vector<double> sched1_deliberation(const PathProfile& profile, std::span<co
                     : sched1_deliberation(profile, legs);
 }
 
+std::vector<double> sched1_deliberation(std::span<const PathProfile> profiles,
+                                        std::span<const double> legs) {
+  if (profiles.size() != legs.size())
+    throw std::invalid_argument("Sched-1: " + std::to_string(profiles.size()) + " profiles for " +
+                                std::to_string(legs.size()) + " legs");
+  return convex_deliberation([&](std::size_t i) -> const PathProfile& { return profiles[i]; },
+                             legs);
+}
+
 Sched1Outcome sched1_outcome(const PathProfile& profile, std::span<const double> legs) {
   const std::vector<double> delta = sched1_deliberation(profile, legs);
   Sched1Outcome out;
@@ -292,6 +314,17 @@ Sched1Outcome sched1_outcome(const PathProfile& profile, std::span<const double>
 Schedule sched1(const PathProfile& profile, std::span<const double> legs) {
   detail::validate_legs(legs);
   return detail::build(profile, legs, detail::sched1_deliberation(profile, legs));
+}
+
+Schedule sched1(std::span<const PathProfile> profiles, std::span<const double> legs) {
+  detail::validate_legs(legs);
+  const std::vector<double> delta = detail::sched1_deliberation(profiles, legs);
+  detail::TimelineBuilder builder(profiles[0], "pr1", legs.size());
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    builder.use_profile(profiles[i]);
+    builder.add_leg(legs[i], delta[i]);
+  }
+  return builder.finish();
 }
 
 }  // namespace courier::scheduling

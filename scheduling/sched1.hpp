@@ -33,6 +33,11 @@ namespace courier::scheduling {
 // Scheduler name "pr1". Throws std::invalid_argument for empty, negative or
 // non-finite legs.
 Schedule sched1(const PathProfile& profile, std::span<const double> legs);
+// Heterogeneous legs: leg i follows profiles[i] (a profile conditioned on the
+// leg, or a leg already partly planned: PathProfile::after). Exact by the
+// general convex programme, whatever the profiles' segments. Also throws
+// when the two spans differ in length.
+Schedule sched1(std::span<const PathProfile> profiles, std::span<const double> legs);
 
 namespace detail {
 // The two algorithms, exposed so tests can run each on any profile they fit.
@@ -57,6 +62,9 @@ struct Sched1Outcome {
   double completion = 0;
   double deliberation = 0;
 };
+// Per-leg profiles (legs validated by the caller).
+std::vector<double> sched1_deliberation(std::span<const PathProfile> profiles,
+                                        std::span<const double> legs);
 Sched1Outcome sched1_outcome(const PathProfile& profile, std::span<const double> legs);
 }  // namespace detail
 

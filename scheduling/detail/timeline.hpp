@@ -35,6 +35,9 @@ class TimelineBuilder {
   // given order, the improved tour's legs have their own profile). It must
   // outlive the builder.
   void use_profile(const PathProfile& profile) { profile_ = &profile; }
+  // The schedule continues a run: the processor is free from `processor`,
+  // the robot from `robot` (closed-loop rescheduling, scheduling/run_state.hpp).
+  void resume_at(double processor, double robot) { processor_ = processor, robot_ = robot; }
   double processor_time() const { return processor_; }
   double robot_time() const { return robot_; }
   // The processor idles until the robot has arrived (the greedy baseline).

@@ -1,0 +1,58 @@
+#include "scheduling/run_state.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "scheduling/detail/timeline.hpp"
+#include "scheduling/sched1.hpp"
+
+namespace courier::scheduling {
+namespace {
+
+void require_time(double value, const char* field) {
+  if (!(std::isfinite(value) && value >= 0))
+    throw std::invalid_argument(std::string("run state: ") + field +
+                                " must be a finite number >= 0");
+}
+
+}  // namespace
+
+Schedule sched1_from(const PathProfile& profile, const RunState& state) {
+  require_time(state.now, "now");
+  require_time(state.robot_busy, "robot_busy");
+  require_time(state.work_done, "work_done");
+  for (double d : state.open) require_time(d, "an open leg's distance");
+  if (state.work_done > 0 &&
+      (state.open.empty() ||
+       state.work_done > profile.max_useful_deliberation(state.open[0]) * (1 + 1e-12)))
+    throw std::invalid_argument("run state: work done on a leg beyond its useful planning");
+  if (state.work_done > state.now)
+    throw std::invalid_argument("run state: more work done than time has passed");
+
+  detail::TimelineBuilder builder(profile, "pr1", state.open.size());
+  builder.resume_at(state.now - state.work_done, state.now + state.robot_busy);
+  if (state.open.empty()) return builder.finish();
+
+  // The remaining problem as heterogeneous Sched-1: the robot's travel first
+  // (one "cell" taking robot_busy whatever the planning), then the open legs,
+  // the first with its work done taken off the curve.
+  std::vector<PathProfile> profiles;
+  std::vector<double> legs;
+  if (state.robot_busy > 0) {
+    profiles.push_back(PathProfile::piecewise({{0.0, state.robot_busy}}));
+    legs.push_back(1.0);
+  }
+  const std::size_t first = legs.size();
+  for (double d : state.open) {
+    profiles.push_back(profile);
+    legs.push_back(d);
+  }
+  if (state.open[0] > 0) profiles[first] = profile.after(state.work_done / state.open[0]);
+  const std::vector<double> more = detail::sched1_deliberation(profiles, legs);
+  for (std::size_t i = 0; i < state.open.size(); ++i)
+    builder.add_leg(state.open[i], more[first + i] + (i == 0 ? state.work_done : 0.0));
+  return builder.finish();
+}
+
+}  // namespace courier::scheduling

@@ -1,0 +1,42 @@
+// RunState: what is left of Pr-I in the middle of a run, the problem a
+// closed-loop scheduler (pr1-cl, pr2-cl, pr3-cl) solves again at every
+// decision point: each arrival and each end of a planning slice.
+//
+// At `now` the robot needs `robot_busy` more seconds before it stands at the
+// start of the first open leg: the rest of the leg it is on plus the legs
+// already planned, whose travel planning can no longer change. The open legs
+// still need planning, in tour order; the first may be partly planned
+// (`work_done` seconds, a suspended search the processor is running now).
+//
+// Sched-1 on that problem is the optimal rest of the schedule: the first
+// open leg follows the profile shifted by its work done
+// (PathProfile::after), and the robot's remaining travel is a leg planning
+// cannot shorten. By Bellman's principle, when the state is the one the
+// schedule predicted, the answer is the rest of that schedule (tested in
+// tests/scheduling/run_state_test.cpp).
+#pragma once
+
+#include <vector>
+
+#include "scheduling/path_profile.hpp"
+#include "scheduling/schedule.hpp"
+
+namespace courier::scheduling {
+
+struct RunState {
+  double now = 0;
+  double robot_busy = 0;        // seconds; >= 0
+  std::vector<double> open;     // distances d_i of the legs still to plan
+  double work_done = 0;         // seconds of planning open[0] has had
+};
+
+// The rest of the schedule from `state`, in absolute time: one leg per open
+// leg, its deliberation the total (work done included), the processor's
+// first slice starting at now - work_done, legs beginning no earlier than
+// now + robot_busy; predicted_completion is the expected end of the tour
+// (now + robot_busy when no leg is open). Feasible for `profile` by
+// check_feasible. Throws std::invalid_argument for a negative or non-finite
+// field, work done beyond the first leg's useful planning or beyond now.
+Schedule sched1_from(const PathProfile& profile, const RunState& state);
+
+}  // namespace courier::scheduling

@@ -31,7 +31,7 @@ Schedule sched1_from(const PathProfile& profile, const RunState& state) {
     throw std::invalid_argument("run state: more work done than time has passed");
 
   detail::TimelineBuilder builder(profile, "pr1", state.open.size());
-  builder.resume_at(state.now - state.work_done, state.now + state.robot_busy);
+  builder.resume_at(state.now, state.now + state.robot_busy);
   if (state.open.empty()) return builder.finish();
 
   // The remaining problem as heterogeneous Sched-1: the robot's travel first
@@ -48,11 +48,17 @@ Schedule sched1_from(const PathProfile& profile, const RunState& state) {
     profiles.push_back(profile);
     legs.push_back(d);
   }
-  if (state.open[0] > 0) profiles[first] = profile.after(state.work_done / state.open[0]);
+  const bool own_profile = state.first_profile || state.work_done > 0;
+  if (state.first_profile)
+    profiles[first] = *state.first_profile;
+  else if (state.open[0] > 0 && state.work_done > 0)
+    profiles[first] = profile.after(state.work_done / state.open[0]);
   const std::vector<double> more = detail::sched1_deliberation(profiles, legs);
-  for (std::size_t i = 0; i < state.open.size(); ++i)
-    builder.add_leg(state.open[i], more[first + i] + (i == 0 ? state.work_done : 0.0));
-  return builder.finish();
+  for (std::size_t i = 0; i < state.open.size(); ++i) {
+    builder.use_profile(profiles[first + i]);
+    builder.add_leg(state.open[i], more[first + i]);
+  }
+  return builder.finish(own_profile ? 1 : 0);
 }
 
 }  // namespace courier::scheduling

@@ -16,6 +16,7 @@
 // tests/scheduling/run_state_test.cpp).
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "scheduling/path_profile.hpp"
@@ -25,18 +26,24 @@ namespace courier::scheduling {
 
 struct RunState {
   double now = 0;
-  double robot_busy = 0;        // seconds; >= 0
-  std::vector<double> open;     // distances d_i of the legs still to plan
-  double work_done = 0;         // seconds of planning open[0] has had
+  double robot_busy = 0;     // seconds; >= 0
+  std::vector<double> open;  // distances d_i of the legs still to plan
+  double work_done = 0;      // seconds of planning open[0] has had
+  // What more planning buys open[0] from now on, when its search says more
+  // than its work done (a search still incomplete after it has a steeper
+  // profile than the average leg's: closed_loop.hpp). Unset:
+  // profile.after(work_done / d).
+  std::optional<PathProfile> first_profile;
 };
 
 // The rest of the schedule from `state`, in absolute time: one leg per open
-// leg, its deliberation the total (work done included), the processor's
-// first slice starting at now - work_done, legs beginning no earlier than
+// leg, the processor's slices from now, legs beginning no earlier than
 // now + robot_busy; predicted_completion is the expected end of the tour
-// (now + robot_busy when no leg is open). Feasible for `profile` by
-// check_feasible. Throws std::invalid_argument for a negative or non-finite
-// field, work done beyond the first leg's useful planning or beyond now.
+// (now + robot_busy when no leg is open). The first open leg's deliberation
+// is what it gets from now on, on its own profile (the schedule's prefix is
+// 1 when that profile is not `profile`: check_feasible(schedule, profile,
+// first leg's profile) holds); the others' is their total. Throws std::invalid_argument for a
+// negative or non-finite field, work done beyond the first leg's useful planning or beyond now.
 Schedule sched1_from(const PathProfile& profile, const RunState& state);
 
 }  // namespace courier::scheduling

@@ -43,8 +43,8 @@ constexpr auto kGiven = ProfileVariant::given_order;
 constexpr auto kImproved = ProfileVariant::improved_order;
 
 // id, name, help, baseline, until complete, after arrival, everything first,
-// tour profile, profile variant, implementation. Built on first use (rows
-// hold std::functions), so registration from static initialisers is safe.
+// tour profile, profile variant, implementation(s), open-loop twin of a closed loop. Built on first
+// use (rows hold std::functions), so registration from static initialisers is safe.
 const std::vector<SchedulerTraits>& builtin() {
   static const std::vector<SchedulerTraits> table{
       {SchedulerId::none, "none", "no path planning: the fallback navigator drives every leg", true,
@@ -62,6 +62,15 @@ const std::vector<SchedulerTraits>& builtin() {
       {SchedulerId::pr3, "pr3",
        "Pr-III: plan a prefix first, improve the rest of the tour meanwhile", false, false, false,
        false, true, kImproved, make_pr3, make_pr3_given_order},
+      {SchedulerId::pr1_cl, "pr1-cl",
+       "pr1 closed loop: Sched-1 solved again at every arrival and every end of a slice", false,
+       false, false, false, false, kGiven, make_pr1, nullptr, SchedulerId::pr1},
+      {SchedulerId::pr2_cl, "pr2-cl",
+       "pr2 closed loop: after tour improvement, Sched-1 solved again at every decision point",
+       false, false, false, false, true, kImproved, make_pr2, nullptr, SchedulerId::pr2},
+      {SchedulerId::pr3_cl, "pr3-cl",
+       "pr3 closed loop: improvement stops on the robot's real arrival, then as pr2-cl", false,
+       false, false, false, true, kImproved, make_pr3, make_pr3_given_order, SchedulerId::pr3},
   };
   return table;
 }

@@ -9,6 +9,7 @@
 //   pr1                           Sched-1, optimal for a fixed tour
 //   pr2                           Sched-2: improve the tour first (needs a tour profile)
 //   pr3                           prefix planned, rest improved meanwhile (needs a tour profile)
+//   pr1-cl | pr2-cl | pr3-cl      the same, closed loop: re-solved at every decision point
 #pragma once
 
 #include <functional>
@@ -25,7 +26,7 @@
 namespace courier::scheduling {
 
 // The built-in rows; a registered scheduler gets a fresh id past them.
-enum class SchedulerId : int { none, plan_first, greedy, pr1, pr2, pr3 };
+enum class SchedulerId : int { none, plan_first, greedy, pr1, pr2, pr3, pr1_cl, pr2_cl, pr3_cl };
 
 // Which calibrated path profile a scheduler plans with by default.
 enum class ProfileVariant {
@@ -63,6 +64,12 @@ struct SchedulerTraits {
   // given-order profile, the rest with `profile`'s variant: make_schedule
   // calls this instead of `make` when it is given both profiles.
   GivenOrderScheduleFunction make_with_given_order = nullptr;
+  // Closed loop: the schedule is the first decision; the execution solves
+  // Pr-I again at every arrival and every end of a planning slice
+  // (sim/closed_loop.hpp). Set to its open-loop twin (same `make`), which
+  // compare pairs it with.
+  std::optional<SchedulerId> closed_loop_of = std::nullopt;
+  bool closed_loop() const { return closed_loop_of.has_value(); }
 };
 
 // Every scheduler: the built-in rows in the order above, then the registered

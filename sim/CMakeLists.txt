@@ -28,7 +28,8 @@ courier_warnings(courier_world)
 # Schedule to it (sim/ may use scheduling/, never the reverse).
 add_library(courier_execution
   execution.cpp
-  deliberation_plan.cpp)
+  deliberation_plan.cpp
+  closed_loop.cpp)
 add_library(courier::execution ALIAS courier_execution)
 target_include_directories(courier_execution PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(courier_execution PUBLIC courier::kernel courier::world courier::planners

@@ -1,5 +1,6 @@
 #include "sim/execution.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -45,11 +46,12 @@ const char* to_string(EventKind kind) {
 }
 
 Execution::Execution(const World& world, DeliberationPlan plan, ExecutionConfig config,
-                     Replanner replanner)
+                     Replanner replanner, Rescheduler rescheduler)
     : world_(&world),
       plan_(std::move(plan)),
       config_(config),
       replanner_(std::move(replanner)),
+      rescheduler_(std::move(rescheduler)),
       env_(world.grid),
       order_(world.deliveries),
       robot_(world.start) {
@@ -58,7 +60,6 @@ Execution::Execution(const World& world, DeliberationPlan plan, ExecutionConfig 
   if (plan_.legs.size() != order_.size() || plan_.prefix > order_.size())
     throw std::invalid_argument("the plan has " + std::to_string(plan_.legs.size()) +
                                 " legs for a tour of " + std::to_string(order_.size()));
-  if (!config_.planner) config_.planner = astar_planner();
   if (!config_.planner) config_.planner = astar_planner();
   visited_.assign(order_.size(), false);
   legs_.assign(order_.size(), {});
@@ -135,6 +136,8 @@ void Execution::finish_tour_improvement(std::vector<Cell> improved) {
   }
   set_legs(first, rest, sim_.now());
   TraceEntry typed;
+  if (const std::optional<double> predicted = reschedule())
+    typed.decision = true, typed.predicted_completion = *predicted;
   typed.tour_improvement = true;
   typed.exchanges = tour_exchanges_;
   typed.slice_start = improvement_start_;
@@ -163,22 +166,120 @@ void Execution::start_slice(int i) {
   // after D_{i-1}, as for after-arrival legs, must not cut it); with
   // carry-over also what earlier slices left, up to D_i (infinite after an
   // until-complete leg).
-  leg.realised_allotment =
-      config_.carry_over ? std::max(allot.deliberation, deadline_[i] - start) : allot.deliberation;
-  const std::unique_ptr<PathSearch> search = config_.planner(env_, leg.from, leg.to);
-  search->step(units(leg.realised_allotment, config_.expansion_cost));
-  if (search->outcome() == Outcome::exhausted || search->outcome() == Outcome::invalid)
+  leg.realised_allotment = config_.carry_over && !rescheduler_
+                               ? std::max(allot.deliberation, deadline_[i] - start)
+                               : allot.deliberation;
+  // The search runs its whole allotment now (the slice's end is then known);
+  // a closed-loop decision mid-slice resizes it (resize_slice).
+  search_ = config_.planner(env_, leg.from, leg.to);
+  search_->step(units(leg.realised_allotment, config_.expansion_cost));
+  if (search_->outcome() == Outcome::exhausted || search_->outcome() == Outcome::invalid)
     violation("leg " + std::to_string(i + 1) + ": A* found no path, though the world promises one");
-  leg.expansions = search->work_done();
-  leg.path_complete = search->outcome() == Outcome::complete;
+  leg.expansions = search_->work_done();
+  leg.path_complete = search_->outcome() == Outcome::complete;
   leg.deliberation_start = start;
   leg.deliberation_end = start + static_cast<double>(leg.expansions) * config_.expansion_cost;
   processor_busy_ = true;
-  sim_.schedule_at(leg.deliberation_end, static_cast<int>(EventKind::slice_end),
-                   [this, i, path = search->best_path()](Simulation&) mutable {
-                     planned_[i] = std::move(path);
-                     end_slice(i);
-                   });
+  slicing_ = i;
+  slice_event_ = schedule_slice_end(i);
+}
+
+EventId Execution::schedule_slice_end(int i) {
+  return sim_.schedule_at(legs_[i].deliberation_end, static_cast<int>(EventKind::slice_end),
+                          [this, i](Simulation&) {
+                            // Closed loop: a search its allotment stopped short
+                            // of a complete path is a decision point; the
+                            // decision may keep planning this leg.
+                            if (!search_->done() && reschedule() && sim_.pending(slice_event_))
+                              return;
+                            planned_[i] = search_->best_path();
+                            search_.reset();
+                            slicing_ = -1;
+                            end_slice(i);
+                          });
+}
+
+void Execution::resize_slice(double allotment) {
+  LegRecord& leg = legs_[slicing_];
+  leg.realised_allotment = allotment;
+  // Never fewer expansions than have begun by now: the one under way finishes.
+  const double begun =
+      std::ceil((sim_.now() - leg.deliberation_start) / config_.expansion_cost - 1e-9);
+  const std::uint64_t target =
+      std::max(units(allotment, config_.expansion_cost), static_cast<std::uint64_t>(begun));
+  const std::uint64_t done = search_->work_done();
+  if (target == done || (target > done && search_->done())) {  // ends as it would have
+    leg.realised_allotment = std::max(allotment, leg.deliberation_end - leg.deliberation_start);
+    return;
+  }
+  if (target > done) {
+    search_->step(target - done);
+  } else {  // the search ran further than it now may: redo it to exactly `target`
+    search_ = config_.planner(env_, leg.from, leg.to);
+    search_->step(target);
+  }
+  leg.expansions = search_->work_done();
+  leg.path_complete = search_->outcome() == Outcome::complete;
+  leg.deliberation_end =
+      leg.deliberation_start + static_cast<double>(leg.expansions) * config_.expansion_cost;
+  // The processor gave it the expansion under way as well.
+  leg.realised_allotment =
+      std::max(allotment, static_cast<double>(target) * config_.expansion_cost);
+  sim_.cancel(slice_event_);
+  slice_event_ = schedule_slice_end(slicing_);
+}
+
+DecisionPoint Execution::decision_point() const {
+  DecisionPoint point;
+  point.now = sim_.now();
+  const auto k = static_cast<int>(order_.size());
+  const int first_open = slicing_ >= 0 ? slicing_ : next_slice_;
+  point.first_open = static_cast<std::size_t>(first_open);
+  if (slicing_ >= 0) point.work_done = sim_.now() - legs_[slicing_].deliberation_start;
+  // The leg the robot is on, from where it stands; then the planned legs after it.
+  int next = leg_;
+  if (leg_ >= 1 && legs_[leg_ - 1].started && !legs_[leg_ - 1].finished) {
+    const LegRecord& on = legs_[leg_ - 1];
+    DecisionPoint::Travel rest;
+    if (path_index_ + 1 < path_.size()) {
+      rest.planned_cells = static_cast<int>(path_.size() - 1 - path_index_);
+      rest.unplanned_distance = manhattan(path_.back(), on.to);
+    } else {
+      rest.unplanned_distance = manhattan(robot_, on.to);
+    }
+    point.ahead.push_back(rest);
+  }
+  for (int i = next; i < first_open && i < k; ++i) {
+    const std::vector<Cell>& path = planned_[i];
+    DecisionPoint::Travel travel;
+    if (!path.empty() && path.front() == legs_[i].from) {
+      travel.planned_cells = static_cast<int>(path.size() - 1);
+      travel.unplanned_distance = manhattan(path.back(), legs_[i].to);
+    } else {
+      travel.unplanned_distance = legs_[i].distance;
+    }
+    point.ahead.push_back(travel);
+  }
+  for (int i = first_open; i < k; ++i) point.open_distances.push_back(legs_[i].distance);
+  return point;
+}
+
+std::optional<double> Execution::reschedule() {
+  if (!rescheduler_ || improvement_pending_ || done()) return std::nullopt;
+  const DecisionPoint point = decision_point();
+  const Decision decision = rescheduler_(point);
+  if (decision.allotments.size() != point.open_distances.size())
+    throw std::invalid_argument("the rescheduler decided " +
+                                std::to_string(decision.allotments.size()) + " allotments for " +
+                                std::to_string(point.open_distances.size()) + " open legs");
+  for (std::size_t n = 0; n < decision.allotments.size(); ++n) {
+    const std::size_t i = point.first_open + n;
+    plan_.legs[i].deliberation = decision.allotments[n];
+    legs_[i].scheduled_allotment = decision.allotments[n];
+  }
+  if (slicing_ >= 0 && !decision.allotments.empty()) resize_slice(decision.allotments.front());
+  ++decisions_;
+  return decision.predicted_completion;
 }
 
 void Execution::end_slice(int i) {
@@ -188,6 +289,8 @@ void Execution::end_slice(int i) {
   const LegRecord& leg = legs_[i];
   // Both allotments: what the schedule gave and what the processor could give.
   TraceEntry typed;
+  if (const std::optional<double> predicted = reschedule())
+    typed.decision = true, typed.predicted_completion = *predicted;
   typed.leg = i + 1;
   typed.planned_leg = i + 1;
   typed.scheduled_allotment = leg.scheduled_allotment;
@@ -241,15 +344,8 @@ void Execution::depart() {
 // finishes the leg when it stands on the goal.
 void Execution::move() {
   LegRecord& leg = legs_[leg_ - 1];
-  if (robot_ == leg.to) {
-    leg.end = sim_.now();
-    leg.finished = true;
-    moving_ = false;
-    const auto k = static_cast<std::size_t>(leg_ - 1);
-    if (visited_[k]) violation("delivery " + std::to_string(leg_) + " visited twice");
-    visited_[k] = true;
-    ++delivered_;
-    path_.clear();
+  if (robot_ == leg.to) {  // a leg of length 0
+    arrive();
     start_slice(next_slice_);
     try_depart();
     return;
@@ -285,9 +381,32 @@ void Execution::move() {
     typed.leg = leg_;
     typed.along_plan = planned;
     typed.arrival = robot_ == current.to;
+    if (typed.arrival) {
+      arrive();
+      if (const std::optional<double> predicted = reschedule())
+        typed.decision = true, typed.predicted_completion = *predicted;
+    }
     emit(EventKind::move, planned ? "planned" : "fallback", typed);
-    move();
+    if (!typed.arrival) {
+      move();
+      return;
+    }
+    start_slice(next_slice_);
+    try_depart();
   });
+}
+
+// The robot stands on its leg's delivery: the leg is over.
+void Execution::arrive() {
+  LegRecord& leg = legs_[leg_ - 1];
+  leg.end = sim_.now();
+  leg.finished = true;
+  moving_ = false;
+  const auto k = static_cast<std::size_t>(leg_ - 1);
+  if (visited_[k]) violation("delivery " + std::to_string(leg_) + " visited twice");
+  visited_[k] = true;
+  ++delivered_;
+  path_.clear();
 }
 
 void Execution::violation(std::string what) {

@@ -86,6 +86,31 @@ struct DeliberationPlan {
 // improvement. Called only when tour_improvement > 0.
 using Replanner = std::function<DeliberationPlan(const std::vector<double>& leg_distances)>;
 
+// Closed-loop rescheduling (the -cl schedulers): at each decision point, an
+// arrival or the end of a path-planning slice, the execution says what it
+// knows and a Rescheduler decides the open legs' allotments again. How is not
+// the execution's business (sim/closed_loop.hpp re-solves Sched-1).
+struct DecisionPoint {
+  double now = 0;
+  // Travel the robot has before it stands at the first open leg's start: the
+  // rest of the leg it is on, then each planned leg it has not begun. Per
+  // leg: cells still to go along its planned path, and the Manhattan
+  // distance from where that path ends to the leg's goal (0 when complete).
+  struct Travel {
+    int planned_cells = 0;
+    int unplanned_distance = 0;
+  };
+  std::vector<Travel> ahead;
+  std::size_t first_open = 0;  // 0-based: the first leg whose planning is not over
+  double work_done = 0;        // seconds it has been planned (its slice is under way), else 0
+  std::vector<double> open_distances;  // Manhattan d of the open legs, in tour order
+};
+struct Decision {
+  std::vector<double> allotments;  // per open leg: its total deliberation, work done included
+  double predicted_completion = 0;
+};
+using Rescheduler = std::function<Decision(const DecisionPoint&)>;
+
 struct ExecutionConfig {
   double speed = 1.0;            // v, cells per second on a planned path
   double expansion_cost = 0.01;  // seconds per A* expansion
@@ -138,14 +163,21 @@ struct TraceEntry {
   int path_cells = 0;              // depart: cells of the planned path to follow
   bool along_plan = false;         // move: along the planned path (else the fallback navigator)
   bool arrival = false;            // move: it reached the leg's delivery, which ends the leg
+  // A closed-loop decision was taken at this event (the end of a path
+  // slice, an arrival): the completion it predicts from here.
+  bool decision = false;
+  double predicted_completion = 0;
 };
 
 class Execution {
  public:
   // `world` must outlive the execution. The tour is world.deliveries in
-  // their given order (possibly reordered by tour improvement).
+  // their given order (possibly reordered by tour improvement). With a
+  // rescheduler the run is closed-loop: the allotments of the legs not yet
+  // planned are decided again at every decision point once any tour
+  // improvement is over (carry_over is then ignored).
   Execution(const World& world, DeliberationPlan plan, ExecutionConfig config,
-            Replanner replanner = nullptr);
+            Replanner replanner = nullptr, Rescheduler rescheduler = nullptr);
   Execution(const Execution&) = delete;
   Execution& operator=(const Execution&) = delete;
 
@@ -170,6 +202,8 @@ class Execution {
     return !done() ? sim_.now() : legs_.empty() ? 0.0 : legs_.back().end;
   }
   const std::vector<std::string>& violations() const { return violations_; }
+  // Closed loop: decisions taken so far (0 for an open-loop run).
+  std::size_t decisions() const { return decisions_; }
 
  private:
   void start_tour_improvement();
@@ -178,7 +212,15 @@ class Execution {
   // (indexed from `first`), with times relative to t0.
   void set_legs(std::size_t first, const std::vector<LegAllotment>& allotments, double t0);
   void start_slice(int leg);  // 0-based
+  EventId schedule_slice_end(int leg);
   void end_slice(int leg);
+  // Closed loop: a decision from the current state; the prediction it made,
+  // or nothing when the run is open-loop or tour improvement is not over.
+  std::optional<double> reschedule();
+  DecisionPoint decision_point() const;
+  // The slice under way gets `allotment` seconds in all instead.
+  void resize_slice(double allotment);
+  void arrive();
   void try_depart();
   void depart();
   void move();
@@ -191,6 +233,7 @@ class Execution {
   DeliberationPlan plan_;
   ExecutionConfig config_;
   Replanner replanner_;
+  Rescheduler rescheduler_;
   GridEnvironment env_;
   Simulation sim_;
   std::function<void(const TraceEntry&)> trace_;
@@ -202,6 +245,11 @@ class Execution {
   std::vector<bool> deliberated_;
   int next_slice_ = 0;  // next leg the processor will take
   bool processor_busy_ = false;
+  // The path slice under way: its leg (-1: none), search and end event.
+  int slicing_ = -1;
+  std::unique_ptr<PathSearch> search_;
+  EventId slice_event_{};
+  std::size_t decisions_ = 0;
   std::uint64_t tour_exchanges_ = 0;
   bool improvement_pending_ = false;
   double improvement_start_ = 0;

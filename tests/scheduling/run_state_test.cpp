@@ -62,15 +62,20 @@ TEST_CASE("re-solving from the predicted state reproduces the rest of the schedu
       const Schedule rest = sched1_from(profile, state);
       INFO("instance " << n << ", t = " << t << ", " << state.open.size() << " open legs");
       if (!rest.legs.empty()) {
-        const auto problem = check_feasible(rest, profile);
+        const PathProfile first = state.open[0] > 0 && state.work_done > 0
+                                      ? profile.after(state.work_done / state.open[0])
+                                      : profile;
+        const auto problem = check_feasible(rest, profile, first);
         INFO(problem.value_or(""));
         REQUIRE_FALSE(problem.has_value());
       }
       const double scale = std::max(1.0, s.predicted_completion);
       CHECK(std::abs(rest.predicted_completion - s.predicted_completion) <= 1e-9 * scale);
       const std::size_t first = legs.size() - state.open.size();
-      for (std::size_t i = 0; i < state.open.size(); ++i)
-        CHECK(std::abs(rest.legs[i].deliberation - s.legs[first + i].deliberation) <= 1e-9 * scale);
+      for (std::size_t i = 0; i < state.open.size(); ++i) {
+        const double total = rest.legs[i].deliberation + (i == 0 ? state.work_done : 0.0);
+        CHECK(std::abs(total - s.legs[first + i].deliberation) <= 1e-9 * scale);
+      }
       ++checked;
     }
   }
@@ -92,13 +97,14 @@ TEST_CASE("a real state differs from the prediction: the re-solved schedule is o
     state.work_done = draw.uniform(0, 1) * profile.max_useful_deliberation(d);
     state.now = state.work_done + draw.uniform(0, 50);
     const Schedule rest = sched1_from(profile, state);
-    const auto problem = check_feasible(rest, profile);
+    const auto problem = check_feasible(rest, profile, profile.after(state.work_done / d));
     INFO(problem.value_or(""));
     REQUIRE_FALSE(problem.has_value());
     double best = INFINITY;
     const double room = profile.max_useful_deliberation(d) - state.work_done;
     std::vector<double> candidates{state.robot_busy};
-    for (const Breakpoint& p : profile.breakpoints()) candidates.push_back(p.x * d - state.work_done);
+    for (const Breakpoint& p : profile.breakpoints())
+      candidates.push_back(p.x * d - state.work_done);
     for (int g = 0; g <= 2000; ++g) candidates.push_back(room * g / 2000.0);
     for (double more : candidates) {
       if (!(more >= 0 && more <= room)) continue;

@@ -32,7 +32,9 @@ double glpk_optimum(const std::vector<PathProfile>& profiles, const std::vector<
   auto B = [&](int i) { return 1 + i; };
   auto E = [&](int i) { return 1 + k + i; };
   auto D = [&](int i, int j) { return first[static_cast<std::size_t>(i)] + j; };
-  auto m = [&](int i) { return static_cast<int>(profiles[static_cast<std::size_t>(i)].segments()); };
+  auto m = [&](int i) {
+    return static_cast<int>(profiles[static_cast<std::size_t>(i)].segments());
+  };
   for (int i = 0; i < k; ++i) {
     glp_set_col_bnds(lp, B(i), GLP_LO, 0, 0);
     glp_set_col_bnds(lp, E(i), GLP_FR, 0, 0);
@@ -96,7 +98,8 @@ int instances(int n) { return testing::sanitized() ? n / 10 : n; }
 
 }  // namespace
 
-TEST_CASE("docs/model.md's worked example: legs 10, 4, 7 complete at 26 with every leg fully planned") {
+TEST_CASE(
+    "docs/model.md's worked example: legs 10, 4, 7 complete at 26 with every leg fully planned") {
   const PathProfile profile = PathProfile::paper(1.0, 3.0, 0.5, 1.0);
   const std::vector<double> legs{10, 4, 7};
   for (const Schedule& s : {sched1(profile, legs), detail::sched1_convex(profile, legs)}) {
@@ -170,9 +173,11 @@ TEST_CASE("Sched-1 with a profile per leg equals the LP optimum on heterogeneous
     // A few profiles shared out at random (classes of leg length, say), now
     // and then a leg planning cannot shorten or one already partly planned.
     std::vector<PathProfile> kinds;
-    for (int j = draw.integer(1, 4); j > 0; --j) kinds.push_back(testing::random_convex_profile(draw));
+    for (int j = draw.integer(1, 4); j > 0; --j)
+      kinds.push_back(testing::random_convex_profile(draw));
     for (std::size_t i = 0; i < legs.size(); ++i) {
-      const PathProfile& kind = kinds[static_cast<std::size_t>(draw.integer(0, static_cast<int>(kinds.size()) - 1))];
+      const PathProfile& kind =
+          kinds[static_cast<std::size_t>(draw.integer(0, static_cast<int>(kinds.size()) - 1))];
       const double u = draw.uniform();
       if (u < 0.1)
         profiles.push_back(PathProfile::piecewise({{0.0, draw.uniform(0.2, 3.0)}}));
@@ -187,8 +192,9 @@ TEST_CASE("Sched-1 with a profile per leg equals the LP optimum on heterogeneous
     CHECK(std::abs(s.predicted_completion - want) <= 1e-9 * std::max(1.0, want));
     // The timeline is the profiles' own: every leg ends T_i(d_i, delta_i) after it begins.
     for (std::size_t i = 0; i < legs.size(); ++i)
-      CHECK(s.legs[i].end - s.legs[i].begin ==
-            doctest::Approx(profiles[i].travel_time(legs[i], s.legs[i].deliberation)).epsilon(1e-9));
+      CHECK(
+          s.legs[i].end - s.legs[i].begin ==
+          doctest::Approx(profiles[i].travel_time(legs[i], s.legs[i].deliberation)).epsilon(1e-9));
   }
 }
 

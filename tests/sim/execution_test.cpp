@@ -27,9 +27,11 @@
 #include "planners/astar.hpp"
 #include "planners/tour.hpp"
 #include "planners/two_opt.hpp"
+#include "scheduling/feasibility.hpp"
 #include "scheduling/sched1.hpp"
 #include "scheduling/scheduler.hpp"
 #include "sim/bfs.hpp"
+#include "sim/closed_loop.hpp"
 #include "sim/deliberation_plan.hpp"
 #include "sim/grid_environment.hpp"
 #include "sim/navigator.hpp"
@@ -133,6 +135,9 @@ struct Run {
   ExecutionConfig config;
   std::vector<TraceEntry> trace;
   std::unique_ptr<Execution> execution;
+  // Closed loop: every intermediate schedule, checked (problems described).
+  int decisions = 0;
+  std::vector<std::string> infeasible;
 };
 
 std::unique_ptr<Run> simulate(const World& w, const Setup& setup) {
@@ -152,7 +157,25 @@ std::unique_ptr<Run> simulate(const World& w, const Setup& setup) {
   run->config.carry_over = setup.carry_over;
   Replanner replanner;
   if (improves) replanner = sched1_replanner(profile);
-  run->execution = std::make_unique<Execution>(w, run->plan, run->config, replanner);
+  Rescheduler rescheduler;
+  if (traits_of(setup.scheduler).closed_loop())
+    rescheduler = [profile, speed = setup.speed, r = run.get()](const DecisionPoint& point) {
+      const sch::RunState state = run_state(profile, speed, point);
+      const sch::Schedule rest = rescheduled(profile, speed, point);
+      ++r->decisions;
+      if (!rest.legs.empty()) {
+        const sch::PathProfile first = state.first_profile ? *state.first_profile
+                                       : state.work_done > 0
+                                           ? profile.after(state.work_done / state.open[0])
+                                           : profile;
+        if (auto problem = sch::check_feasible(rest, profile, first))
+          r->infeasible.push_back(*problem);
+      }
+      if (!(rest.predicted_completion >= point.now))
+        r->infeasible.push_back("predicts the end before now");
+      return sched1_rescheduler(profile, speed)(point);
+    };
+  run->execution = std::make_unique<Execution>(w, run->plan, run->config, replanner, rescheduler);
   run->execution->set_trace([r = run.get()](const TraceEntry& e) { r->trace.push_back(e); });
   run->execution->run();
   return run;
@@ -181,8 +204,9 @@ Instance instance(std::uint64_t seed) {
 }
 
 const std::vector<std::pair<std::string, bool>> kSchedulers{
-    {"none", false}, {"plan-first", false}, {"greedy", false}, {"pr1", false}, {"pr1", true},
-    {"pr2", false},  {"pr2", true},         {"pr3", false},    {"pr3", true}};
+    {"none", false},  {"plan-first", false}, {"greedy", false}, {"pr1", false}, {"pr1", true},
+    {"pr2", false},   {"pr2", true},         {"pr3", false},    {"pr3", true},  {"pr1-cl", false},
+    {"pr1-cl", true}, {"pr2-cl", false},     {"pr3-cl", false}};
 
 // Calls f(instance, run) for every random world, scheduler and carry-over rule.
 template <class F>
@@ -258,6 +282,11 @@ TEST_CASE(
     for (const std::string& v : e.violations()) FAIL_CHECK(v);
     CHECK(e.violations().empty());
     REQUIRE(e.done());
+    // Closed loop: a decision at each decision point, every one feasible.
+    for (const std::string& v : r.infeasible) FAIL_CHECK(v);
+    CHECK(static_cast<std::size_t>(r.decisions) == e.decisions());
+    if (traits_of(r.setup.scheduler).closed_loop() && !improves(r, w.deliveries.size()))
+      CHECK(e.decisions() >= w.deliveries.size() - 1);
     // The final tour is a permutation of the deliveries.
     std::vector<Cell> tour = e.tour(), given = w.deliveries;
     std::sort(tour.begin(), tour.end());
@@ -316,7 +345,7 @@ TEST_CASE(
     sum += (r.schedule.predicted_completion - e.simulated_completion()) / e.simulated_completion();
     ++count;
   });
-  CHECK(runs == scaled(40) * 18);
+  CHECK(runs == scaled(40) * 2 * static_cast<int>(kSchedulers.size()));
   // Figures for the notes: COURIER_EXECTEST_FIGURES=1 execution_test -tc='*invariants*'
   if (std::getenv("COURIER_EXECTEST_FIGURES") != nullptr) {
     std::printf("%d runs, %d with tour improvement, %d of them after a prefix\n", runs, improved,
@@ -374,8 +403,10 @@ TEST_CASE(
 
 TEST_CASE(
     "realised allotments equal the scheduled ones without carry-over, and with it are the "
-    "scheduled ones plus what earlier slices left, up to the cumulative deadline") {
+    "scheduled ones plus what earlier slices left, up to the cumulative deadline (open loop)") {
   for_each_run([&](const Instance& in, const Run& r) {
+    // Closed loop decides allotments again as it goes and ignores carry-over.
+    if (traits_of(r.setup.scheduler).closed_loop()) return;
     const Execution& e = *r.execution;
     const std::optional<Interval> improvement = improvement_interval(r);
     double deadline = 0;

@@ -10,6 +10,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "scheduling/scheduler.hpp"
 #include "sim/input_error.hpp"
 #include "tools/cli/batch_flags.hpp"
 #include "tools/cli/commands.hpp"
@@ -119,10 +120,11 @@ void print_report(const ComparisonSetup& setup, const ComparisonResult& r, std::
                      "simulated s (95%)", "sd s", "predicted s", "bias s (95%)", "bias %", "MAE s",
                      "MAE %");
   for (const SchedulerSummary& m : r.summaries)
-    out << fmt::format("{:<14} {:>10.1f} {} {:>8.1f} {:>10.1f} {:>8.1f} {} {:>+7.1f}% {:>9.1f} {:>6.1f}%\n",
-                       m.label, m.simulated.value, pm(m.simulated.half_width, 5), m.simulated_sd,
-                       m.predicted.value, m.bias.value, pm(m.bias.half_width, 5),
-                       100 * m.bias_fraction, m.mean_absolute_error, 100 * m.mae_fraction);
+    out << fmt::format(
+        "{:<14} {:>10.1f} {} {:>8.1f} {:>10.1f} {:>8.1f} {} {:>+7.1f}% {:>9.1f} {:>6.1f}%\n",
+        m.label, m.simulated.value, pm(m.simulated.half_width, 5), m.simulated_sd,
+        m.predicted.value, m.bias.value, pm(m.bias.half_width, 5), 100 * m.bias_fraction,
+        m.mean_absolute_error, 100 * m.mae_fraction);
   out << "bias = mean(predicted - simulated): negative when the prediction is too early; "
          "MAE = mean |predicted - simulated|; % of the mean simulated completion\n";
   print_prediction_quality(r, out);
@@ -134,8 +136,8 @@ void print_report(const ComparisonSetup& setup, const ComparisonResult& r, std::
                        100 * c.difference_fraction, 100 * c.win_rate,
                        !intervals ? "none (1 trial; use --trials 2 or more)"
                        : c.difference.value + c.difference.half_width < 0 ? "better"
-                       : c.no_worse() ? "no worse (within CI)"
-                                      : "WORSE");
+                       : c.no_worse()                                     ? "no worse (within CI)"
+                                                                          : "WORSE");
   if (!r.pairs.empty())
     out << "difference = mean(simulated a - simulated b): negative when a finishes first; wins: "
            "trials a finishes first (ties count half)\n";
@@ -339,8 +341,9 @@ void add_compare_command(CLI::App& app, Streams io) {
       ->default_str("");
   cmd->add_option("--seed", o->seed, "Seed of the first trial (default: the template's own)");
   cmd->add_option("--schedulers", o->schedulers,
-                  "Comma-separated: none, plan-first, greedy, pr1, pr2, pr3; NAME:paper plans "
-                  "with the paper's one-slope fit to the calibrated profile")
+                  "Comma-separated, from: " + scheduling::scheduler_list() +
+                      "; NAME:paper plans with the paper's one-slope fit to the calibrated "
+                      "profile; a closed-loop NAME-cl is paired with NAME")
       ->capture_default_str();
   cmd->add_option("--expansion-cost", o->expansion_cost,
                   "Seconds per A* expansion for every trial (the planning-cost regime)")

@@ -139,6 +139,8 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
     PairedComparison p;
     p.a = setup.schedulers[a].label();
     p.b = setup.schedulers[b].label();
+    for (const PairedComparison& q : r.pairs)
+      if (q.a == p.a && q.b == p.b) return;  // paired already, for another reason
     std::vector<double> diff;
     double wins = 0;
     for (std::size_t t = 0; t < r.simulated[a].size(); ++t) {
@@ -171,6 +173,9 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
     }
     if (spec.paper_profile)
       if (auto b = index_of(t.id, false)) pair(*b, a);
+    // Closed loop against the same scheduler open loop.
+    if (t.closed_loop_of)
+      if (auto b = index_of(*t.closed_loop_of, spec.paper_profile)) pair(a, *b);
   }
   return r;
 }

@@ -6,7 +6,7 @@
 // Trial u of a comparison with T trials per template is template u / T with
 // the seed seed0 + u % T (seed0: --seed, else the template's own), so every
 // scheduler sees the same worlds and the differences are paired. A scheduler
-// is named as in scenarios (none, plan-first, greedy, pr1, pr2, pr3), or with
+// is named as in scenarios (scheduling/scheduler.hpp's table), or with
 // ":paper" to plan with the paper's one-slope fit to the calibrated default
 // profile instead of the scenario's (convex) one.
 #pragma once

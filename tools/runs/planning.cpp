@@ -5,6 +5,7 @@
 
 #include "scheduling/sched1.hpp"
 #include "scheduling/scheduler.hpp"
+#include "sim/closed_loop.hpp"
 #include "sim/deliberation_plan.hpp"
 #include "sim/input_error.hpp"
 #include "tools/scenario/default_profile.hpp"
@@ -135,6 +136,18 @@ scheduling::Schedule plan_scenario(const Scenario& s) {
 }
 
 Replanner replanner_for(const Scenario& s) { return sched1_replanner(scenario_profile(s)); }
+
+Rescheduler rescheduler_for(const Scenario& s) {
+  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
+  if (t == nullptr || !t->closed_loop()) return nullptr;
+  const scheduling::PathProfile profile = scenario_profile(s);
+  IncompleteProfile incomplete;
+  if (const LegSpread* spread = scenario_spread(s); spread != nullptr && !spread->empty())
+    incomplete = [spread = *spread, profile, cost = s.expansion_cost](double d, double work) {
+      return incomplete_profile(spread, profile, cost, d, work).value_or(profile.after(work / d));
+    };
+  return sched1_rescheduler(profile, s.speed, std::move(incomplete));
+}
 
 Json schedule_json(const scheduling::Schedule& s,
                    const std::optional<std::array<double, 2>>& interval) {

@@ -48,6 +48,9 @@ scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& leg
 // improved tour's actual legs). The schedule itself becomes the execution's
 // plan through sim/deliberation_plan.hpp.
 Replanner replanner_for(const Scenario& s);
+// Closed-loop schedulers (pr1-cl, ...): Sched-1 re-solved at every decision
+// point with the scenario's profile; null for the others.
+Rescheduler rescheduler_for(const Scenario& s);
 
 // The schedule's object (docs/contracts.md), with its prediction interval
 // (prediction_interval.hpp) when there is one.

@@ -39,7 +39,7 @@ std::unique_ptr<PreparedRun> prepare_run(Scenario scenario) {
         "unknown path planner '" + s.planner + "' (expected one of: " + path_planner_list() + ")");
   config.planner = planner->make;
   run->execution = std::make_unique<Execution>(run->world, deliberation_plan(run->schedule), config,
-                                               replanner_for(s));
+                                               replanner_for(s), rescheduler_for(s));
   return run;
 }
 

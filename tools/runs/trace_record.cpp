@@ -77,6 +77,8 @@ Json trace_event(const TraceEntry& t) {
       j["along_plan"] = t.along_plan;
       break;
   }
+  // Closed loop: a decision was taken here; the completion predicted from here.
+  if (t.decision) j["predicted_completion"] = t.predicted_completion;
   return j;
 }
 

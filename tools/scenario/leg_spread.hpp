@@ -13,7 +13,10 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
+
+#include "scheduling/path_profile.hpp"
 
 namespace courier {
 
@@ -33,5 +36,19 @@ struct LegSpread {
   // A leg's travel multiplier at e expansions per cell, between budgets.
   double travel_at(const Leg& leg, double e) const;
 };
+
+// What more planning buys a leg of d cells whose search is still incomplete
+// after `work` seconds (a dynamic profile, in the sense of Hansen and
+// Zilberstein, conditioned on the work done and on the search not being
+// complete yet): over the measured legs of d's class that needed more than
+// that, their mean travel at each budget beyond it (each leg's multiplier
+// times `pooled`, the profile the spread was measured against), as a convex
+// profile from now (the lower hull). Nothing when fewer than kMinIncomplete
+// such legs were measured: too few to say.
+inline constexpr std::size_t kMinIncomplete = 12;
+std::optional<scheduling::PathProfile> incomplete_profile(const LegSpread& spread,
+                                                          const scheduling::PathProfile& pooled,
+                                                          double expansion_cost, double d,
+                                                          double work);
 
 }  // namespace courier

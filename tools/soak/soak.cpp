@@ -5,7 +5,8 @@
 // index), written as scenario YAML and read back with parse_scenario, then
 // run as `courier run --scheduler S` does (prepare_run, Execution::run) under
 // every scheduler of scheduling/scheduler.hpp's table (none, plan-first,
-// greedy, pr1, pr2, pr3). Checked per run, one function each:
+// greedy, pr1, pr2, pr3 and the closed-loop pr1-cl, pr2-cl, pr3-cl). Checked
+// per run, one function each:
 //   execution   the execution's own checks (sim/execution.hpp) found nothing
 //   feasible    scheduling::check_feasible accepts the schedule
 //   tour        the final tour is a permutation of the deliveries, the legs

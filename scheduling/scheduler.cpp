@@ -69,8 +69,9 @@ const std::vector<SchedulerTraits>& builtin() {
        "pr2 closed loop: after tour improvement, Sched-1 solved again at every decision point",
        false, false, false, false, true, kImproved, make_pr2, nullptr, SchedulerId::pr2},
       {SchedulerId::pr3_cl, "pr3-cl",
-       "pr3 closed loop: improvement stops on the robot's real arrival, then as pr2-cl", false,
-       false, false, false, true, kImproved, make_pr3, make_pr3_given_order, SchedulerId::pr3},
+       "pr3 closed loop: the prefix as pr3, then Sched-1 solved again at every decision point",
+       false, false, false, false, true, kImproved, make_pr3, make_pr3_given_order,
+       SchedulerId::pr3},
   };
   return table;
 }

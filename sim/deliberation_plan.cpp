@@ -1,5 +1,6 @@
 #include "sim/deliberation_plan.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "scheduling/sched1.hpp"
@@ -16,6 +17,9 @@ DeliberationPlan deliberation_plan(const scheduling::Schedule& schedule) {
   plan.tour_improvement = schedule.tour_improvement;
   plan.predicted_completion = schedule.predicted_completion;
   plan.prefix = schedule.prefix;
+  for (const auto& slice : schedule.processor)
+    if (slice.kind == scheduling::SliceKind::tour)
+      plan.predicted_improvement_end = std::max(plan.predicted_improvement_end, slice.end);
   plan.plan_all_first = traits->plans_everything_first;
   for (const auto& leg : schedule.legs) {
     LegAllotment a;

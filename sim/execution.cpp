@@ -92,8 +92,31 @@ void Execution::set_legs(std::size_t first, const std::vector<LegAllotment>& all
 }
 
 void Execution::start_tour_improvement() {
-  // An open tour from l_prefix over the deliveries after it, on Manhattan
-  // d_ij: the robot need not return, and plans on distances it knows.
+  processor_busy_ = true;
+  improving_ = true;
+  improvement_start_ = sim_.now();
+  std::uint64_t budget = units(plan_.tour_improvement, config_.exchange_cost);
+  // Closed loop after a prefix: improve until the robot really stands at
+  // l_prefix, plus the wait the plan chose there (to convergence, or cut on
+  // its arrival: move()).
+  if (rescheduler_ && plan_.prefix > 0) {
+    const LegRecord& last = legs_[plan_.prefix - 1];
+    budget = last.finished ? units(std::max(last.end, sim_.now()) + planned_wait() - sim_.now(),
+                                   config_.exchange_cost)
+                           : units(kUntilComplete, config_.exchange_cost);
+  }
+  improve(budget);
+}
+
+double Execution::planned_wait() const {
+  if (plan_.prefix == 0) return plan_.tour_improvement;
+  return std::max(0.0, plan_.predicted_improvement_end - legs_[plan_.prefix - 1].predicted_end);
+}
+
+// 2-opt for `budget` exchanges (fewer at a local optimum) over an open tour
+// from l_prefix through the deliveries after it, on Manhattan d_ij (the robot
+// need not return, and plans on distances it knows); its end is scheduled.
+void Execution::improve(std::uint64_t budget) {
   const std::size_t first = plan_.prefix;
   const int n = static_cast<int>(order_.size() - first) + 1;
   const Cell origin = first == 0 ? world_->start : order_[first - 1];
@@ -103,19 +126,20 @@ void Execution::start_tour_improvement() {
   Tour initial(n);
   for (int i = 0; i < n; ++i) initial[i] = i;
   TwoOpt<DistanceMatrix> improver(d, initial, TourKind::open);
-  improver.step(units(plan_.tour_improvement, config_.exchange_cost));
+  improver.step(budget);
   tour_exchanges_ = improver.work_done();
   std::vector<Cell> improved(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(first));
   for (int k = 1; k < n; ++k) improved.push_back(city(improver.best()[k]));
-  processor_busy_ = true;
-  improvement_start_ = sim_.now();
-  const double end = sim_.now() + static_cast<double>(tour_exchanges_) * config_.exchange_cost;
-  sim_.schedule_at(end, static_cast<int>(EventKind::slice_end),
-                   [this, improved](Simulation&) { finish_tour_improvement(improved); });
+  const double end =
+      improvement_start_ + static_cast<double>(tour_exchanges_) * config_.exchange_cost;
+  improvement_event_ =
+      sim_.schedule_at(std::max(end, sim_.now()), static_cast<int>(EventKind::slice_end),
+                       [this, improved](Simulation&) { finish_tour_improvement(improved); });
 }
 
 void Execution::finish_tour_improvement(std::vector<Cell> improved) {
   processor_busy_ = false;
+  improving_ = false;
   improvement_pending_ = false;
   order_ = std::move(improved);
   const std::size_t first = plan_.prefix;
@@ -220,8 +244,10 @@ void Execution::resize_slice(double allotment) {
   }
   leg.expansions = search_->work_done();
   leg.path_complete = search_->outcome() == Outcome::complete;
+  // (Not before now: `begun` may round a hair below it.)
   leg.deliberation_end =
-      leg.deliberation_start + static_cast<double>(leg.expansions) * config_.expansion_cost;
+      std::max(sim_.now(), leg.deliberation_start +
+                               static_cast<double>(leg.expansions) * config_.expansion_cost);
   // The processor gave it the expansion under way as well.
   leg.realised_allotment =
       std::max(allotment, static_cast<double>(target) * config_.expansion_cost);
@@ -383,8 +409,21 @@ void Execution::move() {
     typed.arrival = robot_ == current.to;
     if (typed.arrival) {
       arrive();
-      if (const std::optional<double> predicted = reschedule())
+      if (improving_ && rescheduler_ && plan_.prefix > 0 &&
+          static_cast<std::size_t>(leg_) == plan_.prefix) {
+        // Closed loop: the robot stands at l_prefix; improvement ends after
+        // the wait the plan chose (now, if it chose none).
+        const std::uint64_t budget =
+            units(sim_.now() + planned_wait() - improvement_start_, config_.exchange_cost);
+        if (budget < tour_exchanges_) {
+          sim_.cancel(improvement_event_);
+          improve(budget);
+        }
+      }
+      if (const std::optional<double> predicted = reschedule()) {
         typed.decision = true, typed.predicted_completion = *predicted;
+        current.completion_predicted_at_end = *predicted;
+      }
     }
     emit(EventKind::move, planned ? "planned" : "fallback", typed);
     if (!typed.arrival) {

@@ -72,6 +72,8 @@ struct DeliberationPlan {
   // Pr-II has prefix 0, Pr-III a prefix planned first.
   double tour_improvement = 0;
   std::size_t prefix = 0;
+  // When the schedule predicts tour improvement to end (its last tour slice).
+  double predicted_improvement_end = 0;
   // One per leg; past the prefix of an improving plan they are predictions
   // for the expected improved tour, replaced by the Replanner's.
   std::vector<LegAllotment> legs;
@@ -135,6 +137,8 @@ struct LegRecord {
   double predicted_begin = 0, predicted_end = 0;
   double begin = 0, end = 0;  // simulated
   bool started = false, finished = false;
+  // Closed loop: the completion the decision at this leg's arrival predicted.
+  std::optional<double> completion_predicted_at_end;
 };
 
 // One executed event, for traces and the stepper: one entry per kernel event.
@@ -175,7 +179,9 @@ class Execution {
   // their given order (possibly reordered by tour improvement). With a
   // rescheduler the run is closed-loop: the allotments of the legs not yet
   // planned are decided again at every decision point once any tour
-  // improvement is over (carry_over is then ignored).
+  // improvement is over (carry_over is then ignored), and tour improvement
+  // after a prefix (Pr-III) lasts until the robot really stands at l_prefix,
+  // plus the wait the plan chose there, instead of a fixed time.
   Execution(const World& world, DeliberationPlan plan, ExecutionConfig config,
             Replanner replanner = nullptr, Rescheduler rescheduler = nullptr);
   Execution(const Execution&) = delete;
@@ -207,6 +213,10 @@ class Execution {
 
  private:
   void start_tour_improvement();
+  void improve(std::uint64_t budget);
+  // Closed loop after a prefix: the improvement the plan had the robot wait
+  // for at l_prefix (its predicted end past the predicted arrival).
+  double planned_wait() const;
   void finish_tour_improvement(std::vector<Cell> improved);
   // Leg records and processor deadlines for legs [first, k) from `allotments`
   // (indexed from `first`), with times relative to t0.
@@ -252,7 +262,9 @@ class Execution {
   std::size_t decisions_ = 0;
   std::uint64_t tour_exchanges_ = 0;
   bool improvement_pending_ = false;
+  bool improving_ = false;
   double improvement_start_ = 0;
+  EventId improvement_event_{};
 
   Cell robot_;
   int leg_ = 0;  // 1-based current leg; 0 = at l_0

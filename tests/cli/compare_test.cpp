@@ -95,6 +95,86 @@ TEST_CASE("where tour improvement is slow, pr3 beats pr2: the paired interval is
   CHECK(line.find("better") != std::string::npos);  // mean + half-width < 0
 }
 
+namespace {
+
+// The line of `out` that starts with `label` (empty when none).
+std::string line_of(const std::string& out, const std::string& label) {
+  for (const std::string& l : lines(out))
+    if (l.rfind(label, 0) == 0) return l;
+  return {};
+}
+
+// The numbers of a table row, in order (a '%' or a sign is part of the text).
+std::vector<double> numbers_of(const std::string& row) {
+  std::vector<double> v;
+  std::istringstream in(row);
+  for (std::string word; in >> word;) {
+    try {
+      std::size_t used = 0;
+      const double x = std::stod(word, &used);
+      if (used > 0) v.push_back(x);
+    } catch (const std::exception&) {
+    }
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "closed loop: pr1-cl finishes before pr1 on standard scenarios, paired, and foresees "
+    "the rest of the tour better from the halfway arrival") {
+  const Result r = run_courier(
+      {"compare", "--trials", "200", "--seed", "1", "--schedulers", "pr1,pr1-cl", "--no-progress"});
+  REQUIRE(r.status == 0);
+  const std::string pair = line_of(r.out, "pr1-cl vs pr1");
+  CAPTURE(pair);
+  CHECK(pair.find("better") != std::string::npos);  // mean + half-width < 0
+  // The deliberation table: unused share, halfway |error|, halfway bias.
+  const auto at = r.out.find("\ndeliberation");
+  REQUIRE(at != std::string::npos);
+  const std::string table = r.out.substr(at);
+  const std::vector<double> open = numbers_of(line_of(table, "pr1 "));
+  const std::vector<double> closed = numbers_of(line_of(table, "pr1-cl "));
+  REQUIRE(open.size() == 3);
+  REQUIRE(closed.size() == 3);
+  CHECK(closed[1] < open[1]);
+  for (double share : {open[0], closed[0]}) CHECK((share >= 0 && share <= 100));
+}
+
+TEST_CASE(
+    "where tour improvement is slow, pr3-cl beats pr2-cl: the paired interval is below "
+    "zero") {
+  const std::string slow =
+      std::string(COURIER_SOURCE_DIR) + "/scenarios/examples/slow-improvement.yaml";
+  const Result r = run_courier(
+      {"compare", slow, "--trials", "100", "--seed", "1", "--schedulers", "pr2-cl,pr3-cl"});
+  REQUIRE(r.status == 0);
+  const std::string line = line_of(r.out, "pr3-cl vs pr2-cl");
+  CAPTURE(line);
+  CHECK(line.find("better") != std::string::npos);
+}
+
+TEST_CASE("closed-loop compare gives the same bytes on 1 and 3 threads") {
+  Scratch s;
+  const std::vector<std::string> base{
+      "compare",      "--trials", "8", "--seed", "5", "--schedulers", "pr1-cl,pr2-cl,pr3-cl",
+      "--no-progress"};
+  const Result one = run_courier(with(base, {"--threads", "1", "--csv", s / "1.csv"}));
+  const Result three = run_courier(with(base, {"--threads", "3", "--csv", s / "3.csv"}));
+  REQUIRE(one.status == 0);
+  REQUIRE(three.status == 0);
+  CHECK(read_file(s / "1.csv") == read_file(s / "3.csv"));
+  // The report too, but for the line naming the CSV file.
+  auto report = [](const std::string& out) {
+    std::string kept;
+    for (const std::string& l : lines(out))
+      if (l.find(".csv") == std::string::npos) kept += l + "\n";
+    return kept;
+  };
+  CHECK(report(one.out) == report(three.out));
+}
+
 TEST_CASE("compare gives the same bytes on 1 and 3 threads") {
   Scratch s;
   const Result one = run_courier(with(kCompare, {"--threads", "1", "--csv", s / "1.csv"}));

@@ -78,7 +78,8 @@ SlurmctldPort=$port
 SlurmdPort=$((port + 1))
 AuthType=auth/munge
 CredType=cred/munge
-AuthInfo=socket=$socket
+# cred_expire also delays a requeued job's restart (default 120 s): keep it short.
+AuthInfo=socket=$socket,cred_expire=10
 StateSaveLocation=$tmp/state
 SlurmdSpoolDir=$tmp/spool
 SlurmctldPidFile=$tmp/slurmctld.pid
@@ -164,7 +165,8 @@ scontrol requeue "${array}_1"
 echo "slurm_test: requeued shard 1 (job ${array}_1) with $kept trials journaled"
 # It resumes: started again, its journal begins with what it had kept.
 resumed=0
-for _ in $(seq 1200); do
+deadline=$((SECONDS + 300))
+while ((SECONDS < deadline)); do
   if [[ -f $journal ]] && [[ $(squeue -h -j "${array}_1" -o %T 2> /dev/null) == RUNNING ]]; then
     if [[ $(head -n "$lines" "$journal" | sha256sum) == $(sha256sum < "$tmp/journal-before") ]]; then
       resumed=1

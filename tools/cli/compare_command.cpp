@@ -79,7 +79,7 @@ std::string fingerprint(const CompareOptions& o, const ComparisonSetup& setup) {
     const std::string text = read_text_file(f, "YAML file", kMaxYamlBytes);
     files += fmt::format("{}#{:016x},", f, std::hash<std::string>{}(text));
   }
-  return fmt::format("compare v1 scenarios={} trials={} seed={} cost={} schedulers={}",
+  return fmt::format("compare v2 scenarios={} trials={} seed={} cost={} schedulers={}",
                      files.empty() ? "standard" : files, setup.trials,
                      o.seed ? std::to_string(*o.seed) : "own",
                      o.expansion_cost ? fmt::format("{}", *o.expansion_cost) : "own", o.schedulers);
@@ -96,6 +96,16 @@ void print_prediction_quality(const ComparisonResult& r, std::ostream& out) {
                        100 * m.trial_mae_fraction, m.r_squared);
   out << "coverage: trials whose simulated completion lies in the central 90% prediction "
          "interval (- : no measured spread); |err| = |predicted - simulated| / simulated\n";
+  out << fmt::format("\n{:<14} {:>16} {:>20} {:>16}\n", "deliberation", "unused planning",
+                     "halfway |err| of rest", "halfway bias");
+  for (const SchedulerSummary& m : r.summaries)
+    out << fmt::format(
+        "{:<14} {:>16} {:>19.1f}% {:>+15.1f}%\n", m.label,
+        m.unused_fraction ? fmt::format("{:.1f}%", 100 * *m.unused_fraction) : std::string("-"),
+        100 * m.halfway_error, 100 * m.halfway_bias);
+  out << "unused: 1 - path planning used / planning the up-front schedule set aside (- : none "
+         "set aside); halfway: the time from the end of leg ceil(k/2) to the end as predicted "
+         "there (closed loop: by its decision; open loop: its plan) against the simulated one\n";
 }
 
 void print_report(const ComparisonSetup& setup, const ComparisonResult& r, std::ostream& out) {

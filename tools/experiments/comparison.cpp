@@ -60,6 +60,37 @@ Scenario trial_scenario(const ComparisonSetup& setup, std::size_t trial,
   return s;
 }
 
+namespace {
+
+constexpr std::size_t kFields = 8;  // numbers per scheduler in a trial record
+
+// What a run did with its deliberation, and how well it foresaw the rest at
+// the halfway arrival (the end of leg ceil(k / 2)).
+struct Deliberation {
+  double scheduled = 0;  // seconds the up-front schedule set aside for path planning
+  double used = 0;       // seconds path planning took
+  double remaining_predicted = 0, remaining = 0;  // from the halfway arrival to the end
+};
+
+Deliberation deliberation_of(const PreparedRun& run) {
+  Deliberation d;
+  for (const scheduling::LegPlan& leg : run.schedule.legs) d.scheduled += leg.deliberation;
+  const std::vector<LegRecord>& legs = run.execution->legs();
+  for (const LegRecord& leg : legs) d.used += leg.deliberation_end - leg.deliberation_start;
+  if (legs.empty()) return d;
+  const LegRecord& half = legs[(legs.size() - 1) / 2];
+  const double end = run.execution->simulated_completion();
+  d.remaining = end - half.end;
+  // Closed loop: what the decision there predicted; open loop: the plan's
+  // own remaining time after that leg.
+  d.remaining_predicted = half.completion_predicted_at_end
+                              ? *half.completion_predicted_at_end - half.end
+                              : legs.back().predicted_end - half.predicted_end;
+  return d;
+}
+
+}  // namespace
+
 std::string run_trial(const ComparisonSetup& setup, std::size_t trial) {
   std::string record;
   for (const SchedulerSpec& spec : setup.schedulers) {
@@ -72,8 +103,10 @@ std::string run_trial(const ComparisonSetup& setup, std::size_t trial) {
     // No measured spread (an inline or paper profile): a degenerate interval.
     const double predicted = run->schedule.predicted_completion;
     const std::array<double, 2> interval = run->interval.value_or(std::array{predicted, predicted});
-    record += fmt::format("{}{} {} {} {}", record.empty() ? "" : " ", predicted,
-                          run->execution->simulated_completion(), interval[0], interval[1]);
+    const Deliberation d = deliberation_of(*run);
+    record += fmt::format("{}{} {} {} {} {} {} {} {}", record.empty() ? "" : " ", predicted,
+                          run->execution->simulated_completion(), interval[0], interval[1],
+                          d.scheduled, d.used, d.remaining_predicted, d.remaining);
   }
   return record;
 }
@@ -85,14 +118,25 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
   r.simulated.assign(k, {});
   r.low.assign(k, {});
   r.high.assign(k, {});
+  std::vector<double> scheduled(k, 0.0), used(k, 0.0), halfway_abs(k, 0.0), halfway_signed(k, 0.0);
+  std::vector<int> halfway_n(k, 0);
   for (const std::string& record : records) {
     const std::vector<double> v = parse_numbers(record);
-    if (v.size() != 4 * k) throw std::invalid_argument("trial record of wrong size: " + record);
+    if (v.size() != kFields * k)
+      throw std::invalid_argument("trial record of wrong size: " + record);
     for (std::size_t s = 0; s < k; ++s) {
-      r.predicted[s].push_back(v[4 * s]);
-      r.simulated[s].push_back(v[4 * s + 1]);
-      r.low[s].push_back(v[4 * s + 2]);
-      r.high[s].push_back(v[4 * s + 3]);
+      const double* f = &v[kFields * s];
+      r.predicted[s].push_back(f[0]);
+      r.simulated[s].push_back(f[1]);
+      r.low[s].push_back(f[2]);
+      r.high[s].push_back(f[3]);
+      scheduled[s] += f[4];
+      used[s] += f[5];
+      if (f[7] > 0) {
+        halfway_abs[s] += std::abs(f[6] - f[7]) / f[7];
+        halfway_signed[s] += (f[6] - f[7]) / f[7];
+        ++halfway_n[s];
+      }
     }
   }
   for (std::size_t s = 0; s < k; ++s) {
@@ -127,6 +171,11 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
     m.trial_mae_fraction = n ? relative / static_cast<double>(n) : 0;
     m.r_squared = sst > 0 ? 1 - sse / sst : 0;
     if (with_interval == static_cast<double>(n) && n > 0) m.coverage = covered / with_interval;
+    if (scheduled[s] > 0) m.unused_fraction = std::max(0.0, 1 - used[s] / scheduled[s]);
+    if (halfway_n[s] > 0) {
+      m.halfway_error = halfway_abs[s] / halfway_n[s];
+      m.halfway_bias = halfway_signed[s] / halfway_n[s];
+    }
     r.summaries.push_back(m);
   }
   auto index_of = [&](SchedulerId id, bool paper) -> std::optional<std::size_t> {

@@ -51,8 +51,9 @@ std::size_t trial_count(const ComparisonSetup& setup);
 std::uint64_t trial_seed(const ComparisonSetup& setup, std::size_t trial);
 // The scenario of `trial` as `spec` runs it.
 Scenario trial_scenario(const ComparisonSetup& setup, std::size_t trial, const SchedulerSpec& spec);
-// Record: predicted and simulated completion and the interval's ends for each
-// scheduler, in order.
+// Record, for each scheduler in order: predicted and simulated completion,
+// the interval's ends, the scheduled and the used path-planning seconds, and
+// the predicted and simulated time from the halfway arrival to the end.
 std::string run_trial(const ComparisonSetup& setup, std::size_t trial);
 
 struct SchedulerSummary {
@@ -69,6 +70,15 @@ struct SchedulerSummary {
   // Share of trials whose simulated completion lies in the 90% prediction
   // interval; none when the profile has no measured spread.
   std::optional<double> coverage;
+  // Of the path planning the up-front schedule set aside, the share no
+  // planning used (1 - used / scheduled, over all trials; A* that completes
+  // early leaves its allotment's rest).
+  std::optional<double> unused_fraction;
+  // The predicted time from the halfway arrival (the end of leg ceil(k/2))
+  // to the end against the simulated one: mean |error| / simulated and mean
+  // signed error / simulated. Closed loop predicts it afresh there; open loop
+  // keeps its plan's.
+  double halfway_error = 0, halfway_bias = 0;
 };
 
 // a against b over the same trials.

@@ -72,6 +72,12 @@ const std::vector<SchedulerTraits>& builtin() {
        "pr3 closed loop: the prefix as pr3, then Sched-1 solved again at every decision point",
        false, false, false, false, true, kImproved, make_pr3, make_pr3_given_order,
        SchedulerId::pr3},
+      {SchedulerId::pr1_dp, "pr1-dp",
+       "pr1-cl with a dynamic-programming monitor: plan on while the search's outlook pays", false,
+       false, false, false, false, kGiven, make_pr1, nullptr, SchedulerId::pr1, Monitor::dp},
+      {SchedulerId::pr1_voc, "pr1-voc",
+       "pr1-cl with the myopic rule: plan on while the next increment is worth its cost", false,
+       false, false, false, false, kGiven, make_pr1, nullptr, SchedulerId::pr1, Monitor::myopic},
   };
   return table;
 }

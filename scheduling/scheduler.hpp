@@ -10,6 +10,7 @@
 //   pr2                           Sched-2: improve the tour first (needs a tour profile)
 //   pr3                           prefix planned, rest improved meanwhile (needs a tour profile)
 //   pr1-cl | pr2-cl | pr3-cl      the same, closed loop: re-solved at every decision point
+//   pr1-dp | pr1-voc              pr1-cl with the search monitored (DP or myopic stopping)
 #pragma once
 
 #include <functional>
@@ -26,7 +27,28 @@
 namespace courier::scheduling {
 
 // The built-in rows; a registered scheduler gets a fresh id past them.
-enum class SchedulerId : int { none, plan_first, greedy, pr1, pr2, pr3, pr1_cl, pr2_cl, pr3_cl };
+enum class SchedulerId : int {
+  none,
+  plan_first,
+  greedy,
+  pr1,
+  pr2,
+  pr3,
+  pr1_cl,
+  pr2_cl,
+  pr3_cl,
+  pr1_dp,
+  pr1_voc
+};
+
+// How a closed-loop scheduler decides whether the search under way goes on
+// (sim/closed_loop.hpp): by the re-solved schedule's allotment, or at each
+// monitoring point by a stopping rule on the search's dynamic profile.
+enum class Monitor {
+  none,   // the allotment Sched-1 gives it
+  dp,     // Hansen and Zilberstein: optimal stopping by dynamic programming
+  myopic  // value of computation: go on while the next increment is worth its cost
+};
 
 // Which calibrated path profile a scheduler plans with by default.
 enum class ProfileVariant {
@@ -70,6 +92,8 @@ struct SchedulerTraits {
   // compare pairs it with.
   std::optional<SchedulerId> closed_loop_of = std::nullopt;
   bool closed_loop() const { return closed_loop_of.has_value(); }
+  // Closed loop only: how the search under way is monitored.
+  Monitor monitor = Monitor::none;
 };
 
 // Every scheduler: the built-in rows in the order above, then the registered

@@ -1,6 +1,7 @@
 #include "sim/closed_loop.hpp"
 
 #include <algorithm>
+#include <vector>
 
 namespace courier {
 
@@ -34,6 +35,75 @@ Rescheduler sched1_rescheduler(const scheduling::PathProfile& profile, double sp
       decision.allotments.push_back(leg.deliberation);
     if (!decision.allotments.empty()) decision.allotments.front() += point.work_done;
     decision.predicted_completion = rest.predicted_completion;
+    return decision;
+  };
+}
+
+namespace {
+
+// The completion predicted when the search under way stops at `t` and its leg
+// then takes `travel` seconds, the other open legs re-solved (Sched-1).
+double completion_if_stopped(const scheduling::PathProfile& profile,
+                             const scheduling::RunState& now_state, double t, double travel) {
+  scheduling::RunState s;
+  s.now = t;
+  // The robot travels on meanwhile; once it stands at the leg's start it waits.
+  s.robot_busy = std::max(0.0, now_state.robot_busy - (t - now_state.now)) + travel;
+  s.open.assign(now_state.open.begin() + 1, now_state.open.end());
+  return scheduling::sched1_from(profile, s).predicted_completion;
+}
+
+}  // namespace
+
+Rescheduler monitored_rescheduler(const scheduling::PathProfile& profile, double speed,
+                                  IncompleteProfile incomplete, Outlook outlook,
+                                  scheduling::Monitor monitor, double monitoring_cost) {
+  Rescheduler closed = sched1_rescheduler(profile, speed, incomplete);
+  return [=](const DecisionPoint& point) {
+    Decision decision = closed(point);
+    if (point.open_distances.empty() || !(point.open_distances.front() > 0)) return decision;
+    const std::optional<SearchOutlook> o = outlook(point.open_distances.front());
+    if (!o || o->work.empty()) return decision;
+    const scheduling::RunState state = run_state(profile, speed, point, incomplete);
+    // The monitoring point the search stands at (the last one its work reached).
+    std::size_t j = 0;
+    while (j + 1 < o->work.size() && o->work[j + 1] <= point.work_done * (1 + 1e-9) + 1e-12) ++j;
+    const std::size_t last = o->work.size() - 1;
+    // Along the chain of "still incomplete" states: the time each point is
+    // reached, stopping's value there, and going on one step.
+    std::vector<double> at(last + 1, point.now), stop(last + 1, 0), done(last + 1, 0);
+    for (std::size_t i = j; i <= last; ++i) {
+      if (i > j) at[i] = at[i - 1] + (o->work[i] - o->work[i - 1]) + monitoring_cost;
+      stop[i] = completion_if_stopped(profile, state, at[i], o->stop_travel[i]);
+      if (i < last)
+        done[i] = completion_if_stopped(
+            profile, state, at[i] + (o->complete_work[i] - o->work[i]) + monitoring_cost,
+            o->complete_travel[i]);
+    }
+    auto go_on = [&](std::size_t i, double next_value) {
+      const double q = o->complete_by_next[i];
+      return q * done[i] + (1 - q) * next_value;
+    };
+    bool continue_now = false;
+    double value = stop[j];
+    if (j < last) {
+      if (monitor == scheduling::Monitor::myopic) {
+        const double one_more = go_on(j, stop[j + 1]);
+        continue_now = one_more < stop[j];
+        value = std::min(one_more, stop[j]);
+      } else {
+        double v = stop[last];
+        for (std::size_t i = last; i-- > j;) {
+          const double on = go_on(i, v);
+          if (i == j) continue_now = on < stop[i];
+          v = std::min(stop[i], on);
+        }
+        value = v;
+      }
+    }
+    // The search goes on to the next monitoring point, or stops now.
+    decision.allotments.front() = continue_now ? o->work[j + 1] : point.work_done;
+    decision.predicted_completion = value;
     return decision;
   };
 }

@@ -214,8 +214,16 @@ EventId Execution::schedule_slice_end(int i) {
                             // Closed loop: a search its allotment stopped short
                             // of a complete path is a decision point; the
                             // decision may keep planning this leg.
-                            if (!search_->done() && reschedule() && sim_.pending(slice_event_))
-                              return;
+                            if (!search_->done() && !stopping_) {
+                              const std::uint64_t before = search_->work_done();
+                              reschedule(config_.monitoring_cost);
+                              if (sim_.pending(slice_event_)) {
+                                // Planning on, or stopping once the monitoring is paid.
+                                stopping_ = search_->work_done() == before;
+                                return;
+                              }
+                            }
+                            stopping_ = false;
                             planned_[i] = search_->best_path();
                             search_.reset();
                             slicing_ = -1;
@@ -223,22 +231,26 @@ EventId Execution::schedule_slice_end(int i) {
                           });
 }
 
-void Execution::resize_slice(double allotment) {
+void Execution::resize_slice(double allotment, double overhead) {
   LegRecord& leg = legs_[slicing_];
-  leg.realised_allotment = allotment;
+  leg.monitoring += overhead;
+  const double searched = sim_.now() - leg.deliberation_start - leg.monitoring + overhead;
   // Never fewer expansions than have begun by now: the one under way finishes.
-  const double begun =
-      std::ceil((sim_.now() - leg.deliberation_start) / config_.expansion_cost - 1e-9);
+  const double begun = std::ceil(searched / config_.expansion_cost - 1e-9);
   const std::uint64_t target =
       std::max(units(allotment, config_.expansion_cost), static_cast<std::uint64_t>(begun));
   const std::uint64_t done = search_->work_done();
-  if (target == done || (target > done && search_->done())) {  // ends as it would have
-    leg.realised_allotment = std::max(allotment, leg.deliberation_end - leg.deliberation_start);
-    return;
+  // The processor gave it the expansion under way as well.
+  leg.realised_allotment =
+      std::max(allotment, static_cast<double>(target) * config_.expansion_cost);
+  if (overhead == 0 && (target == done || (target > done && search_->done()))) {
+    leg.realised_allotment =
+        std::max(allotment, static_cast<double>(done) * config_.expansion_cost);
+    return;  // ends as it would have
   }
-  if (target > done) {
+  if (target > done && !search_->done()) {
     search_->step(target - done);
-  } else {  // the search ran further than it now may: redo it to exactly `target`
+  } else if (target < done) {  // the search ran further than it now may: redo it to `target`
     search_ = config_.planner(env_, leg.from, leg.to);
     search_->step(target);
   }
@@ -246,11 +258,8 @@ void Execution::resize_slice(double allotment) {
   leg.path_complete = search_->outcome() == Outcome::complete;
   // (Not before now: `begun` may round a hair below it.)
   leg.deliberation_end =
-      std::max(sim_.now(), leg.deliberation_start +
+      std::max(sim_.now(), leg.deliberation_start + leg.monitoring +
                                static_cast<double>(leg.expansions) * config_.expansion_cost);
-  // The processor gave it the expansion under way as well.
-  leg.realised_allotment =
-      std::max(allotment, static_cast<double>(target) * config_.expansion_cost);
   sim_.cancel(slice_event_);
   slice_event_ = schedule_slice_end(slicing_);
 }
@@ -261,7 +270,8 @@ DecisionPoint Execution::decision_point() const {
   const auto k = static_cast<int>(order_.size());
   const int first_open = slicing_ >= 0 ? slicing_ : next_slice_;
   point.first_open = static_cast<std::size_t>(first_open);
-  if (slicing_ >= 0) point.work_done = sim_.now() - legs_[slicing_].deliberation_start;
+  if (slicing_ >= 0)
+    point.work_done = sim_.now() - legs_[slicing_].deliberation_start - legs_[slicing_].monitoring;
   // The leg the robot is on, from where it stands; then the planned legs after it.
   int next = leg_;
   if (leg_ >= 1 && legs_[leg_ - 1].started && !legs_[leg_ - 1].finished) {
@@ -290,7 +300,7 @@ DecisionPoint Execution::decision_point() const {
   return point;
 }
 
-std::optional<double> Execution::reschedule() {
+std::optional<double> Execution::reschedule(double overhead) {
   if (!rescheduler_ || improvement_pending_ || done()) return std::nullopt;
   const DecisionPoint point = decision_point();
   const Decision decision = rescheduler_(point);
@@ -303,7 +313,8 @@ std::optional<double> Execution::reschedule() {
     plan_.legs[i].deliberation = decision.allotments[n];
     legs_[i].scheduled_allotment = decision.allotments[n];
   }
-  if (slicing_ >= 0 && !decision.allotments.empty()) resize_slice(decision.allotments.front());
+  if (slicing_ >= 0 && !decision.allotments.empty())
+    resize_slice(decision.allotments.front(), overhead);
   ++decisions_;
   return decision.predicted_completion;
 }

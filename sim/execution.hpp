@@ -120,7 +120,10 @@ struct ExecutionConfig {
   MotionModel motion;            // unplanned travel
   NavigatorOptions navigator;
   bool carry_over = false;  // unused deliberation enlarges the next leg's allotment
-  PathPlanner planner;      // each leg's anytime path search; empty: A* (astar_planner())
+  // Processor seconds a closed-loop decision at a slice its allotment
+  // stopped costs (a monitoring point of pr1-dp, pr1-voc); the slice goes on after it.
+  double monitoring_cost = 0;
+  PathPlanner planner;  // each leg's anytime path search; empty: A* (astar_planner())
 };
 
 // Everything measured about one leg.
@@ -131,6 +134,7 @@ struct LegRecord {
   double realised_allotment = 0;   // what the processor could give (work-conserving)
   double deliberation_start = 0, deliberation_end = 0;
   std::uint64_t expansions = 0;
+  double monitoring = 0;  // processor seconds spent at monitoring points (in the slice)
   bool path_complete = false;
   int planned_cells = 0;   // moves along the planned prefix
   int fallback_cells = 0;  // moves by the navigator
@@ -226,10 +230,11 @@ class Execution {
   void end_slice(int leg);
   // Closed loop: a decision from the current state; the prediction it made,
   // or nothing when the run is open-loop or tour improvement is not over.
-  std::optional<double> reschedule();
+  std::optional<double> reschedule(double overhead = 0);
   DecisionPoint decision_point() const;
-  // The slice under way gets `allotment` seconds in all instead.
-  void resize_slice(double allotment);
+  // The slice under way gets `allotment` seconds in all instead (plus
+  // `overhead` seconds of processor time, a monitoring point's).
+  void resize_slice(double allotment, double overhead = 0);
   void arrive();
   void try_depart();
   void depart();
@@ -259,6 +264,7 @@ class Execution {
   int slicing_ = -1;
   std::unique_ptr<PathSearch> search_;
   EventId slice_event_{};
+  bool stopping_ = false;  // the slice ends at its event: a monitoring point chose to stop
   std::size_t decisions_ = 0;
   std::uint64_t tour_exchanges_ = 0;
   bool improvement_pending_ = false;

@@ -143,6 +143,21 @@ TEST_CASE(
 }
 
 TEST_CASE(
+    "the DP monitor is no worse than the myopic rule, paired, and both are paired with the "
+    "closed loop they monitor") {
+  const Result r = run_courier({"compare", "--trials", "60", "--seed", "1", "--schedulers",
+                                "pr1-cl,pr1-dp,pr1-voc", "--no-progress"});
+  REQUIRE(r.status == 0);
+  CHECK_FALSE(line_of(r.out, "pr1-dp vs pr1-cl").empty());
+  CHECK_FALSE(line_of(r.out, "pr1-voc vs pr1-cl").empty());
+  const std::string pair = line_of(r.out, "pr1-voc vs pr1-dp");
+  CAPTURE(pair);
+  const std::vector<double> v = numbers_of(pair);
+  REQUIRE(v.size() >= 2);
+  CHECK(v[0] >= 0);  // mean(simulated myopic - simulated DP)
+}
+
+TEST_CASE(
     "where tour improvement is slow, pr3-cl beats pr2-cl: the paired interval is below "
     "zero") {
   const std::string slow =

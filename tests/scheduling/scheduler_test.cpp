@@ -161,7 +161,7 @@ TEST_CASE("make_schedule dispatches by name and refuses unknown names and a miss
                        "scheduler pr3 needs a tour profile (tour_profile)", std::invalid_argument);
   CHECK_THROWS_WITH_AS(
       make_schedule("sched9", kPaper, kLegs, tour),
-      "unknown scheduler 'sched9' (known: none, plan-first, greedy, pr1, pr2, pr3, pr1-cl, pr2-cl, pr3-cl)",
+      "unknown scheduler 'sched9' (known: none, plan-first, greedy, pr1, pr2, pr3, pr1-cl, pr2-cl, pr3-cl, pr1-dp, pr1-voc)",
       std::invalid_argument);
   CHECK_THROWS_AS(make_schedule("pr1", kPaper, std::vector<double>{}, tour), std::invalid_argument);
   CHECK_THROWS_WITH_AS(make_schedule("pr1", kPaper, std::vector<double>{3, -1}, tour),

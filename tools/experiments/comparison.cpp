@@ -222,9 +222,20 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
     }
     if (spec.paper_profile)
       if (auto b = index_of(t.id, false)) pair(*b, a);
-    // Closed loop against the same scheduler open loop.
-    if (t.closed_loop_of)
+    // Closed loop against the same scheduler open loop; a monitored one
+    // against the closed loop it monitors, and the myopic rule against the DP.
+    if (t.closed_loop_of && t.monitor == scheduling::Monitor::none)
       if (auto b = index_of(*t.closed_loop_of, spec.paper_profile)) pair(a, *b);
+    if (t.closed_loop_of && t.monitor != scheduling::Monitor::none)
+      for (std::size_t b = 0; b < k; ++b) {
+        const SchedulerTraits& u = setup.schedulers[b].traits();
+        if (b == a || u.closed_loop_of != t.closed_loop_of ||
+            setup.schedulers[b].paper_profile != spec.paper_profile)
+          continue;
+        if (u.monitor == scheduling::Monitor::none ||
+            (t.monitor == scheduling::Monitor::myopic && u.monitor == scheduling::Monitor::dp))
+          pair(a, b);
+      }
   }
   return r;
 }

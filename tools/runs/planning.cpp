@@ -146,7 +146,18 @@ Rescheduler rescheduler_for(const Scenario& s) {
     incomplete = [spread = *spread, profile, cost = s.expansion_cost](double d, double work) {
       return incomplete_profile(spread, profile, cost, d, work).value_or(profile.after(work / d));
     };
-  return sched1_rescheduler(profile, s.speed, std::move(incomplete));
+  if (t->monitor == scheduling::Monitor::none)
+    return sched1_rescheduler(profile, s.speed, std::move(incomplete));
+  Outlook outlook = [](double) { return std::optional<SearchOutlook>(); };
+  if (const LegSpread* spread = scenario_spread(s); spread != nullptr && !spread->empty())
+    outlook = [spread = *spread, profile, cost = s.expansion_cost](double d) {
+      SearchOutlookData o = search_outlook(spread, profile, cost, d);
+      if (o.work.empty()) return std::optional<SearchOutlook>();
+      return std::optional<SearchOutlook>(SearchOutlook{o.work, o.stop_travel, o.complete_by_next,
+                                                        o.complete_work, o.complete_travel});
+    };
+  return monitored_rescheduler(profile, s.speed, std::move(incomplete), std::move(outlook),
+                               t->monitor, s.monitoring_cost);
 }
 
 Json schedule_json(const scheduling::Schedule& s,

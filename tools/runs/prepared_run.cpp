@@ -32,6 +32,7 @@ std::unique_ptr<PreparedRun> prepare_run(Scenario scenario) {
   config.exchange_cost = s.exchange_cost;
   config.motion = s.motion;
   config.carry_over = s.carry_over;
+  config.monitoring_cost = s.monitoring_cost;
   const NamedPathPlanner* planner = find_path_planner(s.planner);
   if (planner == nullptr)
     throw InputError(

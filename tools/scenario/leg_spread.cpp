@@ -1,6 +1,7 @@
 #include "tools/scenario/leg_spread.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace courier {
@@ -63,6 +64,48 @@ std::optional<scheduling::PathProfile> incomplete_profile(const LegSpread& sprea
   } catch (const std::invalid_argument&) {  // rounding made the hull a hair non-convex
     return std::nullopt;
   }
+}
+
+SearchOutlookData search_outlook(const LegSpread& spread, const scheduling::PathProfile& pooled,
+                                 double expansion_cost, double d) {
+  SearchOutlookData o;
+  if (spread.empty() || !(d > 0) || !(expansion_cost > 0)) return o;
+  const std::vector<LegSpread::Leg>& sample = spread.legs[spread.class_of(d)];
+  const double full = spread.budgets.back();
+  std::vector<double> budgets;  // expansions per cell, whole expansions apart
+  for (double e : spread.budgets) {
+    const double expansions = std::round(e * d);
+    if (budgets.empty() || expansions > std::round(budgets.back() * d))
+      budgets.push_back(expansions / d);
+  }
+  for (std::size_t j = 0; j < budgets.size(); ++j) {
+    const double e = budgets[j];
+    std::size_t left = 0, completing = 0;
+    double stop = 0, work = 0, travel = 0;
+    const double next = j + 1 < budgets.size() ? budgets[j + 1] : e;
+    for (const LegSpread::Leg& leg : sample) {
+      if (!(leg.complete > e)) continue;
+      ++left;
+      stop += spread.travel_at(leg, e);
+      if (j + 1 < budgets.size() && leg.complete <= next) {
+        ++completing;
+        work += leg.complete;
+        travel += spread.travel_at(leg, full);
+      }
+    }
+    if (left < kMinIncomplete) break;
+    o.work.push_back(std::round(e * d) * expansion_cost);
+    o.stop_travel.push_back(pooled.per_cell_travel(e * expansion_cost) * d * stop /
+                            static_cast<double>(left));
+    o.complete_by_next.push_back(static_cast<double>(completing) / static_cast<double>(left));
+    o.complete_work.push_back(
+        completing ? work / static_cast<double>(completing) * d * expansion_cost : o.work.back());
+    o.complete_travel.push_back(completing ? pooled.per_cell_travel(full * expansion_cost) * d *
+                                                 travel / static_cast<double>(completing)
+                                           : o.stop_travel.back());
+  }
+  if (!o.complete_by_next.empty()) o.complete_by_next.back() = 0;  // monitoring ends there
+  return o;
 }
 
 }  // namespace courier

@@ -1,5 +1,6 @@
 #include "tools/scenario/scenario.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -87,8 +88,14 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   }
   if (root.has("planning")) {
     const YamlReader planning = root["planning"];
-    planning.allow_only({"expansion_cost", "exchange_cost", "carry_over"});
+    planning.allow_only({"expansion_cost", "exchange_cost", "carry_over", "monitoring_cost"});
     if (planning.has("carry_over")) s.carry_over = planning["carry_over"].as_bool();
+    if (planning.has("monitoring_cost")) {
+      const YamlReader v = planning["monitoring_cost"];
+      s.monitoring_cost = v.as_double();
+      if (!(s.monitoring_cost >= 0 && std::isfinite(s.monitoring_cost)))
+        v.fail("expected a number of seconds >= 0, got " + v.node().Scalar());
+    }
     auto positive = [&](const char* key, double& value) {
       if (!planning.has(key)) return;
       const YamlReader v = planning[key];

@@ -61,6 +61,7 @@ struct Scenario {
   double expansion_cost = 0.3;  // one A* expansion
   double exchange_cost = 0.05;  // one 2-opt exchange (the tour profile's t0)
   bool carry_over = false;      // unused deliberation enlarges the next leg's allotment
+  double monitoring_cost = 0;   // processor seconds per monitoring point (pr1-dp, pr1-voc)
   MotionModel motion;           // unplanned travel (sim/motion_model.hpp)
 
   // Absent: the calibrated default (grid scenarios) or an error (abstract).

@@ -1,0 +1,104 @@
+// The closed-loop reschedulers on states and outlooks where the right
+// decision is known (sim/closed_loop.hpp): the robot's remaining travel is
+// priced as the ahead list says, and the monitors stop or go on as the
+// search's outlook dictates, the DP looking past an increment that buys
+// nothing where the myopic rule cannot.
+#include "sim/closed_loop.hpp"
+
+#include <doctest/doctest.h>
+
+#include <optional>
+
+namespace courier {
+namespace {
+
+namespace sch = courier::scheduling;
+
+// Planning a leg buys 1 s of travel per s up to 1 s/cell: y(0) = 3, y(1) = 2.
+const sch::PathProfile kProfile = sch::PathProfile::piecewise({{0.0, 3.0}, {1.0, 2.0}});
+
+// One open leg of 10 cells, its search under way with `work` seconds done,
+// the robot standing at its start (every second of planning is a second of
+// waiting).
+DecisionPoint waiting_for(double work) {
+  DecisionPoint p;
+  p.now = 100;
+  p.first_open = 3;
+  p.work_done = work;
+  p.open_distances = {10};
+  return p;
+}
+
+// An outlook with monitoring points at 0, 10, 20 s of work: a search
+// incomplete at 0 never completes by 10, but one incomplete at 10 surely
+// completes by 20 (after 2 s more), with a far shorter path.
+SearchOutlook two_step() {
+  SearchOutlook o;
+  o.work = {0, 10, 20};
+  o.stop_travel = {60, 60, 60};
+  o.complete_by_next = {0, 1, 0};
+  o.complete_work = {0, 12, 20};
+  o.complete_travel = {60, 20, 60};
+  return o;
+}
+
+Outlook fixed(SearchOutlook o) {
+  return [o](double) { return std::optional<SearchOutlook>(o); };
+}
+
+}  // namespace
+
+TEST_CASE("the robot's remaining travel is its planned cells at speed plus the rest unplanned") {
+  DecisionPoint p;
+  p.now = 5;
+  p.ahead = {{4, 2}, {10, 0}};  // 4 planned cells then 2 unplanned; a complete path of 10
+  p.open_distances = {7};
+  const sch::RunState s = run_state(kProfile, 2.0, p);
+  CHECK(s.robot_busy == doctest::Approx(4 / 2.0 + 2 * 3.0 + 10 / 2.0));
+  CHECK(s.open == std::vector<double>{7});
+  CHECK(s.work_done == 0);
+}
+
+TEST_CASE("the DP monitor plans through an increment that buys nothing; the myopic rule stops") {
+  const Rescheduler dp =
+      monitored_rescheduler(kProfile, 1.0, nullptr, fixed(two_step()), sch::Monitor::dp, 0);
+  const Rescheduler myopic =
+      monitored_rescheduler(kProfile, 1.0, nullptr, fixed(two_step()), sch::Monitor::myopic, 0);
+  // At work 0: stopping now ends at 100 + 60 = 160. Going on to 10 and
+  // stopping there ends at 170 (myopic: stop); going on to the sure
+  // completion ends at 100 + 12 + 20 = 132 (DP: go on, to the next point).
+  const Decision a = dp(waiting_for(0));
+  REQUIRE(a.allotments.size() == 1);
+  CHECK(a.allotments[0] == 10);
+  CHECK(a.predicted_completion == doctest::Approx(132));
+  const Decision b = myopic(waiting_for(0));
+  CHECK(b.allotments[0] == 0);
+  CHECK(b.predicted_completion == doctest::Approx(160));
+  // At work 10 both see the sure completion one step ahead and go on.
+  CHECK(dp(waiting_for(10)).allotments[0] == 20);
+  CHECK(myopic(waiting_for(10)).allotments[0] == 20);
+  // At the last point monitoring ends: stop where it stands.
+  CHECK(dp(waiting_for(20)).allotments[0] == 20);
+}
+
+TEST_CASE("a monitoring cost can make going on not worth it") {
+  // Each monitoring point costs 30 s: the DP's two steps cost 60 s of waiting,
+  // more than the 28 s they would save.
+  const Rescheduler dp =
+      monitored_rescheduler(kProfile, 1.0, nullptr, fixed(two_step()), sch::Monitor::dp, 30);
+  CHECK(dp(waiting_for(0)).allotments[0] == 0);
+}
+
+TEST_CASE("without an outlook the monitored rescheduler is the closed loop's") {
+  const Outlook none = [](double) { return std::optional<SearchOutlook>(); };
+  const Rescheduler monitored =
+      monitored_rescheduler(kProfile, 1.0, nullptr, none, sch::Monitor::dp, 0);
+  const Rescheduler closed = sched1_rescheduler(kProfile, 1.0);
+  for (double work : {0.0, 3.0}) {
+    const Decision m = monitored(waiting_for(work)), c = closed(waiting_for(work));
+    CHECK(m.allotments == c.allotments);
+    CHECK(m.predicted_completion == c.predicted_completion);
+  }
+}
+
+}  // namespace courier

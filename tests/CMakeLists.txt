@@ -35,3 +35,8 @@ add_test(NAME layering_test COMMAND Python3::Interpreter
   ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py ${PROJECT_SOURCE_DIR})
 add_test(NAME layering_self_test COMMAND Python3::Interpreter
   ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py --self-test)
+
+# README's result tables are generated from docs/results (tools/readme-results),
+# never typed: they must match the summaries tools/reproduce-results wrote.
+add_test(NAME readme_results_test COMMAND Python3::Interpreter
+  ${PROJECT_SOURCE_DIR}/tools/readme-results --check ${PROJECT_SOURCE_DIR})

@@ -120,8 +120,8 @@ TEST_CASE("w = 2 expands fewer states than A* for paths no shorter than optimal"
   });
   CHECK(weighted_work < astar_work);
   CHECK(found >= optimal);
-  MESSAGE("A* " << astar_work << " expansions; weighted A* (w = 2) " << weighted_work
-                << ", paths " << found << " cells against " << optimal << " optimal");
+  MESSAGE("A* " << astar_work << " expansions; weighted A* (w = 2) " << weighted_work << ", paths "
+                << found << " cells against " << optimal << " optimal");
 }
 
 TEST_CASE("bad weights and registrations are refused") {
@@ -150,21 +150,44 @@ TEST_CASE("the execution drives the scenario's planner: run, and compare beside 
   REQUIRE(weighted.status == 0);
   const Json a = Json::parse(astar.out), w = Json::parse(weighted.out);
   CHECK(w["simulation"]["violations"].empty());
-  // The same schedule (the profile does not know the planner), other expansions.
-  CHECK(a["predicted_completion"] == w["predicted_completion"]);
+  // Each planner plans with its own calibration (`profile: auto` measures the
+  // scenario's planner), and expands differently.
+  CHECK(a["predicted_completion"] != w["predicted_completion"]);
   std::uint64_t ea = 0, ew = 0;
   for (const Json& leg : a["simulation"]["legs"]) ea += leg["expansions"].get<std::uint64_t>();
   for (const Json& leg : w["simulation"]["legs"]) ew += leg["expansions"].get<std::uint64_t>();
   CHECK(ea != ew);
   // The default corridor has no planner key: it is A*, byte for byte.
-  const auto plain = run_courier(
-      {"run", COURIER_SOURCE_DIR "/scenarios/examples/corridor.yaml", "--json"});
+  const auto plain =
+      run_courier({"run", COURIER_SOURCE_DIR "/scenarios/examples/corridor.yaml", "--json"});
   CHECK(plain.out == astar.out);
 
   const auto bad = run_courier({"run", corridor_with("dijkstra").string()});
   CHECK(bad.status == 2);
   CHECK(bad.err.find("unknown path planner 'dijkstra'") != std::string::npos);
   CHECK(bad.err.find("astar, weighted-astar") != std::string::npos);
+}
+
+TEST_CASE("calibrate measures a registered planner: its own profile, keyed by its name") {
+  const std::vector<std::string> base{
+      "calibrate",     "--legs",    "96", "--tour-trials", "2", "--max-locations", "5",
+      "--no-progress", "--threads", "1"};
+  auto with = [&](std::vector<std::string> more) {
+    std::vector<std::string> v = base;
+    v.insert(v.end(), more.begin(), more.end());
+    return v;
+  };
+  const auto astar = run_courier(with({}));
+  const auto named = run_courier(with({"--planner", "astar"}));
+  const auto weighted = run_courier(with({"--planner", "weighted-astar"}));
+  REQUIRE(astar.status == 0);
+  REQUIRE(weighted.status == 0);
+  CHECK(named.out == astar.out);
+  // Weighted A* completes with fewer expansions: another profile.
+  CHECK(weighted.out != astar.out);
+  const auto bad = run_courier(with({"--planner", "dijkstra"}));
+  CHECK(bad.status == 2);
+  CHECK(bad.err.find("unknown path planner 'dijkstra'") != std::string::npos);
 }
 
 }  // namespace

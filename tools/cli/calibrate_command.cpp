@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "sim/input_error.hpp"
+#include "sim/path_planner.hpp"
 #include "tools/cli/batch_flags.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/experiments/calibration.hpp"
@@ -186,6 +187,11 @@ void run_calibrate(CalibrateOptions o, Streams io) {
         "--legs {} is below the {} advised: the profile's intervals will be wide and its "
         "hull rough (the standard profile measured 12,000)",
         o.setup.path.legs, kAdvisedLegs);
+  if (find_path_planner(o.setup.path.planner) == nullptr)
+    throw InputError("--planner", 0, 0,
+                     "unknown path planner '" + o.setup.path.planner +
+                         "' (expected one of: " + path_planner_list() + ")",
+                     InputError::Kind::usage);
   if (!o.scenario.empty()) {
     const CalibrationSetup given = o.setup;
     o.setup =
@@ -235,6 +241,12 @@ void add_calibrate_command(CLI::App& app, Streams io) {
   cmd->add_option("--legs", o->setup.path.legs,
                   fmt::format("Legs to measure (at least {} advised: fewer warn)", kAdvisedLegs))
       ->check(CLI::Range(1, 100000000));
+  CLI::Option* planner =
+      cmd->add_option("--planner", o->setup.path.planner,
+                      "The anytime path planner to measure: astar, or one registered "
+                      "(sim/path_planner.hpp); with --scenario, the scenario's")
+          ->capture_default_str();
+  planner->excludes(scenario);
   cmd->add_option("--seed", o->setup.path.seed, "Seed of the first world");
   cmd->add_option("--tour-trials", o->setup.tour.trials, "Random tours per number of locations")
       ->check(CLI::Range(1, 1000000));

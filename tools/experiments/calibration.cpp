@@ -7,11 +7,12 @@
 #include <limits>
 #include <stdexcept>
 
-#include "planners/astar.hpp"
 #include "planners/held_karp.hpp"
 #include "planners/or_opt.hpp"
 #include "planners/two_opt.hpp"
 #include "sim/grid_environment.hpp"
+#include "sim/input_error.hpp"
+#include "sim/path_planner.hpp"
 #include "sim/rng.hpp"
 #include "sim/world_generator.hpp"
 #include "tools/experiments/batch.hpp"
@@ -108,6 +109,12 @@ std::string measure_path_unit(const PathCalibrationOptions& o, std::size_t world
       calibration_world(o.map, o.width, o.height, o.density, per, o.seed * 1000003 + world_index);
   if (o.improved_order) w.deliveries = two_opt_order(w.start, w.deliveries);
   const GridEnvironment env(w.grid);
+  const NamedPathPlanner* planner = find_path_planner(o.planner);
+  if (planner == nullptr)
+    throw InputError(
+        "--planner", 0, 0,
+        "unknown path planner '" + o.planner + "' (expected one of: " + path_planner_list() + ")",
+        InputError::Kind::usage);
   Cell from = w.start;
   for (int leg = 0; leg < legs; ++leg) {
     const Cell to = w.deliveries[static_cast<std::size_t>(leg)];
@@ -117,7 +124,8 @@ std::string measure_path_unit(const PathCalibrationOptions& o, std::size_t world
     s.leg_distance.push_back(d);
     s.leg_time.emplace_back(m, 0.0);
     // One search, resumed budget after budget: the same as separate runs.
-    AStar<GridEnvironment> search(env, from, to);
+    const std::unique_ptr<PathSearch> planned = planner->make(env, from, to);
+    PathSearch& search = *planned;
     for (std::size_t j = 0; j < m; ++j) {
       const double target = std::floor(o.expansions_per_cell[j] * d);
       const auto budget = static_cast<std::uint64_t>(std::min(target, 1e15));

@@ -68,6 +68,9 @@ struct PathCalibrationOptions {
   double speed = 1.0;
   MotionModel motion;
   NavigatorOptions navigator;
+  // The anytime path planner measured, by its registered name
+  // (sim/path_planner.hpp): a user's planner gets its own profile.
+  std::string planner = "astar";
   // Budgets in expansions per cell of Manhattan distance, increasing; the
   // last should complete nearly every leg (reported: `complete_fraction`).
   std::vector<double> expansions_per_cell{0, 0.25, 0.5, 0.75, 1,  1.5, 2,  2.5, 3,  4, 5,

@@ -35,6 +35,7 @@ CalibrationSetup scenario_calibration_setup(const Scenario& s, int legs, int tou
   if (s.abstract())
     throw InputError(s.file, 0, 0, "an abstract scenario has no world to calibrate on");
   CalibrationSetup setup;
+  setup.path.planner = s.planner;
   const WorldSpec& w = *s.world;
   if (!w.map_file.empty()) {
     const std::string bytes = read_text_file(w.map_file, "map file", kMaxMapBytes);
@@ -86,11 +87,14 @@ std::string calibration_fingerprint(const CalibrationSetup& setup) {
   std::string budgets;
   for (double e : p.expansions_per_cell) budgets += fmt::format("{},", e);
   return fmt::format(
-      "calibrate v2 world={}x{} density={} map={} legs={} per_world={} seed={} speed={} "
-      "motion={},{} budgets={} tour_trials={} locations={}..{} orders=random,improved",
-      p.width, p.height, p.density, p.map ? setup.map_hash : "none", p.legs, p.locations_per_world,
-      p.seed, p.speed, p.motion.unplanned_speed_factor, p.motion.wall_following_speed_factor,
-      budgets, setup.tour.trials, setup.tour.min_locations, setup.tour.max_locations);
+             "calibrate v2 world={}x{} density={} map={} legs={} per_world={} seed={} speed={} "
+             "motion={},{} budgets={} tour_trials={} locations={}..{} orders=random,improved",
+             p.width, p.height, p.density, p.map ? setup.map_hash : "none", p.legs,
+             p.locations_per_world, p.seed, p.speed, p.motion.unplanned_speed_factor,
+             p.motion.wall_following_speed_factor, budgets, setup.tour.trials,
+             setup.tour.min_locations, setup.tour.max_locations) +
+         // A* keeps the keys it always had; another planner is part of the key.
+         (p.planner == "astar" ? std::string() : " planner=" + p.planner);
 }
 
 namespace {

@@ -25,21 +25,17 @@ scheduling::Schedule rescheduled(const scheduling::PathProfile& profile, double 
   return scheduling::sched1_from(profile, run_state(profile, speed, point, incomplete));
 }
 
-Rescheduler sched1_rescheduler(const scheduling::PathProfile& profile, double speed,
-                               IncompleteProfile incomplete) {
-  return [profile, speed, incomplete = std::move(incomplete)](const DecisionPoint& point) {
-    const scheduling::RunState state = run_state(profile, speed, point, incomplete);
-    const scheduling::Schedule rest = scheduling::sched1_from(profile, state);
-    Decision decision;
-    for (const scheduling::LegPlan& leg : rest.legs)
-      decision.allotments.push_back(leg.deliberation);
-    if (!decision.allotments.empty()) decision.allotments.front() += point.work_done;
-    decision.predicted_completion = rest.predicted_completion;
-    return decision;
-  };
-}
-
 namespace {
+
+// The execution's decision from the re-solved rest of the schedule: the
+// first open leg's allotment counts its work done.
+Decision decision_from(const scheduling::Schedule& rest, const DecisionPoint& point) {
+  Decision decision;
+  for (const scheduling::LegPlan& leg : rest.legs) decision.allotments.push_back(leg.deliberation);
+  if (!decision.allotments.empty()) decision.allotments.front() += point.work_done;
+  decision.predicted_completion = rest.predicted_completion;
+  return decision;
+}
 
 // The completion predicted when the search under way stops at `t` and its leg
 // then takes `travel` seconds, the other open legs re-solved (Sched-1).
@@ -55,16 +51,22 @@ double completion_if_stopped(const scheduling::PathProfile& profile,
 
 }  // namespace
 
+Rescheduler sched1_rescheduler(const scheduling::PathProfile& profile, double speed,
+                               IncompleteProfile incomplete) {
+  return [profile, speed, incomplete = std::move(incomplete)](const DecisionPoint& point) {
+    return decision_from(rescheduled(profile, speed, point, incomplete), point);
+  };
+}
+
 Rescheduler monitored_rescheduler(const scheduling::PathProfile& profile, double speed,
                                   IncompleteProfile incomplete, Outlook outlook,
                                   scheduling::Monitor monitor, double monitoring_cost) {
-  Rescheduler closed = sched1_rescheduler(profile, speed, incomplete);
   return [=](const DecisionPoint& point) {
-    Decision decision = closed(point);
+    const scheduling::RunState state = run_state(profile, speed, point, incomplete);
+    Decision decision = decision_from(scheduling::sched1_from(profile, state), point);
     if (point.open_distances.empty() || !(point.open_distances.front() > 0)) return decision;
     const std::optional<SearchOutlook> o = outlook(point.open_distances.front());
     if (!o || o->work.empty()) return decision;
-    const scheduling::RunState state = run_state(profile, speed, point, incomplete);
     // The monitoring point the search stands at (the last one its work reached).
     std::size_t j = 0;
     while (j + 1 < o->work.size() && o->work[j + 1] <= point.work_done * (1 + 1e-9) + 1e-12) ++j;

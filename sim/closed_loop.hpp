@@ -21,6 +21,7 @@
 #include "scheduling/schedule.hpp"
 #include "scheduling/scheduler.hpp"
 #include "sim/execution.hpp"
+#include "sim/search_outlook.hpp"
 
 namespace courier {
 
@@ -43,20 +44,7 @@ scheduling::Schedule rescheduled(const scheduling::PathProfile& profile, double 
 Rescheduler sched1_rescheduler(const scheduling::PathProfile& profile, double speed,
                                IncompleteProfile incomplete = nullptr);
 
-// Monitoring the search under way (Hansen and Zilberstein, "Monitoring and
-// control of anytime algorithms", AIJ 2001): its dynamic profile, what the
-// calibration measured about legs of its length at monitoring points
-// w_0 = 0 < w_1 < ... seconds of work. Given the search is still incomplete
-// at w_j: the expected travel if it stops there, the chance it completes
-// before w_{j+1}, and if it does, the expected work it then has used and its
-// expected travel. The observable is cheap: whether the path is complete.
-struct SearchOutlook {
-  std::vector<double> work;              // w_j, increasing from 0
-  std::vector<double> stop_travel;       // S_j
-  std::vector<double> complete_by_next;  // q_j (the last: 0, monitoring ends there)
-  std::vector<double> complete_work;     // E[work at completion | in (w_j, w_{j+1}]]
-  std::vector<double> complete_travel;   // E[travel | complete in (w_j, w_{j+1}]]
-};
+// Monitoring the search under way: its SearchOutlook (sim/search_outlook.hpp).
 // The outlook of a leg of `distance` cells; nothing when too few legs of its
 // kind were measured (the leg is then planned as pr1-cl would).
 using Outlook = std::function<std::optional<SearchOutlook>(double distance)>;

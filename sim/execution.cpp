@@ -99,17 +99,13 @@ void Execution::start_tour_improvement() {
   // Closed loop after a prefix: improve until the robot really stands at
   // l_prefix, plus the wait the plan chose there (to convergence, or cut on
   // its arrival: move()).
-  if (rescheduler_ && plan_.prefix > 0) {
-    const LegRecord& last = legs_[plan_.prefix - 1];
-    budget = last.finished ? units(std::max(last.end, sim_.now()) + planned_wait() - sim_.now(),
-                                   config_.exchange_cost)
-                           : units(kUntilComplete, config_.exchange_cost);
-  }
+  if (rescheduler_ && plan_.prefix > 0)
+    budget = units(legs_[plan_.prefix - 1].finished ? planned_wait() : kUntilComplete,
+                   config_.exchange_cost);
   improve(budget);
 }
 
 double Execution::planned_wait() const {
-  if (plan_.prefix == 0) return plan_.tour_improvement;
   return std::max(0.0, plan_.predicted_improvement_end - legs_[plan_.prefix - 1].predicted_end);
 }
 
@@ -233,8 +229,8 @@ EventId Execution::schedule_slice_end(int i) {
 
 void Execution::resize_slice(double allotment, double overhead) {
   LegRecord& leg = legs_[slicing_];
+  const double searched = sim_.now() - leg.deliberation_start - leg.monitoring;
   leg.monitoring += overhead;
-  const double searched = sim_.now() - leg.deliberation_start - leg.monitoring + overhead;
   // Never fewer expansions than have begun by now: the one under way finishes.
   const double begun = std::ceil(searched / config_.expansion_cost - 1e-9);
   const std::uint64_t target =
@@ -273,7 +269,6 @@ DecisionPoint Execution::decision_point() const {
   if (slicing_ >= 0)
     point.work_done = sim_.now() - legs_[slicing_].deliberation_start - legs_[slicing_].monitoring;
   // The leg the robot is on, from where it stands; then the planned legs after it.
-  int next = leg_;
   if (leg_ >= 1 && legs_[leg_ - 1].started && !legs_[leg_ - 1].finished) {
     const LegRecord& on = legs_[leg_ - 1];
     DecisionPoint::Travel rest;
@@ -285,7 +280,7 @@ DecisionPoint Execution::decision_point() const {
     }
     point.ahead.push_back(rest);
   }
-  for (int i = next; i < first_open && i < k; ++i) {
+  for (int i = leg_; i < first_open && i < k; ++i) {
     const std::vector<Cell>& path = planned_[i];
     DecisionPoint::Travel travel;
     if (!path.empty() && path.front() == legs_[i].from) {
@@ -420,17 +415,7 @@ void Execution::move() {
     typed.arrival = robot_ == current.to;
     if (typed.arrival) {
       arrive();
-      if (improving_ && rescheduler_ && plan_.prefix > 0 &&
-          static_cast<std::size_t>(leg_) == plan_.prefix) {
-        // Closed loop: the robot stands at l_prefix; improvement ends after
-        // the wait the plan chose (now, if it chose none).
-        const std::uint64_t budget =
-            units(sim_.now() + planned_wait() - improvement_start_, config_.exchange_cost);
-        if (budget < tour_exchanges_) {
-          sim_.cancel(improvement_event_);
-          improve(budget);
-        }
-      }
+      end_improvement_on_arrival();
       if (const std::optional<double> predicted = reschedule()) {
         typed.decision = true, typed.predicted_completion = *predicted;
         current.completion_predicted_at_end = *predicted;
@@ -444,6 +429,19 @@ void Execution::move() {
     start_slice(next_slice_);
     try_depart();
   });
+}
+
+// Closed loop after a prefix: once the robot stands at l_prefix, tour
+// improvement ends after the wait the plan chose there (now, if none).
+void Execution::end_improvement_on_arrival() {
+  if (!improving_ || !rescheduler_ || plan_.prefix == 0 ||
+      static_cast<std::size_t>(leg_) != plan_.prefix)
+    return;
+  const std::uint64_t budget =
+      units(sim_.now() + planned_wait() - improvement_start_, config_.exchange_cost);
+  if (budget >= tour_exchanges_) return;
+  sim_.cancel(improvement_event_);
+  improve(budget);
 }
 
 // The robot stands on its leg's delivery: the leg is over.

@@ -221,6 +221,7 @@ class Execution {
   // Closed loop after a prefix: the improvement the plan had the robot wait
   // for at l_prefix (its predicted end past the predicted arrival).
   double planned_wait() const;
+  void end_improvement_on_arrival();
   void finish_tour_improvement(std::vector<Cell> improved);
   // Leg records and processor deadlines for legs [first, k) from `allotments`
   // (indexed from `first`), with times relative to t0.

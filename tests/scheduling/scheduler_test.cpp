@@ -69,7 +69,8 @@ Schedule literal_ocr_sched1(const PathProfile& p, const std::vector<double>& leg
 }  // namespace
 
 TEST_CASE(
-    "the seed's Sched-1 read literally promises 21 for docs/model.md's example, below the optimum 26, "
+    "the seed's Sched-1 read literally promises 21 for docs/model.md's example, below the optimum "
+    "26, "
     "with an infeasible schedule") {
   const Schedule ocr = literal_ocr_sched1(kPaper, kLegs);
   CHECK(ocr.predicted_completion == doctest::Approx(21.0));
@@ -159,10 +160,10 @@ TEST_CASE("make_schedule dispatches by name and refuses unknown names and a miss
                        "scheduler pr2 needs a tour profile (tour_profile)", std::invalid_argument);
   CHECK_THROWS_WITH_AS(make_schedule("pr3", kPaper, kLegs, std::nullopt),
                        "scheduler pr3 needs a tour profile (tour_profile)", std::invalid_argument);
-  CHECK_THROWS_WITH_AS(
-      make_schedule("sched9", kPaper, kLegs, tour),
-      "unknown scheduler 'sched9' (known: none, plan-first, greedy, pr1, pr2, pr3, pr1-cl, pr2-cl, pr3-cl, pr1-dp, pr1-voc)",
-      std::invalid_argument);
+  CHECK_THROWS_WITH_AS(make_schedule("sched9", kPaper, kLegs, tour),
+                       "unknown scheduler 'sched9' (known: none, plan-first, greedy, pr1, pr2, "
+                       "pr3, pr1-cl, pr2-cl, pr3-cl, pr1-dp, pr1-voc)",
+                       std::invalid_argument);
   CHECK_THROWS_AS(make_schedule("pr1", kPaper, std::vector<double>{}, tour), std::invalid_argument);
   CHECK_THROWS_WITH_AS(make_schedule("pr1", kPaper, std::vector<double>{3, -1}, tour),
                        "legs[1]: must be a finite distance >= 0", std::invalid_argument);

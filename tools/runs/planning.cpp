@@ -1,6 +1,7 @@
 #include "tools/runs/planning.hpp"
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "scheduling/sched1.hpp"
@@ -141,21 +142,24 @@ Rescheduler rescheduler_for(const Scenario& s) {
   const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
   if (t == nullptr || !t->closed_loop()) return nullptr;
   const scheduling::PathProfile profile = scenario_profile(s);
+  // The calibration's measured legs, once for both uses below.
+  const LegSpread* measured = scenario_spread(s);
+  const auto spread = measured != nullptr && !measured->empty()
+                          ? std::make_shared<const LegSpread>(*measured)
+                          : nullptr;
   IncompleteProfile incomplete;
-  if (const LegSpread* spread = scenario_spread(s); spread != nullptr && !spread->empty())
-    incomplete = [spread = *spread, profile, cost = s.expansion_cost](double d, double work) {
-      return incomplete_profile(spread, profile, cost, d, work).value_or(profile.after(work / d));
+  if (spread)
+    incomplete = [spread, profile, cost = s.expansion_cost](double d, double work) {
+      return incomplete_profile(*spread, profile, cost, d, work).value_or(profile.after(work / d));
     };
   if (t->monitor == scheduling::Monitor::none)
     return sched1_rescheduler(profile, s.speed, std::move(incomplete));
-  Outlook outlook = [](double) { return std::optional<SearchOutlook>(); };
-  if (const LegSpread* spread = scenario_spread(s); spread != nullptr && !spread->empty())
-    outlook = [spread = *spread, profile, cost = s.expansion_cost](double d) {
-      SearchOutlookData o = search_outlook(spread, profile, cost, d);
-      if (o.work.empty()) return std::optional<SearchOutlook>();
-      return std::optional<SearchOutlook>(SearchOutlook{o.work, o.stop_travel, o.complete_by_next,
-                                                        o.complete_work, o.complete_travel});
-    };
+  Outlook outlook = [spread, profile, cost = s.expansion_cost](double d) {
+    if (!spread) return std::optional<SearchOutlook>();
+    SearchOutlook o = search_outlook(*spread, profile, cost, d);
+    if (o.work.empty()) return std::optional<SearchOutlook>();
+    return std::optional<SearchOutlook>(std::move(o));
+  };
   return monitored_rescheduler(profile, s.speed, std::move(incomplete), std::move(outlook),
                                t->monitor, s.monitoring_cost);
 }

@@ -66,9 +66,9 @@ std::optional<scheduling::PathProfile> incomplete_profile(const LegSpread& sprea
   }
 }
 
-SearchOutlookData search_outlook(const LegSpread& spread, const scheduling::PathProfile& pooled,
-                                 double expansion_cost, double d) {
-  SearchOutlookData o;
+SearchOutlook search_outlook(const LegSpread& spread, const scheduling::PathProfile& pooled,
+                             double expansion_cost, double d) {
+  SearchOutlook o;
   if (spread.empty() || !(d > 0) || !(expansion_cost > 0)) return o;
   const std::vector<LegSpread::Leg>& sample = spread.legs[spread.class_of(d)];
   const double full = spread.budgets.back();

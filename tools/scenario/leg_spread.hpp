@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "scheduling/path_profile.hpp"
+#include "sim/search_outlook.hpp"
 
 namespace courier {
 
@@ -47,15 +48,12 @@ struct LegSpread {
 // such legs were measured: too few to say.
 inline constexpr std::size_t kMinIncomplete = 12;
 
-// The same legs as a monitor sees them (sim/closed_loop.hpp, SearchOutlook),
-// for a leg of d cells: monitoring points at the spread's budgets (whole
-// expansions), while at least kMinIncomplete measured legs of d's class
-// were still incomplete there. Empty when there are none.
-struct SearchOutlookData {
-  std::vector<double> work, stop_travel, complete_by_next, complete_work, complete_travel;
-};
-SearchOutlookData search_outlook(const LegSpread& spread, const scheduling::PathProfile& pooled,
-                                 double expansion_cost, double d);
+// The same legs as a monitor sees them (sim/search_outlook.hpp), for a leg
+// of d cells: monitoring points at the spread's budgets (whole expansions),
+// while at least kMinIncomplete measured legs of d's class were still
+// incomplete there. Empty when there are none.
+SearchOutlook search_outlook(const LegSpread& spread, const scheduling::PathProfile& pooled,
+                             double expansion_cost, double d);
 std::optional<scheduling::PathProfile> incomplete_profile(const LegSpread& spread,
                                                           const scheduling::PathProfile& pooled,
                                                           double expansion_cost, double d,

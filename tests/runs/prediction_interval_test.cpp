@@ -54,7 +54,7 @@ TEST_CASE("the 90% interval covers about 90% of completions drawn from the true 
   const scheduling::Schedule schedule =
       scheduling::make_schedule("pr1", profile, legs, std::nullopt);
   const LegSpread spread = uniform_spread(0.6, 1.8);
-  const auto interval = prediction_interval(schedule, &spread, 0.25);
+  const auto interval = prediction_interval(schedule, &spread, 0.25, profile);
   REQUIRE(interval);
   CHECK((*interval)[0] < (*interval)[1]);
   Rng truth(987654321);  // another stream than the interval's
@@ -77,7 +77,7 @@ TEST_CASE("a spread of exactly 1 gives the prediction itself; none gives no inte
   const scheduling::Schedule schedule =
       scheduling::make_schedule("pr1", profile, legs, std::nullopt);
   const LegSpread exact = uniform_spread(1, 1);
-  const auto interval = prediction_interval(schedule, &exact, 0.25);
+  const auto interval = prediction_interval(schedule, &exact, 0.25, profile);
   REQUIRE(interval);
   CHECK((*interval)[0] == doctest::Approx(schedule.predicted_completion));
   CHECK((*interval)[1] == doctest::Approx(schedule.predicted_completion));
@@ -85,15 +85,38 @@ TEST_CASE("a spread of exactly 1 gives the prediction itself; none gives no inte
   LegSpread quick = exact;
   for (auto& cls : quick.legs)
     for (auto& leg : cls) leg.complete = 0;
-  const auto early = prediction_interval(schedule, &quick, 0.25);
+  const auto early = prediction_interval(schedule, &quick, 0.25, profile);
   REQUIRE(early);
   CHECK((*early)[1] < schedule.predicted_completion);
-  CHECK_FALSE(prediction_interval(schedule, nullptr, 0.25));
+  CHECK_FALSE(prediction_interval(schedule, nullptr, 0.25, profile));
   // Wider spread, wider interval, and the same bytes every time.
   const LegSpread wide = uniform_spread(0.5, 2.5);
-  const auto a = prediction_interval(schedule, &wide, 0.25);
-  const auto b = prediction_interval(schedule, &wide, 0.25);
+  const auto a = prediction_interval(schedule, &wide, 0.25, profile);
+  const auto b = prediction_interval(schedule, &wide, 0.25, profile);
   REQUIRE(a);
   CHECK(*a == *b);
   CHECK((*a)[1] - (*a)[0] > 0.5 * schedule.predicted_completion);
+}
+
+TEST_CASE(
+    "a plan complete before its allotment ends is driven at the profile's full-planning travel") {
+  // Every plan completes at once and every leg travels exactly as expected:
+  // the robot drives the legs back to back from time 0, each at the travel
+  // of a complete plan, not at the (slower) travel of its allotment.
+  // Planning costs more than it saves (tau_pt = 4): allotments are partial.
+  const auto profile = scheduling::PathProfile::paper(1, 3, 4, 1);
+  const std::vector<double> legs{10, 4, 7, 22};
+  const scheduling::Schedule schedule =
+      scheduling::make_schedule("pr1", profile, legs, std::nullopt);
+  LegSpread quick = uniform_spread(1, 1);
+  quick.budgets = {0, 4, 16};  // the last: 4 s per cell at 0.25 s, planned to completion
+  for (auto& cls : quick.legs)
+    for (auto& leg : cls) leg.complete = 0;
+  double driven = 0;
+  for (const double d : legs) driven += d * profile.per_cell_travel(1e9);
+  const auto interval = prediction_interval(schedule, &quick, 0.25, profile);
+  REQUIRE(interval);
+  CHECK((*interval)[0] == doctest::Approx(driven));
+  CHECK((*interval)[1] == doctest::Approx(driven));
+  CHECK(driven < schedule.predicted_completion);
 }

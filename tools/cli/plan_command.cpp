@@ -104,8 +104,9 @@ void add_plan_command(CLI::App& app, Streams io) {
     if (!o->scheduler.empty()) s.scheduler = o->scheduler;
     const scheduling::Schedule schedule = plan_scenario(s);
     if (o->json)
-      io.out << dump_checked(schedule_json(schedule, prediction_interval(schedule, scenario_spread(s),
-                                                                        s.expansion_cost)),
+      io.out << dump_checked(schedule_json(schedule, prediction_interval(
+                                                         schedule, scenario_spread(s),
+                                                         s.expansion_cost, scenario_profile(s))),
                              o->scenario)
              << '\n';
     else

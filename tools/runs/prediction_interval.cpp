@@ -11,7 +11,8 @@ namespace courier {
 
 std::optional<std::array<double, 2>> prediction_interval(const scheduling::Schedule& schedule,
                                                          const LegSpread* spread,
-                                                         double expansion_cost) {
+                                                         double expansion_cost,
+                                                         const scheduling::PathProfile& profile) {
   if (spread == nullptr || spread->empty() || schedule.legs.empty()) return std::nullopt;
   const scheduling::SchedulerTraits* traits = scheduling::find_scheduler(schedule.scheduler);
   const bool on_arrival = traits != nullptr && traits->departs_after_arrival;
@@ -43,9 +44,16 @@ std::optional<std::array<double, 2>> prediction_interval(const scheduling::Sched
       const double used = std::min(allotted, need);
       const double per_cell = leg.distance > 0 ? allotted / expansion_cost / leg.distance : 0;
       const double e = used >= need ? fully_planned : per_cell;
-      travel_of[i] = (leg.end - leg.begin) * spread->travel_at(measured, e);
-      if (leg.until_complete)
-        travel_of[i] = (leg.end - leg.begin) * spread->travel_at(measured, fully_planned);
+      // The multiplier is relative to the expected travel at e; the schedule
+      // predicted it at the allotment. A plan complete before its allotment
+      // ends is driven as a complete plan: its travel is the profile's at
+      // full planning, not at the allotment.
+      const double predicted = leg.end - leg.begin;
+      const double at_allotment = profile.per_cell_travel(allotted / leg.distance);
+      const double scale = leg.until_complete || leg.distance <= 0 || !(at_allotment > 0)
+                               ? 1.0
+                               : profile.per_cell_travel(e * expansion_cost) / at_allotment;
+      travel_of[i] = predicted * scale * spread->travel_at(measured, e);
       slice_end[i] = processor + used;
       if (!on_arrival) processor = slice_end[i];
     }

@@ -13,6 +13,7 @@
 #include <array>
 #include <optional>
 
+#include "scheduling/path_profile.hpp"
 #include "scheduling/schedule.hpp"
 #include "tools/scenario/leg_spread.hpp"
 
@@ -21,9 +22,12 @@ namespace courier {
 inline constexpr int kIntervalDraws = 2000;
 
 // `expansion_cost` converts deliberation seconds to expansions (the spread's
-// budgets). Null spread or an empty schedule: no interval.
+// budgets); `profile` is the one the schedule planned with (a leg whose plan
+// completes early travels as planned to completion). Null spread or an empty
+// schedule: no interval.
 std::optional<std::array<double, 2>> prediction_interval(const scheduling::Schedule& schedule,
                                                          const LegSpread* spread,
-                                                         double expansion_cost);
+                                                         double expansion_cost,
+                                                         const scheduling::PathProfile& profile);
 
 }  // namespace courier

@@ -25,7 +25,8 @@ std::unique_ptr<PreparedRun> prepare_run(Scenario scenario) {
   run->world = build_world(s);
   run->schedule =
       plan_legs(s, leg_distances(run->world.start, run->world.deliveries), &run->world.grid);
-  run->interval = prediction_interval(run->schedule, scenario_spread(s), s.expansion_cost);
+  run->interval =
+      prediction_interval(run->schedule, scenario_spread(s), s.expansion_cost, scenario_profile(s));
   ExecutionConfig config;
   config.speed = s.speed;
   config.expansion_cost = s.expansion_cost;

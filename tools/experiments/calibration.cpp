@@ -9,6 +9,7 @@
 
 #include "planners/held_karp.hpp"
 #include "planners/or_opt.hpp"
+#include "planners/spanning_tree.hpp"
 #include "planners/two_opt.hpp"
 #include "sim/grid_environment.hpp"
 #include "sim/input_error.hpp"
@@ -363,7 +364,7 @@ std::string measure_tour_unit(const TourCalibrationOptions& o, std::size_t unit)
   const double best = n <= kExactTourMaxLocations
                           ? held_karp(d, TourKind::open).length
                           : reference_length(d, n, lengths.back(), seed ^ 0x5eedULL);
-  std::vector<double> record{static_cast<double>(n), best};
+  std::vector<double> record{static_cast<double>(n), best, spanning_tree_length(d)};
   record.insert(record.end(), lengths.begin(), lengths.end());
   return format_numbers(record);
 }
@@ -375,18 +376,20 @@ std::vector<TourCalibrationRow> reduce_tour_units(const TourCalibrationOptions& 
   const auto trials = static_cast<std::size_t>(o.trials);
   for (std::size_t first = 0; first + trials <= records.size(); first += trials) {
     const int n = locations_of(o, first);
-    std::vector<double> optimal, local, exchanges, scaled;
+    std::vector<double> optimal, local, exchanges, scaled, tree;
     std::vector<std::vector<double>> curves;  // per trial: length after 0, 1, ... exchanges
     double possible = 0;
     for (std::size_t u = first; u < first + trials; ++u) {
       std::vector<double> v = parse_numbers(records[u]);
-      if (v.size() < 3 || v[0] != n) throw std::invalid_argument("malformed tour record");
+      // n, optimum, spanning tree, then the length after 0, 1, ... exchanges.
+      if (v.size() < 4 || v[0] != n) throw std::invalid_argument("malformed tour record");
       optimal.push_back(v[1]);
+      tree.push_back(v[2]);
       local.push_back(v.back());
-      exchanges.push_back(static_cast<double>(v.size() - 3));
+      exchanges.push_back(static_cast<double>(v.size() - 4));
       scaled.push_back(std::sqrt(n * area));
-      possible += v[2] - v.back();
-      curves.emplace_back(v.begin() + 2, v.end());
+      possible += v[3] - v.back();
+      curves.emplace_back(v.begin() + 3, v.end());
     }
     // F(k) pooled over trials (ratio of means), a finished trial staying at
     // its local optimum, for k up to twice the mean number of exchanges.
@@ -403,6 +406,7 @@ std::vector<TourCalibrationRow> reduce_tour_units(const TourCalibrationOptions& 
     row.exact = n <= kExactTourMaxLocations;
     row.kappa = ratio_of_means(optimal, scaled);
     row.limit_kappa = ratio_of_means(local, scaled);
+    row.limit_tree = ratio_of_means(local, tree);
     row.lambda = fit_lambda(fraction);
     row.two_opt_ratio = ratio_of_means(local, optimal);
     row.exchanges = mean_exchanges;

@@ -25,10 +25,13 @@
 //              Held-Karp's up to n = 16, beyond it the best of several local
 //              searches (a reference, not a proven optimum);
 //   limit_kappa(n)  the same for the length 2-opt converges to, its local
-//              optimum: the profile's D*. The paper's g(t) = D* + e^{-lambda
-//              t / t0}(D_S - D*) tends to D*; with the true optimum there, g
-//              promises the 2-4% that 2-opt never gains (and Sched-2's
-//              prediction was 5% short on standard scenarios);
+//              optimum: the profile's D* when only n and the world are known;
+//   limit_tree(n)  2-opt's local optimum over the length of the locations'
+//              minimum spanning tree (planners/spanning_tree.hpp): D* given
+//              where the locations are, known before any improvement. The paper's g(t) = D* +
+//              e^{-lambda t / t0}(D_S - D*) tends to D*; with the true optimum there, g promises
+//              the 2-4% that 2-opt never gains (and Sched-2's prediction was 5% short on standard
+//              scenarios);
 //   lambda(n)  the least-squares fit of F(k) = 1 - e^{-lambda k}, F(k) the
 //              pooled improvement after k exchanges as a fraction of all
 //              there is to gain, sum(L_0 - L_k) / sum(L_0 - L_local);
@@ -139,6 +142,7 @@ struct TourCalibrationRow {
   bool exact = true;     // optimum by Held-Karp; else the best-of-local-searches reference
   Estimate kappa;        // optimal length / sqrt(n W H)
   Estimate limit_kappa;  // 2-opt's local optimum / sqrt(n W H): the profile's D*
+  Estimate limit_tree;   // 2-opt's local optimum / the locations' spanning tree
   double lambda = 0;
   Estimate two_opt_ratio;        // local optimum / optimum (ratio of means)
   Estimate exchanges;            // to the local optimum

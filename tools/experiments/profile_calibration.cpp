@@ -87,7 +87,7 @@ std::string calibration_fingerprint(const CalibrationSetup& setup) {
   std::string budgets;
   for (double e : p.expansions_per_cell) budgets += fmt::format("{},", e);
   return fmt::format(
-             "calibrate v2 world={}x{} density={} map={} legs={} per_world={} seed={} speed={} "
+             "calibrate v3 world={}x{} density={} map={} legs={} per_world={} seed={} speed={} "
              "motion={},{} budgets={} tour_trials={} locations={}..{} orders=random,improved",
              p.width, p.height, p.density, p.map ? setup.map_hash : "none", p.legs,
              p.locations_per_world, p.seed, p.speed, p.motion.unplanned_speed_factor,
@@ -161,6 +161,11 @@ std::string profile_file_text(const CalibrationSetup& setup, const CalibrationRe
     y << fmt::format("    - [{}, {}]\n", t.locations, t.limit_kappa.value);
   y << "  lambda:\n";
   for (const auto& t : r.tour) y << fmt::format("    - [{}, {}]\n", t.locations, t.lambda);
+  y << "  # Given the locations: D*(n) = spanning_tree_ratio(n) x the length of their\n"
+    << "  # minimum spanning tree (what the planner uses when it knows them).\n"
+    << "  spanning_tree_ratio:\n";
+  for (const auto& t : r.tour)
+    y << fmt::format("    - [{}, {}]\n", t.locations, t.limit_tree.value);
   const LegSpread spread = leg_spread(c);
   y << "# Single legs around the profile (random order), for prediction intervals:\n"
     << "# per class of d (upper bounds), a sample of measured legs, each\n"

@@ -4,6 +4,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "planners/spanning_tree.hpp"
 #include "scheduling/sched1.hpp"
 #include "scheduling/scheduler.hpp"
 #include "sim/closed_loop.hpp"
@@ -48,19 +49,37 @@ std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour) {
   return legs;
 }
 
+std::vector<double> tour_spanning_trees(Cell start, const std::vector<Cell>& deliveries) {
+  std::vector<Cell> tour{start};
+  tour.insert(tour.end(), deliveries.begin(), deliveries.end());
+  std::vector<double> trees(tour.size() + 1, 0.0);
+  for (std::size_t n = 2; n <= tour.size(); ++n) {
+    const std::size_t first = tour.size() - n;
+    const DistanceMatrix d = DistanceMatrix::from(static_cast<int>(n), [&](int i, int j) {
+      return manhattan(tour[first + static_cast<std::size_t>(i)],
+                       tour[first + static_cast<std::size_t>(j)]);
+    });
+    trees[n] = spanning_tree_length(d);
+  }
+  return trees;
+}
+
 std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, std::size_t legs,
-                                                             const Grid* grid) {
+                                                             const World* world) {
   const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
   if (s.tour_profile || t == nullptr || !t->needs_tour_profile) return s.tour_profile;
-  if (grid == nullptr)
+  if (world == nullptr)
     throw InputError(s.file, 0, 0,
                      "scheduler " + s.scheduler +
                          " needs a 'tour_profile' {optimal_length, lambda, exchange_time}");
   const int locations = static_cast<int>(legs) + 1;
+  const Grid& grid = world->grid;
+  TourKnowledge known{grid.width(), grid.height(),
+                      tour_spanning_trees(world->start, world->deliveries)};
   // A profile file's tour model: `tour_profile: {file}`, or auto's.
   for (const auto& file : {s.tour_file, s.profile_file}) {
     if (!file || file->kappa.empty()) continue;
-    if (auto tour = file->tour_for(locations, s.exchange_cost)) return tour;
+    if (auto tour = file->tour_for(locations, s.exchange_cost, known)) return tour;
     throw InputError(s.file, 0, 0,
                      "the tour model of " + file->name + " does not cover " +
                          std::to_string(locations) + " locations; give a tour_profile",
@@ -73,7 +92,8 @@ std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, 
                          " locations (the built-in profile covers " + default_tour_coverage() +
                          "); give a tour_profile",
                      InputError::Kind::uncalibrated);
-  return default_tour_profile(locations, grid->width(), grid->height(), s.exchange_cost);
+  return default_tour_profile(locations, grid.width(), grid.height(), s.exchange_cost,
+                              std::move(known.suffix_trees));
 }
 
 namespace {
@@ -106,14 +126,14 @@ void check_finite(const Scenario& s, const scheduling::Schedule& schedule) {
 }  // namespace
 
 scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& legs,
-                               const Grid* grid) {
+                               const World* world) {
   std::optional<scheduling::PathProfile> profile, given_order;
   std::optional<scheduling::TourProfile> tour;
   try {
     // The default profiles scale with speed and costs: extreme ones overflow.
     profile = scenario_profile(s);
     given_order = scenario_profile(s, scheduling::ProfileVariant::given_order);
-    tour = scenario_tour_profile(s, legs.size(), grid);
+    tour = scenario_tour_profile(s, legs.size(), world);
   } catch (const std::invalid_argument& e) {
     throw InputError(s.file, 0, 0,
                      std::string("the performance profile for this robot speed and these "
@@ -133,7 +153,7 @@ scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& leg
 scheduling::Schedule plan_scenario(const Scenario& s) {
   if (s.abstract()) return plan_legs(s, s.legs, nullptr);
   const World w = build_world(s);
-  return plan_legs(s, leg_distances(w.start, w.deliveries), &w.grid);
+  return plan_legs(s, leg_distances(w.start, w.deliveries), &w);
 }
 
 Replanner replanner_for(const Scenario& s) { return sched1_replanner(scenario_profile(s)); }

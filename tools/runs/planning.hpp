@@ -24,10 +24,14 @@ scheduling::PathProfile scenario_profile(const Scenario& s);
 scheduling::PathProfile scenario_profile(const Scenario& s, scheduling::ProfileVariant variant);
 
 // The tour profile pr2 and pr3 plan with: the scenario's, or for grid
-// scenarios (`grid` is their built world; null for abstract ones) the
-// calibrated model for `legs` + 1 locations on a world of that size.
+// scenarios (`world` is their built world; null for abstract ones) the
+// calibrated model for `legs` + 1 locations, conditioned on where they are
+// (the spanning trees of the tour's suffixes, tour_spanning_trees).
 std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, std::size_t legs,
-                                                             const Grid* grid);
+                                                             const World* world);
+// [n]: the length of the minimum spanning tree (Manhattan) of the last n of
+// the tour's locations, the start first (n = 0 .. deliveries + 1).
+std::vector<double> tour_spanning_trees(Cell start, const std::vector<Cell>& deliveries);
 
 // The measured spread of single legs that goes with scenario_profile (for
 // prediction intervals): its profile file's, or the built-in's; null for an
@@ -42,7 +46,7 @@ std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour);
 // tour_profile where pr2/pr3 need one, and for lambda outside its table.
 scheduling::Schedule plan_scenario(const Scenario& s);
 scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& legs,
-                               const Grid* grid);
+                               const World* world);
 
 // The re-planner the execution calls after tour improvement (Sched-1 on the
 // improved tour's actual legs). The schedule itself becomes the execution's

@@ -35,34 +35,21 @@ std::string default_tour_coverage() {
 }
 
 scheduling::TourProfile default_tour_profile(int locations, int width, int height,
-                                             double exchange_cost) {
+                                             double exchange_cost,
+                                             std::vector<double> suffix_trees) {
   const ProfileFile& file = builtin();
   const auto& kappa = file.kappa;
-  if (!default_tour_calibrated(locations))
+  std::optional<scheduling::TourProfile> tour;
+  if (default_tour_calibrated(locations))
+    tour = file.tour_for(locations, exchange_cost, {width, height, std::move(suffix_trees)});
+  if (!tour)
     throw std::invalid_argument(
         "no calibrated optimal tour length for " + std::to_string(locations) + " locations" +
         (kappa.empty() ? std::string()
                        : ": calibrated for " + std::to_string(kappa.front().first) + ".." +
                              std::to_string(kappa.back().first)) +
         "; give a tour_profile");
-  // D*(n) = kappa(n) sqrt(n W H), kappa interpolated between calibrated n.
-  auto optimal = [&](int n) {
-    double k = kappa.front().second;
-    for (std::size_t i = 0; i + 1 < kappa.size(); ++i)
-      if (kappa[i].first <= n && n <= kappa[i + 1].first) {
-        const double t = static_cast<double>(n - kappa[i].first) /
-                         static_cast<double>(kappa[i + 1].first - kappa[i].first);
-        k = kappa[i].second + t * (kappa[i + 1].second - kappa[i].second);
-        break;
-      }
-    return k * std::sqrt(static_cast<double>(n) * width * height);
-  };
-  // Every calibrated n, for Pr-III's suffixes (scheduling/tour_profile.hpp).
-  std::vector<scheduling::OptimalLengthPoint> table;
-  for (int n = kappa.front().first; n <= kappa.back().first; ++n)
-    table.push_back({static_cast<std::size_t>(n), optimal(n)});
-  return scheduling::TourProfile(optimal(locations), file.lambda, exchange_cost)
-      .with_optimal_lengths(std::move(table));
+  return *tour;
 }
 
 scheduling::PathProfile default_path_profile(double expansion_cost, double speed,

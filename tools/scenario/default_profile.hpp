@@ -5,6 +5,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "scheduling/path_profile.hpp"
 #include "scheduling/tour_profile.hpp"
@@ -40,10 +41,13 @@ bool default_tour_calibrated(int locations);
 std::string default_tour_coverage();
 
 // The default tour profile for `locations` locations (start included) on a
-// W x H world: D* = kappa(n) sqrt(n W H) and lambda(n) from the calibrated
-// tables, t0 = exchange_cost. Throws std::invalid_argument outside the
-// calibrated range of n (it never extrapolates).
+// W x H world (ProfileFile::tour_for): D*(n) from the locations' spanning
+// trees when `suffix_trees` holds them, else kappa(n) sqrt(n W H); lambda(n)
+// from the calibrated table, t0 = exchange_cost. Throws
+// std::invalid_argument outside the calibrated range of n (it never
+// extrapolates).
 scheduling::TourProfile default_tour_profile(int locations, int width, int height,
-                                             double exchange_cost);
+                                             double exchange_cost,
+                                             std::vector<double> suffix_trees = {});
 
 }  // namespace courier

@@ -119,6 +119,7 @@ ProfileFile parse_profile_file(const std::string& text, const std::string& name)
                    std::nullopt,
                    {},
                    {},
+                   {},
                    std::nullopt,
                    std::nullopt,
                    std::nullopt,
@@ -126,8 +127,9 @@ ProfileFile parse_profile_file(const std::string& text, const std::string& name)
                    name};
   if (root.has("tour_model")) {
     const YamlReader model = root["tour_model"];
-    model.allow_only({"kappa", "lambda"});
-    for (const char* key : {"kappa", "lambda"}) {
+    model.allow_only({"kappa", "lambda", "spanning_tree_ratio"});
+    for (const char* key : {"kappa", "lambda", "spanning_tree_ratio"}) {
+      if (!model.has(key) && std::string(key) == "spanning_tree_ratio") continue;  // optional
       const YamlReader table = model[key];
       table.expect_sequence();
       for (std::size_t i = 0; i < table.size(); ++i) {
@@ -138,6 +140,8 @@ ProfileFile parse_profile_file(const std::string& text, const std::string& name)
         const double value = row.at(1).as_double(1e-12, 1e12);
         if (std::string(key) == "kappa")
           file.kappa.emplace_back(n, value);
+        else if (std::string(key) == "spanning_tree_ratio")
+          file.tree_ratio.emplace_back(n, value);
         else
           file.lambda.push_back({static_cast<std::size_t>(n), value});
       }
@@ -197,23 +201,42 @@ scheduling::PathProfile ProfileFile::path_profile(double cost, double v,
   return rescaled;
 }
 
-std::optional<scheduling::TourProfile> ProfileFile::tour_for(int locations,
-                                                             double exchange_cost) const {
-  if (kappa.empty() || lambda.empty() || !domain.width || !domain.height) return std::nullopt;
-  if (locations < kappa.front().first || locations > kappa.back().first) return std::nullopt;
+namespace {
+
+// A calibrated table at n, linear between its points (n within its range).
+double table_at(const std::vector<std::pair<int, double>>& table, int n) {
+  for (std::size_t i = 0; i + 1 < table.size(); ++i)
+    if (table[i].first <= n && n <= table[i + 1].first) {
+      const double t = static_cast<double>(n - table[i].first) /
+                       static_cast<double>(table[i + 1].first - table[i].first);
+      return table[i].second + t * (table[i + 1].second - table[i].second);
+    }
+  return table.front().second;
+}
+
+}  // namespace
+
+std::optional<scheduling::TourProfile> ProfileFile::tour_for(int locations, double exchange_cost,
+                                                             const TourKnowledge& known) const {
+  const bool conditional =
+      !tree_ratio.empty() && known.suffix_trees.size() > static_cast<std::size_t>(locations);
+  const auto& table = conditional ? tree_ratio : kappa;
+  const int width = known.width > 0 ? known.width : domain.width.value_or(0);
+  const int height = known.height > 0 ? known.height : domain.height.value_or(0);
+  if (table.empty() || lambda.empty() || (!conditional && (width <= 0 || height <= 0)))
+    return std::nullopt;
+  if (locations < table.front().first || locations > table.back().first) return std::nullopt;
   const scheduling::TourProfile probe(1, lambda, 1);
   if (!probe.calibrated_for(static_cast<std::size_t>(locations))) return std::nullopt;
-  double k = kappa.front().second;
-  for (std::size_t i = 0; i + 1 < kappa.size(); ++i)
-    if (kappa[i].first <= locations && locations <= kappa[i + 1].first) {
-      const double t = static_cast<double>(locations - kappa[i].first) /
-                       static_cast<double>(kappa[i + 1].first - kappa[i].first);
-      k = kappa[i].second + t * (kappa[i + 1].second - kappa[i].second);
-      break;
-    }
-  const double optimal =
-      k * std::sqrt(static_cast<double>(locations) * *domain.width * *domain.height);
-  return scheduling::TourProfile(optimal, lambda, exchange_cost);
+  auto optimal = [&](int n) {
+    if (conditional) return table_at(table, n) * known.suffix_trees[static_cast<std::size_t>(n)];
+    return table_at(table, n) * std::sqrt(static_cast<double>(n) * width * height);
+  };
+  std::vector<scheduling::OptimalLengthPoint> lengths;
+  for (int n = table.front().first; n <= locations; ++n)
+    lengths.push_back({static_cast<std::size_t>(n), optimal(n)});
+  return scheduling::TourProfile(optimal(locations), lambda, exchange_cost)
+      .with_optimal_lengths(std::move(lengths));
 }
 
 ProfileFile load_profile_file(const std::string& path) {

@@ -29,6 +29,15 @@ namespace courier {
 scheduling::PathProfile read_path_profile(const YamlReader& node);
 scheduling::TourProfile read_tour_profile(const YamlReader& node);
 
+// What a tour model may condition on, known before any improvement.
+struct TourKnowledge {
+  int width = 0, height = 0;  // the world of the tour (0: the file's own)
+  // [n]: the length of the minimum spanning tree of the tour's last n
+  // locations (n = 0 .. locations; planners/spanning_tree.hpp); empty: the
+  // locations are not known.
+  std::vector<double> suffix_trees;
+};
+
 struct ProfileFile {
   scheduling::PathProfile profile;
   std::optional<scheduling::TourProfile> tour_profile;
@@ -40,6 +49,10 @@ struct ProfileFile {
   // world they were measured on (D*(n) = kappa(n) sqrt(n W H)).
   std::vector<std::pair<int, double>> kappa;
   std::vector<scheduling::LambdaPoint> lambda;
+  // `spanning_tree_ratio`: D*(n) over the length of the locations' minimum
+  // spanning tree, for a tour whose locations are known (empty in files
+  // calibrated before it was measured).
+  std::vector<std::pair<int, double>> tree_ratio;
   // From `calibration.paper_form`: the paper's one-slope fit to the same
   // measurements, kept to compare against.
   std::optional<scheduling::PathProfile> paper_form;
@@ -59,9 +72,13 @@ struct ProfileFile {
   std::string name;  // the file it was read from, for messages
 
   // The tour profile of its tour model for `locations` locations (start
-  // included): D* = kappa(n) sqrt(n W H) on its world, lambda(n), t0 =
-  // exchange_cost. Null when it has no tour model or does not cover n.
-  std::optional<scheduling::TourProfile> tour_for(int locations, double exchange_cost) const;
+  // included), lambda(n) and t0 = exchange_cost, with D*(n) for every
+  // calibrated n up to `locations` (Pr-III's suffixes): spanning_tree_ratio(n)
+  // times the suffix's tree when both are known (conditional: it differs
+  // between worlds where 2-opt's result does), else kappa(n) sqrt(n W H).
+  // Null when it has no tour model or does not cover n.
+  std::optional<scheduling::TourProfile> tour_for(int locations, double exchange_cost,
+                                                  const TourKnowledge& known = {}) const;
   // Its path profile (the improved-order one when asked and present)
   // rescaled to another expansion cost and speed: deliberation per cell
   // scales with the cost of an expansion, travel per cell with 1/v.

@@ -6,14 +6,17 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli_support.hpp"
 #include "tools/cli/app.hpp"
+#include "tools/scenario/default_profile.hpp"
 #include "tools/scenario/profile_yaml.hpp"
 
 namespace {
@@ -80,6 +83,45 @@ TEST_CASE("compare writes one CSV row per trial and scheduler, predicted and sim
   CHECK(r.out.find("pr2 vs pr1") != std::string::npos);
   CHECK(r.out.find("pr1 vs pr1:paper") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(s / "out.csv.partial"));  // the journal is gone
+}
+
+TEST_CASE("compare's leg travel by class of d equals the legs of the runs it simulated") {
+  // The classes are the built-in calibration's tertiles of d; the error of a
+  // class pools its legs over trials: sum(predicted - simulated) / sum(simulated).
+  const std::vector<double> bounds = courier::default_profile_file().spread->class_bounds;
+  REQUIRE(bounds.size() == 2);
+  const int trials = 4;
+  std::vector<double> predicted(3, 0.0), simulated(3, 0.0);
+  for (int t = 0; t < trials; ++t) {
+    const Result run =
+        run_courier({"run", std::string(COURIER_SOURCE_DIR) + "/scenarios/default.yaml", "--seed",
+                     std::to_string(20 + t), "--json"});
+    REQUIRE(run.status == 0);
+    const nlohmann::json j = nlohmann::json::parse(run.out);
+    for (const auto& leg : j["simulation"]["legs"]) {
+      const double d = leg["distance"];
+      const std::size_t c = d < bounds[0] ? 0 : d < bounds[1] ? 1 : 2;
+      predicted[c] += leg["predicted_end"].get<double>() - leg["predicted_begin"].get<double>();
+      simulated[c] += leg["end"].get<double>() - leg["begin"].get<double>();
+    }
+  }
+  const Result r = run_courier(
+      {"compare", "--trials", std::to_string(trials), "--seed", "20", "--schedulers", "pr1"});
+  REQUIRE(r.status == 0);
+  std::string row;
+  for (const std::string& l : lines(r.out))
+    if (l.rfind("pr1 ", 0) == 0 && l.find("%)") != std::string::npos) row = l;
+  REQUIRE_FALSE(row.empty());
+  std::istringstream in(row.substr(4));
+  for (std::size_t c = 0; c < 3; ++c) {
+    double bias = 0;
+    std::string absolute;
+    in >> bias;  // "+1.2%" reads as 1.2, then "% (...%)"
+    in.ignore(1);
+    in >> absolute;
+    const double expected = 100 * (predicted[c] - simulated[c]) / simulated[c];
+    CHECK(std::abs(bias - expected) <= 0.051);  // printed to one decimal
+  }
 }
 
 TEST_CASE("where tour improvement is slow, pr3 beats pr2: the paired interval is below zero") {

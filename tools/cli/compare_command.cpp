@@ -79,7 +79,7 @@ std::string fingerprint(const CompareOptions& o, const ComparisonSetup& setup) {
     const std::string text = read_text_file(f, "YAML file", kMaxYamlBytes);
     files += fmt::format("{}#{:016x},", f, std::hash<std::string>{}(text));
   }
-  return fmt::format("compare v2 scenarios={} trials={} seed={} cost={} schedulers={}",
+  return fmt::format("compare v3 scenarios={} trials={} seed={} cost={} schedulers={}",
                      files.empty() ? "standard" : files, setup.trials,
                      o.seed ? std::to_string(*o.seed) : "own",
                      o.expansion_cost ? fmt::format("{}", *o.expansion_cost) : "own", o.schedulers);
@@ -106,6 +106,29 @@ void print_prediction_quality(const ComparisonResult& r, std::ostream& out) {
   out << "unused: 1 - path planning used / planning the up-front schedule set aside (- : none "
          "set aside); halfway: the time from the end of leg ceil(k/2) to the end as predicted "
          "there (closed loop: by its decision; open loop: its plan) against the simulated one\n";
+  // The legs' travel by class of d, where the profile has measured classes.
+  const SchedulerSummary* classed = nullptr;
+  for (const SchedulerSummary& m : r.summaries)
+    if (!m.leg_classes.empty()) classed = classed ? classed : &m;
+  if (classed == nullptr) return;
+  out << fmt::format("\n{:<14}", "leg travel");
+  for (const LegClassError& c : classed->leg_classes)
+    out << fmt::format(" {:>22}", c.to > 0 ? fmt::format("{:g} <= d < {:g}", c.from, c.to)
+                                           : fmt::format("d >= {:g}", c.from));
+  out << "\n";
+  for (const SchedulerSummary& m : r.summaries) {
+    out << fmt::format("{:<14}", m.label);
+    for (std::size_t c = 0; c < classed->leg_classes.size(); ++c) {
+      const LegClassError* e = c < m.leg_classes.size() ? &m.leg_classes[c] : nullptr;
+      out << fmt::format(" {:>22}",
+                         e != nullptr && e->legs > 0
+                             ? fmt::format("{:+.1f}% ({:.1f}%)", 100 * e->bias, 100 * e->absolute)
+                             : std::string("-"));
+    }
+    out << "\n";
+  }
+  out << "leg travel: bias (and MAE) of the legs' predicted travel, sum(predicted - simulated) "
+         "/ sum(simulated), by class of d at the calibration's tertiles\n";
 }
 
 void print_report(const ComparisonSetup& setup, const ComparisonResult& r, std::ostream& out) {

@@ -8,6 +8,7 @@
 
 #include "scheduling/scheduler.hpp"
 #include "tools/experiments/batch.hpp"
+#include "tools/runs/planning.hpp"
 #include "tools/runs/prepared_run.hpp"
 #include "tools/scenario/default_profile.hpp"
 
@@ -62,7 +63,10 @@ Scenario trial_scenario(const ComparisonSetup& setup, std::size_t trial,
 
 namespace {
 
-constexpr std::size_t kFields = 8;  // numbers per scheduler in a trial record
+// Numbers per scheduler in a trial record: completions, interval,
+// deliberation and halfway (8), the leg classes' two bounds, and per class
+// its legs' count, predicted travel, simulated travel and absolute error.
+constexpr std::size_t kFields = 8 + 2 + 4 * kLegClasses;
 
 // What a run did with its deliberation, and how well it foresaw the rest at
 // the halfway arrival (the end of leg ceil(k / 2)).
@@ -89,6 +93,27 @@ Deliberation deliberation_of(const PreparedRun& run) {
   return d;
 }
 
+// The legs' travel, predicted against simulated, by class of d: the
+// calibration's tertiles (the spread's class bounds); nothing without them.
+std::vector<double> leg_classes_of(const PreparedRun& run) {
+  std::vector<double> f(2 + 4 * kLegClasses, 0.0);
+  const LegSpread* spread = scenario_spread(run.scenario);
+  if (spread == nullptr || spread->class_bounds.size() != kLegClasses - 1) return f;
+  f[0] = spread->class_bounds[0];
+  f[1] = spread->class_bounds[1];
+  for (const LegRecord& leg : run.execution->legs()) {
+    const std::size_t c = leg.distance < f[0] ? 0 : leg.distance < f[1] ? 1 : 2;
+    const double predicted = leg.predicted_end - leg.predicted_begin,
+                 simulated = leg.end - leg.begin;
+    double* cls = &f[2 + 4 * c];
+    cls[0] += 1;
+    cls[1] += predicted;
+    cls[2] += simulated;
+    cls[3] += std::abs(predicted - simulated);
+  }
+  return f;
+}
+
 }  // namespace
 
 std::string run_trial(const ComparisonSetup& setup, std::size_t trial) {
@@ -107,6 +132,7 @@ std::string run_trial(const ComparisonSetup& setup, std::size_t trial) {
     record += fmt::format("{}{} {} {} {} {} {} {} {}", record.empty() ? "" : " ", predicted,
                           run->execution->simulated_completion(), interval[0], interval[1],
                           d.scheduled, d.used, d.remaining_predicted, d.remaining);
+    for (const double x : leg_classes_of(*run)) record += fmt::format(" {}", x);
   }
   return record;
 }
@@ -120,6 +146,9 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
   r.high.assign(k, {});
   std::vector<double> scheduled(k, 0.0), used(k, 0.0), halfway_abs(k, 0.0), halfway_signed(k, 0.0);
   std::vector<int> halfway_n(k, 0);
+  std::vector<std::array<double, 2>> class_bounds(k, {0.0, 0.0});
+  std::vector<std::array<double, 4 * kLegClasses>> class_sums(k);
+  for (auto& sums : class_sums) sums.fill(0.0);
   for (const std::string& record : records) {
     const std::vector<double> v = parse_numbers(record);
     if (v.size() != kFields * k)
@@ -132,6 +161,8 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
       r.high[s].push_back(f[3]);
       scheduled[s] += f[4];
       used[s] += f[5];
+      if (class_bounds[s][1] == 0) class_bounds[s] = {f[8], f[9]};
+      for (std::size_t j = 0; j < 4 * kLegClasses; ++j) class_sums[s][j] += f[10 + j];
       if (f[7] > 0) {
         halfway_abs[s] += std::abs(f[6] - f[7]) / f[7];
         halfway_signed[s] += (f[6] - f[7]) / f[7];
@@ -176,6 +207,19 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
       m.halfway_error = halfway_abs[s] / halfway_n[s];
       m.halfway_bias = halfway_signed[s] / halfway_n[s];
     }
+    if (class_bounds[s][1] > 0)
+      for (std::size_t c = 0; c < kLegClasses; ++c) {
+        const double* sums = &class_sums[s][4 * c];
+        LegClassError e;
+        e.from = c == 0 ? 0 : class_bounds[s][c - 1];
+        e.to = c + 1 < kLegClasses ? class_bounds[s][c] : 0;
+        e.legs = static_cast<std::size_t>(sums[0]);
+        if (sums[2] > 0) {
+          e.bias = (sums[1] - sums[2]) / sums[2];
+          e.absolute = sums[3] / sums[2];
+        }
+        m.leg_classes.push_back(e);
+      }
     r.summaries.push_back(m);
   }
   auto index_of = [&](SchedulerId id, bool paper) -> std::optional<std::size_t> {

@@ -52,9 +52,21 @@ std::uint64_t trial_seed(const ComparisonSetup& setup, std::size_t trial);
 // The scenario of `trial` as `spec` runs it.
 Scenario trial_scenario(const ComparisonSetup& setup, std::size_t trial, const SchedulerSpec& spec);
 // Record, for each scheduler in order: predicted and simulated completion,
-// the interval's ends, the scheduled and the used path-planning seconds, and
-// the predicted and simulated time from the halfway arrival to the end.
+// the interval's ends, the scheduled and the used path-planning seconds, the
+// predicted and simulated time from the halfway arrival to the end, and the
+// legs' predicted and simulated travel per class of d.
 std::string run_trial(const ComparisonSetup& setup, std::size_t trial);
+
+// Legs are classed by d at the calibration's tertiles (its spread's bounds).
+inline constexpr std::size_t kLegClasses = 3;
+
+// The error of the legs' predicted travel in one class of d, pooled over
+// trials: sum(predicted - simulated) / sum(simulated) and sum|...| / sum(simulated).
+struct LegClassError {
+  double from = 0, to = 0;  // from <= d < to (to = 0: no upper bound)
+  std::size_t legs = 0;
+  double bias = 0, absolute = 0;
+};
 
 struct SchedulerSummary {
   std::string label;
@@ -79,6 +91,8 @@ struct SchedulerSummary {
   // signed error / simulated. Closed loop predicts it afresh there; open loop
   // keeps its plan's.
   double halfway_error = 0, halfway_bias = 0;
+  // Per class of leg length; empty when the profile has no measured spread.
+  std::vector<LegClassError> leg_classes;
 };
 
 // a against b over the same trials.

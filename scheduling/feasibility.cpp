@@ -25,6 +25,16 @@ std::optional<std::string> check_feasible(const Schedule& s, const PathProfile& 
 
 std::optional<std::string> check_feasible(const Schedule& s, const PathProfile& rest_profile,
                                           const PathProfile& prefix_profile) {
+  std::vector<PathProfile> profiles;
+  for (std::size_t i = 0; i < s.legs.size(); ++i)
+    profiles.push_back(i < s.prefix ? prefix_profile : rest_profile);
+  return check_feasible(s, std::span<const PathProfile>(profiles));
+}
+
+std::optional<std::string> check_feasible(const Schedule& s,
+                                          std::span<const PathProfile> leg_profiles) {
+  if (leg_profiles.size() != s.legs.size())
+    return describe(leg_profiles.size(), " profiles for ", s.legs.size(), " legs");
   double scale = 1.0;
   for (const LegPlan& leg : s.legs) scale = std::max({scale, std::abs(leg.end), leg.distance});
   const double tol = 1e-9 * scale;
@@ -33,7 +43,7 @@ std::optional<std::string> check_feasible(const Schedule& s, const PathProfile& 
   double first_expected_begin = INFINITY;
   for (std::size_t i = 0; i < s.legs.size(); ++i) {
     const LegPlan& leg = s.legs[i];
-    const PathProfile& profile = i < s.prefix ? prefix_profile : rest_profile;
+    const PathProfile& profile = leg_profiles[i];
     if (!(leg.distance >= 0)) return describe("leg ", i, ": negative distance ", leg.distance);
     const double cap = leg.until_complete ? profile.complete_deliberation(leg.distance)
                                           : profile.max_useful_deliberation(leg.distance);

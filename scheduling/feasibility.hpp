@@ -16,6 +16,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 
 #include "scheduling/path_profile.hpp"
@@ -29,5 +30,9 @@ std::optional<std::string> check_feasible(const Schedule& schedule, const PathPr
 // prefix legs are checked against `prefix_profile`.
 std::optional<std::string> check_feasible(const Schedule& schedule, const PathProfile& profile,
                                           const PathProfile& prefix_profile);
+// A profile per leg (a profile conditioned on the leg's length; a leg partly
+// planned already): leg i is checked against leg_profiles[i].
+std::optional<std::string> check_feasible(const Schedule& schedule,
+                                          std::span<const PathProfile> leg_profiles);
 
 }  // namespace courier::scheduling

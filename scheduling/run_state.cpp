@@ -23,9 +23,14 @@ Schedule sched1_from(const PathProfile& profile, const RunState& state) {
   require_time(state.robot_busy, "robot_busy");
   require_time(state.work_done, "work_done");
   for (double d : state.open) require_time(d, "an open leg's distance");
+  if (!state.open_profiles.empty() && state.open_profiles.size() != state.open.size())
+    throw std::invalid_argument("run state: one profile per open leg, or none");
+  auto profile_of = [&](std::size_t i) -> const PathProfile& {
+    return state.open_profiles.empty() ? profile : state.open_profiles[i];
+  };
   if (state.work_done > 0 &&
       (state.open.empty() ||
-       state.work_done > profile.max_useful_deliberation(state.open[0]) * (1 + 1e-12)))
+       state.work_done > profile_of(0).max_useful_deliberation(state.open[0]) * (1 + 1e-12)))
     throw std::invalid_argument("run state: work done on a leg beyond its useful planning");
   if (state.work_done > state.now)
     throw std::invalid_argument("run state: more work done than time has passed");
@@ -44,15 +49,15 @@ Schedule sched1_from(const PathProfile& profile, const RunState& state) {
     legs.push_back(1.0);
   }
   const std::size_t first = legs.size();
-  for (double d : state.open) {
-    profiles.push_back(profile);
-    legs.push_back(d);
+  for (std::size_t i = 0; i < state.open.size(); ++i) {
+    profiles.push_back(profile_of(i));
+    legs.push_back(state.open[i]);
   }
   const bool own_profile = state.first_profile || state.work_done > 0;
   if (state.first_profile)
     profiles[first] = *state.first_profile;
   else if (state.open[0] > 0 && state.work_done > 0)
-    profiles[first] = profile.after(state.work_done / state.open[0]);
+    profiles[first] = profile_of(0).after(state.work_done / state.open[0]);
   const std::vector<double> more = detail::sched1_deliberation(profiles, legs);
   for (std::size_t i = 0; i < state.open.size(); ++i) {
     builder.use_profile(profiles[first + i]);

@@ -34,6 +34,10 @@ struct RunState {
   // profile than the average leg's: closed_loop.hpp). Unset:
   // profile.after(work_done / d).
   std::optional<PathProfile> first_profile;
+  // The open legs' own profiles (conditioned on their length), in order;
+  // empty: `profile` for every one. open[0]'s is shifted by its work done
+  // unless first_profile says more.
+  std::vector<PathProfile> open_profiles;
 };
 
 // The rest of the schedule from `state`, in absolute time: one leg per open

@@ -28,6 +28,9 @@ Schedule make_greedy(const PathProfile& p, std::span<const double> legs, const T
 Schedule make_pr1(const PathProfile& p, std::span<const double> legs, const Tour&) {
   return sched1(p, legs);
 }
+Schedule make_pr1_per_leg(std::span<const PathProfile> profiles, std::span<const double> legs) {
+  return sched1(profiles, legs);
+}
 Schedule make_pr2(const PathProfile& p, std::span<const double> legs, const Tour& tour) {
   return sched2(p, legs, *tour);
 }
@@ -56,7 +59,8 @@ const std::vector<SchedulerTraits>& builtin() {
        "plan each leg's path to completion on arrival at its start, then drive it", true, true,
        true, false, false, kGiven, make_greedy},
       {SchedulerId::pr1, "pr1", "Sched-1: optimal deliberation for the fixed tour (Pr-I)", false,
-       false, false, false, false, kGiven, make_pr1},
+       false, false, false, false, kGiven, make_pr1, nullptr, std::nullopt, Monitor::none,
+       make_pr1_per_leg},
       {SchedulerId::pr2, "pr2", "Sched-2: improve the tour with 2-opt first, then Sched-1 (Pr-II)",
        false, false, false, false, true, kImproved, make_pr2},
       {SchedulerId::pr3, "pr3",
@@ -64,7 +68,8 @@ const std::vector<SchedulerTraits>& builtin() {
        false, true, kImproved, make_pr3, make_pr3_given_order},
       {SchedulerId::pr1_cl, "pr1-cl",
        "pr1 closed loop: Sched-1 solved again at every arrival and every end of a slice", false,
-       false, false, false, false, kGiven, make_pr1, nullptr, SchedulerId::pr1},
+       false, false, false, false, kGiven, make_pr1, nullptr, SchedulerId::pr1, Monitor::none,
+       make_pr1_per_leg},
       {SchedulerId::pr2_cl, "pr2-cl",
        "pr2 closed loop: after tour improvement, Sched-1 solved again at every decision point",
        false, false, false, false, true, kImproved, make_pr2, nullptr, SchedulerId::pr2},
@@ -74,10 +79,12 @@ const std::vector<SchedulerTraits>& builtin() {
        SchedulerId::pr3},
       {SchedulerId::pr1_dp, "pr1-dp",
        "pr1-cl with a dynamic-programming monitor: plan on while the search's outlook pays", false,
-       false, false, false, false, kGiven, make_pr1, nullptr, SchedulerId::pr1, Monitor::dp},
+       false, false, false, false, kGiven, make_pr1, nullptr, SchedulerId::pr1, Monitor::dp,
+       make_pr1_per_leg},
       {SchedulerId::pr1_voc, "pr1-voc",
        "pr1-cl with the myopic rule: plan on while the next increment is worth its cost", false,
-       false, false, false, false, kGiven, make_pr1, nullptr, SchedulerId::pr1, Monitor::myopic},
+       false, false, false, false, kGiven, make_pr1, nullptr, SchedulerId::pr1, Monitor::myopic,
+       make_pr1_per_leg},
   };
   return table;
 }
@@ -171,7 +178,7 @@ SchedulerId register_scheduler(const SchedulerTraits& traits) {
 
 Schedule make_schedule(std::string_view scheduler, const PathProfile& profile,
                        std::span<const double> legs, const std::optional<TourProfile>& tour,
-                       const PathProfile* given_order) {
+                       const PathProfile* given_order, std::span<const PathProfile> leg_profiles) {
   const SchedulerTraits* t = find_scheduler(scheduler);
   if (t == nullptr)
     throw std::invalid_argument("unknown scheduler '" + std::string(scheduler) +
@@ -179,7 +186,10 @@ Schedule make_schedule(std::string_view scheduler, const PathProfile& profile,
   if (t->needs_tour_profile && !tour)
     throw std::invalid_argument("scheduler " + std::string(scheduler) +
                                 " needs a tour profile (tour_profile)");
-  Schedule schedule = given_order != nullptr && t->make_with_given_order
+  if (!leg_profiles.empty() && leg_profiles.size() != legs.size())
+    throw std::invalid_argument("make_schedule: one profile per leg, or none");
+  Schedule schedule = !leg_profiles.empty() && t->make_per_leg ? t->make_per_leg(leg_profiles, legs)
+                      : given_order != nullptr && t->make_with_given_order
                           ? t->make_with_given_order(profile, *given_order, legs, tour)
                           : t->make(profile, legs, tour);
   schedule.scheduler = std::string(t->name);  // the row's name, whatever the implementation says

@@ -66,6 +66,10 @@ using GivenOrderScheduleFunction =
     std::function<Schedule(const PathProfile& profile, const PathProfile& given_order,
                            std::span<const double> legs, const std::optional<TourProfile>& tour)>;
 
+// The same given a profile per leg (conditioned on the leg's length).
+using PerLegScheduleFunction = std::function<Schedule(std::span<const PathProfile> leg_profiles,
+                                                      std::span<const double> legs)>;
+
 struct SchedulerTraits {
   SchedulerId id;
   std::string_view name;  // the `scheduler:` key and --scheduler value
@@ -94,6 +98,10 @@ struct SchedulerTraits {
   bool closed_loop() const { return closed_loop_of.has_value(); }
   // Closed loop only: how the search under way is monitored.
   Monitor monitor = Monitor::none;
+  // Plans the given legs with a profile each, when make_schedule is given
+  // them (Sched-1 stays exact with heterogeneous profiles); rows without it
+  // plan every leg with `profile`.
+  PerLegScheduleFunction make_per_leg = nullptr;
 };
 
 // Every scheduler: the built-in rows in the order above, then the registered
@@ -116,9 +124,12 @@ std::string scheduler_list();
 // Throws std::invalid_argument for an unknown name (listing the known ones),
 // a missing tour profile, bad legs or an uncalibrated lambda. `given_order`:
 // the profile of legs in the given order, for rows that plan some legs with
-// it (make_with_given_order); null: `profile` for every leg.
+// it (make_with_given_order); null: `profile` for every leg. `leg_profiles`:
+// a profile per given leg, for rows that take them (make_per_leg); empty:
+// `profile` for every leg.
 Schedule make_schedule(std::string_view scheduler, const PathProfile& profile,
                        std::span<const double> legs, const std::optional<TourProfile>& tour,
-                       const PathProfile* given_order = nullptr);
+                       const PathProfile* given_order = nullptr,
+                       std::span<const PathProfile> leg_profiles = {});
 
 }  // namespace courier::scheduling

@@ -6,23 +6,29 @@
 namespace courier {
 
 scheduling::RunState run_state(const scheduling::PathProfile& profile, double speed,
-                               const DecisionPoint& point, const IncompleteProfile& incomplete) {
+                               const DecisionPoint& point, const IncompleteProfile& incomplete,
+                               const LegProfile& leg_profile) {
   scheduling::RunState state;
   state.now = point.now;
   for (const DecisionPoint::Travel& t : point.ahead)
     state.robot_busy += t.planned_cells / speed + profile.unplanned_travel(t.unplanned_distance);
   state.open = point.open_distances;
+  if (leg_profile)
+    for (const double d : state.open) state.open_profiles.push_back(leg_profile(d));
   if (state.open.empty() || !(point.work_done > 0)) return state;
   // A slice never outruns its leg's useful planning; clamp the rounding.
-  state.work_done = std::min(point.work_done, profile.max_useful_deliberation(state.open.front()));
+  const scheduling::PathProfile& first = leg_profile ? state.open_profiles.front() : profile;
+  state.work_done = std::min(point.work_done, first.max_useful_deliberation(state.open.front()));
   if (incomplete && state.open.front() > 0)
     state.first_profile = incomplete(state.open.front(), point.work_done);
   return state;
 }
 
 scheduling::Schedule rescheduled(const scheduling::PathProfile& profile, double speed,
-                                 const DecisionPoint& point, const IncompleteProfile& incomplete) {
-  return scheduling::sched1_from(profile, run_state(profile, speed, point, incomplete));
+                                 const DecisionPoint& point, const IncompleteProfile& incomplete,
+                                 const LegProfile& leg_profile) {
+  return scheduling::sched1_from(profile,
+                                 run_state(profile, speed, point, incomplete, leg_profile));
 }
 
 namespace {
@@ -46,23 +52,27 @@ double completion_if_stopped(const scheduling::PathProfile& profile,
   // The robot travels on meanwhile; once it stands at the leg's start it waits.
   s.robot_busy = std::max(0.0, now_state.robot_busy - (t - now_state.now)) + travel;
   s.open.assign(now_state.open.begin() + 1, now_state.open.end());
+  if (!now_state.open_profiles.empty())
+    s.open_profiles.assign(now_state.open_profiles.begin() + 1, now_state.open_profiles.end());
   return scheduling::sched1_from(profile, s).predicted_completion;
 }
 
 }  // namespace
 
 Rescheduler sched1_rescheduler(const scheduling::PathProfile& profile, double speed,
-                               IncompleteProfile incomplete) {
-  return [profile, speed, incomplete = std::move(incomplete)](const DecisionPoint& point) {
-    return decision_from(rescheduled(profile, speed, point, incomplete), point);
+                               IncompleteProfile incomplete, LegProfile leg_profile) {
+  return [profile, speed, incomplete = std::move(incomplete),
+          leg_profile = std::move(leg_profile)](const DecisionPoint& point) {
+    return decision_from(rescheduled(profile, speed, point, incomplete, leg_profile), point);
   };
 }
 
 Rescheduler monitored_rescheduler(const scheduling::PathProfile& profile, double speed,
                                   IncompleteProfile incomplete, Outlook outlook,
-                                  scheduling::Monitor monitor, double monitoring_cost) {
+                                  scheduling::Monitor monitor, double monitoring_cost,
+                                  LegProfile leg_profile) {
   return [=](const DecisionPoint& point) {
-    const scheduling::RunState state = run_state(profile, speed, point, incomplete);
+    const scheduling::RunState state = run_state(profile, speed, point, incomplete, leg_profile);
     Decision decision = decision_from(scheduling::sched1_from(profile, state), point);
     if (point.open_distances.empty() || !(point.open_distances.front() > 0)) return decision;
     const std::optional<SearchOutlook> o = outlook(point.open_distances.front());

@@ -20,6 +20,7 @@
 #include "scheduling/run_state.hpp"
 #include "scheduling/schedule.hpp"
 #include "scheduling/scheduler.hpp"
+#include "sim/deliberation_plan.hpp"
 #include "sim/execution.hpp"
 #include "sim/search_outlook.hpp"
 
@@ -29,20 +30,24 @@ namespace courier {
 // still incomplete after `work` seconds.
 using IncompleteProfile = std::function<scheduling::PathProfile(double distance, double work)>;
 
-// The remaining problem at `point`, priced with `profile` at `speed` cells/s.
+// The remaining problem at `point`, priced with `profile` at `speed` cells/s
+// (each open leg with its own profile when `leg_profile` gives them).
 scheduling::RunState run_state(const scheduling::PathProfile& profile, double speed,
                                const DecisionPoint& point,
-                               const IncompleteProfile& incomplete = nullptr);
+                               const IncompleteProfile& incomplete = nullptr,
+                               const LegProfile& leg_profile = nullptr);
 
 // Sched-1 re-solved at `point`: the rest of the schedule, in absolute time.
 scheduling::Schedule rescheduled(const scheduling::PathProfile& profile, double speed,
                                  const DecisionPoint& point,
-                                 const IncompleteProfile& incomplete = nullptr);
+                                 const IncompleteProfile& incomplete = nullptr,
+                                 const LegProfile& leg_profile = nullptr);
 
 // The rescheduler an Execution calls: rescheduled()'s allotments (the first
 // open leg's with its work done) and prediction.
 Rescheduler sched1_rescheduler(const scheduling::PathProfile& profile, double speed,
-                               IncompleteProfile incomplete = nullptr);
+                               IncompleteProfile incomplete = nullptr,
+                               LegProfile leg_profile = nullptr);
 
 // Monitoring the search under way: its SearchOutlook (sim/search_outlook.hpp).
 // The outlook of a leg of `distance` cells; nothing when too few legs of its
@@ -58,6 +63,7 @@ using Outlook = std::function<std::optional<SearchOutlook>(double distance)>;
 // Sched-1's allotments. `monitor` is dp or myopic.
 Rescheduler monitored_rescheduler(const scheduling::PathProfile& profile, double speed,
                                   IncompleteProfile incomplete, Outlook outlook,
-                                  scheduling::Monitor monitor, double monitoring_cost);
+                                  scheduling::Monitor monitor, double monitoring_cost,
+                                  LegProfile leg_profile = nullptr);
 
 }  // namespace courier

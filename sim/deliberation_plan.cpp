@@ -33,9 +33,12 @@ DeliberationPlan deliberation_plan(const scheduling::Schedule& schedule) {
   return plan;
 }
 
-Replanner sched1_replanner(const scheduling::PathProfile& profile) {
-  return [profile](const std::vector<double>& legs) {
-    return deliberation_plan(scheduling::sched1(profile, legs));
+Replanner sched1_replanner(const scheduling::PathProfile& profile, LegProfile leg_profile) {
+  return [profile, leg_profile = std::move(leg_profile)](const std::vector<double>& legs) {
+    if (!leg_profile) return deliberation_plan(scheduling::sched1(profile, legs));
+    std::vector<scheduling::PathProfile> profiles;
+    for (const double d : legs) profiles.push_back(leg_profile(d));
+    return deliberation_plan(scheduling::sched1(profiles, legs));
   };
 }
 

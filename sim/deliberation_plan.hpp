@@ -6,6 +6,8 @@
 // everything before the robot leaves.
 #pragma once
 
+#include <functional>
+
 #include "scheduling/path_profile.hpp"
 #include "scheduling/schedule.hpp"
 #include "sim/execution.hpp"
@@ -15,8 +17,15 @@ namespace courier {
 // Precondition: schedule.scheduler names a row of the scheduler table.
 DeliberationPlan deliberation_plan(const scheduling::Schedule& schedule);
 
+// The profile of a leg of `distance` cells, where profiles are conditioned
+// on leg length (tools/scenario/profile_classes.hpp); null: one profile for
+// every leg.
+using LegProfile = std::function<scheduling::PathProfile(double distance)>;
+
 // The re-planner the execution calls after tour improvement: Sched-1 with
-// `profile` on the improved tour's actual legs, as a plan.
-Replanner sched1_replanner(const scheduling::PathProfile& profile);
+// `profile` (or each leg's own, by `leg_profile`) on the improved tour's
+// actual legs, as a plan.
+Replanner sched1_replanner(const scheduling::PathProfile& profile,
+                           LegProfile leg_profile = nullptr);
 
 }  // namespace courier

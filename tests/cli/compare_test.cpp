@@ -100,7 +100,7 @@ TEST_CASE("compare's leg travel by class of d equals the legs of the runs it sim
     const nlohmann::json j = nlohmann::json::parse(run.out);
     for (const auto& leg : j["simulation"]["legs"]) {
       const double d = leg["distance"];
-      const std::size_t c = d < bounds[0] ? 0 : d < bounds[1] ? 1 : 2;
+      const std::size_t c = d <= bounds[0] ? 0 : d <= bounds[1] ? 1 : 2;
       predicted[c] += leg["predicted_end"].get<double>() - leg["predicted_begin"].get<double>();
       simulated[c] += leg["end"].get<double>() - leg["begin"].get<double>();
     }

@@ -1,1 +1,2 @@
 courier_test(auto_profile_test courier::experiments)
+courier_test(class_profiles_test courier::experiments)

@@ -82,6 +82,50 @@ TEST_CASE("re-solving from the predicted state reproduces the rest of the schedu
   CHECK(checked > 0);
 }
 
+TEST_CASE("with a profile per leg, re-solving from the predicted state reproduces the rest too") {
+  // pr1 plans each leg with its class's profile (conditioned on d) and pr1-cl
+  // re-solves with the open legs' own profiles: Bellman must still hold.
+  Draw draw(0x7e7e);
+  int checked = 0;
+  for (int n = 0; n < instances(200); ++n) {
+    const std::vector<double> legs = testing::random_legs(draw, 20);
+    std::vector<PathProfile> profiles;
+    for (std::size_t i = 0; i < legs.size(); ++i)
+      profiles.push_back(i % 3 == 0 ? testing::random_paper_profile(draw)
+                                    : testing::random_convex_profile(draw));
+    const Schedule s = sched1(profiles, legs);
+    std::vector<double> times;
+    for (const Slice& slice : s.processor) times.push_back(slice.end);
+    for (const LegPlan& leg : s.legs) times.push_back(leg.end);
+    for (int r = 0; r < 3; ++r) times.push_back(draw.uniform(0, s.predicted_completion));
+    for (double t : times) {
+      RunState state = predicted_state(s, legs, t);
+      const std::size_t first = legs.size() - state.open.size();
+      state.open_profiles.assign(profiles.begin() + static_cast<std::ptrdiff_t>(first),
+                                 profiles.end());
+      // `profile` is not used for the open legs: pass one that differs.
+      const Schedule rest = sched1_from(testing::random_convex_profile(draw), state);
+      INFO("instance " << n << ", t = " << t << ", " << state.open.size() << " open legs");
+      if (!rest.legs.empty()) {
+        std::vector<PathProfile> own = state.open_profiles;
+        if (state.open[0] > 0 && state.work_done > 0)
+          own[0] = own[0].after(state.work_done / state.open[0]);
+        const auto problem = check_feasible(rest, std::span<const PathProfile>(own));
+        INFO(problem.value_or(""));
+        REQUIRE_FALSE(problem.has_value());
+      }
+      const double scale = std::max(1.0, s.predicted_completion);
+      CHECK(std::abs(rest.predicted_completion - s.predicted_completion) <= 1e-9 * scale);
+      for (std::size_t i = 0; i < state.open.size(); ++i) {
+        const double total = rest.legs[i].deliberation + (i == 0 ? state.work_done : 0.0);
+        CHECK(std::abs(total - s.legs[first + i].deliberation) <= 1e-9 * scale);
+      }
+      ++checked;
+    }
+  }
+  CHECK(checked > 0);
+}
+
 TEST_CASE("a real state differs from the prediction: the re-solved schedule is optimal from it") {
   // One open leg partly planned: the rest is a one-variable problem,
   // piecewise linear in the extra planning, so its minimum over a grid plus

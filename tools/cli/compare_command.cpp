@@ -113,8 +113,9 @@ void print_prediction_quality(const ComparisonResult& r, std::ostream& out) {
   if (classed == nullptr) return;
   out << fmt::format("\n{:<14}", "leg travel");
   for (const LegClassError& c : classed->leg_classes)
-    out << fmt::format(" {:>22}", c.to > 0 ? fmt::format("{:g} <= d < {:g}", c.from, c.to)
-                                           : fmt::format("d >= {:g}", c.from));
+    out << fmt::format(" {:>22}", c.to == 0     ? fmt::format("d > {:g}", c.from)
+                                  : c.from == 0 ? fmt::format("d <= {:g}", c.to)
+                                                : fmt::format("{:g} < d <= {:g}", c.from, c.to));
   out << "\n";
   for (const SchedulerSummary& m : r.summaries) {
     out << fmt::format("{:<14}", m.label);

@@ -106,7 +106,9 @@ void add_plan_command(CLI::App& app, Streams io) {
     if (o->json)
       io.out << dump_checked(schedule_json(schedule, prediction_interval(
                                                          schedule, scenario_spread(s),
-                                                         s.expansion_cost, scenario_profile(s))),
+                                                         s.expansion_cost, scenario_profile(s),
+                                                         scenario_leg_profiles(
+                                                             s, schedule_distances(schedule)))),
                              o->scenario)
              << '\n';
     else

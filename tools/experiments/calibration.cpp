@@ -210,21 +210,59 @@ PathCalibration reduce_path_units(const PathCalibrationOptions& o,
   return c;
 }
 
-LegSpread leg_spread(const PathCalibration& c) {
-  LegSpread spread;
-  std::vector<std::size_t> legs;  // legs with d > 0, by d (then by index: deterministic)
+namespace {
+
+// The legs with d > 0, by d (then by index: deterministic).
+std::vector<std::size_t> legs_by_distance(const PathCalibration& c) {
+  std::vector<std::size_t> legs;
   for (std::size_t i = 0; i < c.leg_distance.size(); ++i)
     if (c.leg_distance[i] > 0) legs.push_back(i);
-  if (legs.empty()) return spread;
   std::stable_sort(legs.begin(), legs.end(), [&](std::size_t a, std::size_t b) {
     return c.leg_distance[a] < c.leg_distance[b];
   });
-  // Tertiles of d, when there are enough legs for three classes.
+  return legs;
+}
+
+// Tertiles of d, when there are enough legs for three classes.
+std::vector<double> class_bounds(const PathCalibration& c, const std::vector<std::size_t>& legs) {
+  std::vector<double> bounds;
   const std::size_t classes = legs.size() >= 300 ? 3 : 1;
-  for (std::size_t k = 1; k < classes; ++k) {
-    const std::size_t at = legs.size() * k / classes;
-    spread.class_bounds.push_back(c.leg_distance[legs[at]]);
+  for (std::size_t k = 1; k < classes; ++k)
+    bounds.push_back(c.leg_distance[legs[legs.size() * k / classes]]);
+  return bounds;
+}
+
+// The lower convex hull of the points (Andrew's monotone chain, lower part),
+// only its strictly falling part, with the mean cost of a complete plan.
+scheduling::PathProfile hull_profile(const std::vector<scheduling::Breakpoint>& points,
+                                     double complete_at) {
+  std::vector<scheduling::Breakpoint> hull;
+  for (const auto& p : points) {
+    while (hull.size() >= 2) {
+      const auto& a = hull[hull.size() - 2];
+      const auto& b = hull.back();
+      const double cross = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+      if (cross <= 0)
+        hull.pop_back();
+      else
+        break;
+    }
+    hull.push_back(p);
   }
+  std::vector<scheduling::Breakpoint> falling{hull.front()};
+  for (std::size_t i = 1; i < hull.size(); ++i)
+    if (hull[i].y < falling.back().y - 1e-12) falling.push_back(hull[i]);
+  return scheduling::PathProfile::piecewise(falling).with_complete_at(complete_at);
+}
+
+}  // namespace
+
+LegSpread leg_spread(const PathCalibration& c) {
+  LegSpread spread;
+  const std::vector<std::size_t> legs = legs_by_distance(c);
+  if (legs.empty()) return spread;
+  spread.class_bounds = class_bounds(c, legs);
+  const std::size_t classes = spread.class_bounds.size() + 1;
   spread.budgets = c.expansions_per_cell;
   spread.legs.assign(classes, {});
   std::vector<std::vector<std::size_t>> members(classes);
@@ -254,26 +292,32 @@ scheduling::PathProfile convex_profile(const PathCalibration& c, double expansio
   std::vector<scheduling::Breakpoint> points;
   for (std::size_t j = 0; j < c.expansions_per_cell.size(); ++j)
     points.push_back({c.expansions_per_cell[j] * expansion_cost, c.travel_per_cell[j].value});
-  // Lower convex hull (Andrew's monotone chain, lower part), then keep only
-  // the strictly falling part.
-  std::vector<scheduling::Breakpoint> hull;
-  for (const auto& p : points) {
-    while (hull.size() >= 2) {
-      const auto& a = hull[hull.size() - 2];
-      const auto& b = hull.back();
-      const double cross = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
-      if (cross <= 0)
-        hull.pop_back();
-      else
-        break;
-    }
-    hull.push_back(p);
+  return hull_profile(points, c.expansions_ratio.value * expansion_cost);
+}
+
+ProfileClasses class_profiles(const PathCalibration& c, double expansion_cost) {
+  ProfileClasses classes;
+  const std::vector<std::size_t> legs = legs_by_distance(c);
+  classes.bounds = class_bounds(c, legs);
+  if (classes.bounds.empty()) return {};
+  const std::size_t n = classes.bounds.size() + 1, budgets = c.expansions_per_cell.size();
+  // Pooled per class as over all legs: sum T_i(e) / sum d_i, and the
+  // expansions of complete plans per cell as a ratio of means.
+  std::vector<std::vector<double>> travel(n, std::vector<double>(budgets, 0.0));
+  std::vector<double> distance(n, 0.0), expansions(n, 0.0);
+  for (const std::size_t i : legs) {
+    const std::size_t k = classes.class_of(c.leg_distance[i]);
+    distance[k] += c.leg_distance[i];
+    expansions[k] += c.leg_complete[i] * c.leg_distance[i];
+    for (std::size_t j = 0; j < budgets; ++j) travel[k][j] += c.leg_travel[i][j];
   }
-  std::vector<scheduling::Breakpoint> falling{hull.front()};
-  for (std::size_t i = 1; i < hull.size(); ++i)
-    if (hull[i].y < falling.back().y - 1e-12) falling.push_back(hull[i]);
-  return scheduling::PathProfile::piecewise(falling).with_complete_at(c.expansions_ratio.value *
-                                                                      expansion_cost);
+  for (std::size_t k = 0; k < n; ++k) {
+    std::vector<scheduling::Breakpoint> points;
+    for (std::size_t j = 0; j < budgets; ++j)
+      points.push_back({c.expansions_per_cell[j] * expansion_cost, travel[k][j] / distance[k]});
+    classes.profiles.push_back(hull_profile(points, expansions[k] / distance[k] * expansion_cost));
+  }
+  return classes;
 }
 
 scheduling::PathProfile paper_profile(const PathCalibration& c, double expansion_cost,

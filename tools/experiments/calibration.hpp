@@ -50,6 +50,7 @@
 #include "sim/navigator.hpp"
 #include "tools/experiments/estimate.hpp"
 #include "tools/scenario/leg_spread.hpp"
+#include "tools/scenario/profile_classes.hpp"
 
 namespace courier {
 
@@ -107,6 +108,10 @@ struct PathCalibration {
 // budget. What prediction intervals resample (tools/scenario/leg_spread.hpp).
 inline constexpr std::size_t kSpreadLegs = 150;
 LegSpread leg_spread(const PathCalibration& c);
+
+// The convex profile of each class of d, the spread's tertiles (none when
+// there are too few legs for classes): convex_profile of the class's legs.
+ProfileClasses class_profiles(const PathCalibration& c, double expansion_cost);
 
 // The batch's path units are its worlds.
 std::size_t path_units(const PathCalibrationOptions& options);

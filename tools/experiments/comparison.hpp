@@ -63,7 +63,7 @@ inline constexpr std::size_t kLegClasses = 3;
 // The error of the legs' predicted travel in one class of d, pooled over
 // trials: sum(predicted - simulated) / sum(simulated) and sum|...| / sum(simulated).
 struct LegClassError {
-  double from = 0, to = 0;  // from <= d < to (to = 0: no upper bound)
+  double from = 0, to = 0;  // from < d <= to (to = 0: no upper bound)
   std::size_t legs = 0;
   double bias = 0, absolute = 0;
 };

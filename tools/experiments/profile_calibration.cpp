@@ -131,7 +131,9 @@ CalibrationResult reduce_calibration(const CalibrationSetup& setup,
           std::move(tour),
           convex_profile(c, setup.expansion_cost),
           convex_profile(c2, setup.expansion_cost),
-          paper_profile(c, setup.expansion_cost, setup.path.speed)};
+          paper_profile(c, setup.expansion_cost, setup.path.speed),
+          class_profiles(c, setup.expansion_cost),
+          class_profiles(c2, setup.expansion_cost)};
 }
 
 std::string profile_file_text(const CalibrationSetup& setup, const CalibrationResult& r) {
@@ -152,6 +154,20 @@ std::string profile_file_text(const CalibrationSetup& setup, const CalibrationRe
   for (const auto& b : r.improved_convex.breakpoints())
     y << fmt::format("    - [{}, {}]\n", b.x, b.y);
   y << fmt::format("  complete_at: {}\n", r.improved_convex.complete_at());
+  auto classes = [&y](const char* key, const ProfileClasses& cls) {
+    if (cls.profiles.empty()) return;
+    y << key << ":\n  bounds: " << list(cls.bounds) << "\n  profiles:\n";
+    for (const auto& p : cls.profiles) {
+      y << "    - breakpoints:\n";
+      for (const auto& b : p.breakpoints()) y << fmt::format("        - [{}, {}]\n", b.x, b.y);
+      y << fmt::format("      complete_at: {}\n", p.complete_at());
+    }
+  };
+  y << "# The same, conditioned on leg length: the legs in classes of d (their\n"
+    << "# tertiles; class c holds bounds[c-1] < d <= bounds[c]), each class's own\n"
+    << "# convex profile. Sched-1 plans each leg with its class's.\n";
+  classes("profile_classes", r.classes);
+  classes("improved_profile_classes", r.improved_classes);
   const auto& pp = *r.paper.paper_parameters();
   y << "# Tour improvement: D*(n) = kappa(n) sqrt(n W H) for n locations (start\n"
     << "# included), the length 2-opt converges to (its local optimum), and\n"

@@ -50,6 +50,8 @@ struct CalibrationResult {
   scheduling::PathProfile convex;
   scheduling::PathProfile improved_convex;
   scheduling::PathProfile paper;
+  ProfileClasses classes;           // conditioned on leg length, random order
+  ProfileClasses improved_classes;  // ... improved order
 };
 CalibrationResult reduce_calibration(const CalibrationSetup& setup,
                                      const std::vector<std::string>& records);

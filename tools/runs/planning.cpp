@@ -32,11 +32,44 @@ scheduling::PathProfile scenario_profile(const Scenario& s, scheduling::ProfileV
   return default_path_profile(s.expansion_cost, s.speed, improved);
 }
 
+std::optional<ProfileClasses> scenario_profile_classes(const Scenario& s,
+                                                       scheduling::ProfileVariant variant) {
+  const ProfileFile* file = s.profile_file              ? s.profile_file.get()
+                            : s.profile || s.abstract() ? nullptr
+                                                        : &default_profile_file();
+  if (file == nullptr) return std::nullopt;
+  const bool improved = variant == scheduling::ProfileVariant::improved_order;
+  const std::optional<ProfileClasses>& measured =
+      improved && file->improved_profile ? file->improved_classes : file->classes;
+  if (!measured) return std::nullopt;
+  ProfileClasses classes{measured->bounds, {}};
+  for (const scheduling::PathProfile& p : measured->profiles)
+    classes.profiles.push_back(file->rescaled(p, s.expansion_cost, s.speed));
+  return classes;
+}
+
+std::vector<scheduling::PathProfile> scenario_leg_profiles(const Scenario& s,
+                                                           const std::vector<double>& legs) {
+  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
+  if (t == nullptr || !t->make_per_leg) return {};
+  const std::optional<ProfileClasses> classes = scenario_profile_classes(s, t->profile);
+  if (!classes) return {};
+  std::vector<scheduling::PathProfile> profiles;
+  for (const double d : legs) profiles.push_back(classes->of(d));
+  return profiles;
+}
+
 const LegSpread* scenario_spread(const Scenario& s) {
   if (s.profile_file) return s.profile_file->spread ? &*s.profile_file->spread : nullptr;
   if (s.profile || s.abstract()) return nullptr;
   const ProfileFile& builtin = default_profile_file();
   return builtin.spread ? &*builtin.spread : nullptr;
+}
+
+std::vector<double> schedule_distances(const scheduling::Schedule& schedule) {
+  std::vector<double> d;
+  for (const scheduling::LegPlan& leg : schedule.legs) d.push_back(leg.distance);
+  return d;
 }
 
 std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour) {
@@ -129,10 +162,12 @@ scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& leg
                                const World* world) {
   std::optional<scheduling::PathProfile> profile, given_order;
   std::optional<scheduling::TourProfile> tour;
+  std::vector<scheduling::PathProfile> leg_profiles;
   try {
     // The default profiles scale with speed and costs: extreme ones overflow.
     profile = scenario_profile(s);
     given_order = scenario_profile(s, scheduling::ProfileVariant::given_order);
+    leg_profiles = scenario_leg_profiles(s, legs);
     tour = scenario_tour_profile(s, legs.size(), world);
   } catch (const std::invalid_argument& e) {
     throw InputError(s.file, 0, 0,
@@ -142,7 +177,8 @@ scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& leg
   }
   scheduling::Schedule schedule;
   try {
-    schedule = scheduling::make_schedule(s.scheduler, *profile, legs, tour, &*given_order);
+    schedule =
+        scheduling::make_schedule(s.scheduler, *profile, legs, tour, &*given_order, leg_profiles);
   } catch (const std::invalid_argument& e) {
     throw InputError(s.file, 0, 0, e.what());
   }
@@ -156,7 +192,27 @@ scheduling::Schedule plan_scenario(const Scenario& s) {
   return plan_legs(s, leg_distances(w.start, w.deliveries), &w);
 }
 
-Replanner replanner_for(const Scenario& s) { return sched1_replanner(scenario_profile(s)); }
+namespace {
+
+// Each leg's profile by its length, from the scenario's classes; null without.
+LegProfile leg_profile_for(const Scenario& s, scheduling::ProfileVariant variant) {
+  std::optional<ProfileClasses> classes = scenario_profile_classes(s, variant);
+  if (!classes) return nullptr;
+  return [classes = std::make_shared<const ProfileClasses>(std::move(*classes))](double d) {
+    return classes->of(d);
+  };
+}
+
+scheduling::ProfileVariant variant_of(const Scenario& s) {
+  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
+  return t != nullptr ? t->profile : scheduling::ProfileVariant::given_order;
+}
+
+}  // namespace
+
+Replanner replanner_for(const Scenario& s) {
+  return sched1_replanner(scenario_profile(s), leg_profile_for(s, variant_of(s)));
+}
 
 Rescheduler rescheduler_for(const Scenario& s) {
   const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
@@ -167,13 +223,15 @@ Rescheduler rescheduler_for(const Scenario& s) {
   const auto spread = measured != nullptr && !measured->empty()
                           ? std::make_shared<const LegSpread>(*measured)
                           : nullptr;
+  const LegProfile leg_profile = leg_profile_for(s, t->profile);
   IncompleteProfile incomplete;
   if (spread)
-    incomplete = [spread, profile, cost = s.expansion_cost](double d, double work) {
-      return incomplete_profile(*spread, profile, cost, d, work).value_or(profile.after(work / d));
+    incomplete = [spread, profile, leg_profile, cost = s.expansion_cost](double d, double work) {
+      if (auto p = incomplete_profile(*spread, profile, cost, d, work)) return *p;
+      return (leg_profile ? leg_profile(d) : profile).after(work / d);
     };
   if (t->monitor == scheduling::Monitor::none)
-    return sched1_rescheduler(profile, s.speed, std::move(incomplete));
+    return sched1_rescheduler(profile, s.speed, std::move(incomplete), leg_profile);
   Outlook outlook = [spread, profile, cost = s.expansion_cost](double d) {
     if (!spread) return std::optional<SearchOutlook>();
     SearchOutlook o = search_outlook(*spread, profile, cost, d);
@@ -181,7 +239,7 @@ Rescheduler rescheduler_for(const Scenario& s) {
     return std::optional<SearchOutlook>(std::move(o));
   };
   return monitored_rescheduler(profile, s.speed, std::move(incomplete), std::move(outlook),
-                               t->monitor, s.monitoring_cost);
+                               t->monitor, s.monitoring_cost, leg_profile);
 }
 
 Json schedule_json(const scheduling::Schedule& s,

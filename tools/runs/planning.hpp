@@ -11,6 +11,7 @@
 #include "scheduling/scheduler.hpp"
 #include "sim/execution.hpp"
 #include "tools/io/json.hpp"
+#include "tools/scenario/profile_classes.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace courier {
@@ -33,10 +34,24 @@ std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, 
 // the tour's locations, the start first (n = 0 .. deliveries + 1).
 std::vector<double> tour_spanning_trees(Cell start, const std::vector<Cell>& deliveries);
 
+// The profiles conditioned on leg length that go with scenario_profile (its
+// profile file's classes, or the built-in's), rescaled as it is; nothing for
+// an inline profile or a file without classes.
+std::optional<ProfileClasses> scenario_profile_classes(const Scenario& s,
+                                                       scheduling::ProfileVariant variant);
+// The profile of each of `legs` for the scenario's scheduler: its class's
+// when the scheduler plans the given legs with a profile each (make_per_leg)
+// and there are classes; empty otherwise (every leg: scenario_profile).
+std::vector<scheduling::PathProfile> scenario_leg_profiles(const Scenario& s,
+                                                           const std::vector<double>& legs);
+
 // The measured spread of single legs that goes with scenario_profile (for
 // prediction intervals): its profile file's, or the built-in's; null for an
 // inline profile (nothing was measured).
 const LegSpread* scenario_spread(const Scenario& s);
+
+// The distances of a schedule's legs, in order.
+std::vector<double> schedule_distances(const scheduling::Schedule& schedule);
 
 // Leg distances d_i (Manhattan) of a tour from `start` through `tour`.
 std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour);

@@ -9,11 +9,11 @@
 
 namespace courier {
 
-std::optional<std::array<double, 2>> prediction_interval(const scheduling::Schedule& schedule,
-                                                         const LegSpread* spread,
-                                                         double expansion_cost,
-                                                         const scheduling::PathProfile& profile) {
+std::optional<std::array<double, 2>> prediction_interval(
+    const scheduling::Schedule& schedule, const LegSpread* spread, double expansion_cost,
+    const scheduling::PathProfile& profile, std::span<const scheduling::PathProfile> leg_profiles) {
   if (spread == nullptr || spread->empty() || schedule.legs.empty()) return std::nullopt;
+  if (!leg_profiles.empty() && leg_profiles.size() != schedule.legs.size()) return std::nullopt;
   const scheduling::SchedulerTraits* traits = scheduling::find_scheduler(schedule.scheduler);
   const bool on_arrival = traits != nullptr && traits->departs_after_arrival;
   const bool everything_first = traits != nullptr && traits->plans_everything_first;
@@ -44,12 +44,13 @@ std::optional<std::array<double, 2>> prediction_interval(const scheduling::Sched
       const double used = std::min(allotted, need);
       const double per_cell = leg.distance > 0 ? allotted / expansion_cost / leg.distance : 0;
       const double e = used >= need ? fully_planned : per_cell;
-      // The multiplier is relative to the expected travel at e; the schedule
-      // predicted it at the allotment. A plan complete before its allotment
-      // ends is driven as a complete plan: its travel is the profile's at
-      // full planning, not at the allotment.
+      // The multiplier is relative to the pooled expected travel at e; the
+      // schedule predicted the leg's travel at its allotment, on its own
+      // profile. A plan complete before its allotment ends is driven as a
+      // complete plan: its travel is the one at full planning.
       const double predicted = leg.end - leg.begin;
-      const double at_allotment = profile.per_cell_travel(allotted / leg.distance);
+      const scheduling::PathProfile& own = leg_profiles.empty() ? profile : leg_profiles[i];
+      const double at_allotment = own.per_cell_travel(allotted / leg.distance);
       const double scale = leg.until_complete || leg.distance <= 0 || !(at_allotment > 0)
                                ? 1.0
                                : profile.per_cell_travel(e * expansion_cost) / at_allotment;

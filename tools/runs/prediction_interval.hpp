@@ -12,6 +12,7 @@
 
 #include <array>
 #include <optional>
+#include <span>
 
 #include "scheduling/path_profile.hpp"
 #include "scheduling/schedule.hpp"
@@ -22,12 +23,13 @@ namespace courier {
 inline constexpr int kIntervalDraws = 2000;
 
 // `expansion_cost` converts deliberation seconds to expansions (the spread's
-// budgets); `profile` is the one the schedule planned with (a leg whose plan
-// completes early travels as planned to completion). Null spread or an empty
-// schedule: no interval.
-std::optional<std::array<double, 2>> prediction_interval(const scheduling::Schedule& schedule,
-                                                         const LegSpread* spread,
-                                                         double expansion_cost,
-                                                         const scheduling::PathProfile& profile);
+// budgets); `profile` is the pooled one the spread was measured against, and
+// the schedule's unless `leg_profiles` gives each leg's (conditioned on its
+// length). A leg whose plan completes early travels as planned to
+// completion. Null spread or an empty schedule: no interval.
+std::optional<std::array<double, 2>> prediction_interval(
+    const scheduling::Schedule& schedule, const LegSpread* spread, double expansion_cost,
+    const scheduling::PathProfile& profile,
+    std::span<const scheduling::PathProfile> leg_profiles = {});
 
 }  // namespace courier

@@ -53,6 +53,26 @@ LegSpread read_leg_spread(const YamlReader& node) {
   return spread;
 }
 
+// `profile_classes` (profile_classes.hpp): bounds, and one profile per class.
+ProfileClasses read_profile_classes(const YamlReader& node) {
+  node.allow_only({"bounds", "profiles"});
+  const YamlReader bounds = node["bounds"];
+  bounds.expect_sequence();
+  ProfileClasses classes;
+  for (std::size_t i = 0; i < bounds.size(); ++i) {
+    classes.bounds.push_back(bounds.at(i).as_double(0, 1e12));
+    if (i > 0 && !(classes.bounds[i] > classes.bounds[i - 1]))
+      bounds.at(i).fail("expected increasing bounds");
+  }
+  const YamlReader profiles = node["profiles"];
+  profiles.expect_sequence();
+  if (profiles.size() != classes.bounds.size() + 1)
+    profiles.fail("expected one profile per class of d (bounds + 1)");
+  for (std::size_t c = 0; c < profiles.size(); ++c)
+    classes.profiles.push_back(read_path_profile(profiles.at(c)));
+  return classes;
+}
+
 }  // namespace
 
 scheduling::PathProfile read_path_profile(const YamlReader& node) {
@@ -111,8 +131,8 @@ scheduling::TourProfile read_tour_profile(const YamlReader& node) {
 
 ProfileFile parse_profile_file(const std::string& text, const std::string& name) {
   const YamlReader root = YamlReader::parse(text, name);
-  root.allow_only(
-      {"profile", "improved_profile", "tour_profile", "tour_model", "spread", "calibration"});
+  root.allow_only({"profile", "improved_profile", "profile_classes", "improved_profile_classes",
+                   "tour_profile", "tour_model", "spread", "calibration"});
   ProfileFile file{read_path_profile(root["profile"]),
                    std::nullopt,
                    std::nullopt,
@@ -120,6 +140,8 @@ ProfileFile parse_profile_file(const std::string& text, const std::string& name)
                    {},
                    {},
                    {},
+                   std::nullopt,
+                   std::nullopt,
                    std::nullopt,
                    std::nullopt,
                    std::nullopt,
@@ -149,6 +171,9 @@ ProfileFile parse_profile_file(const std::string& text, const std::string& name)
   }
   if (root.has("improved_profile"))
     file.improved_profile = read_path_profile(root["improved_profile"]);
+  if (root.has("profile_classes")) file.classes = read_profile_classes(root["profile_classes"]);
+  if (root.has("improved_profile_classes"))
+    file.improved_classes = read_profile_classes(root["improved_profile_classes"]);
   if (root.has("tour_profile")) file.tour_profile = read_tour_profile(root["tour_profile"]);
   if (root.has("calibration")) {
     const YamlReader calibration = root["calibration"];
@@ -188,8 +213,19 @@ ProfileFile parse_profile_file(const std::string& text, const std::string& name)
 
 scheduling::PathProfile ProfileFile::path_profile(double cost, double v,
                                                   bool improved_order) const {
-  const scheduling::PathProfile& measured =
-      improved_order && improved_profile ? *improved_profile : profile;
+  return rescaled(improved_order && improved_profile ? *improved_profile : profile, cost, v);
+}
+
+std::optional<scheduling::PathProfile> ProfileFile::class_profile(double d, double cost, double v,
+                                                                  bool improved_order) const {
+  const std::optional<ProfileClasses>& cls =
+      improved_order && improved_profile ? improved_classes : classes;
+  if (!cls) return std::nullopt;
+  return rescaled(cls->of(d), cost, v);
+}
+
+scheduling::PathProfile ProfileFile::rescaled(const scheduling::PathProfile& measured, double cost,
+                                              double v) const {
   const double cost_scale = cost / expansion_cost.value_or(cost);
   const double time_scale = speed.value_or(v) / v;
   std::vector<scheduling::Breakpoint> points;

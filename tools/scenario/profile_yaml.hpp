@@ -22,6 +22,7 @@
 #include "scheduling/path_profile.hpp"
 #include "scheduling/tour_profile.hpp"
 #include "tools/scenario/leg_spread.hpp"
+#include "tools/scenario/profile_classes.hpp"
 #include "tools/scenario/yaml_reader.hpp"
 
 namespace courier {
@@ -59,6 +60,9 @@ struct ProfileFile {
   // `improved_profile`: the same calibration with the legs in 2-opt's
   // improved order, for the legs driven after tour improvement.
   std::optional<scheduling::PathProfile> improved_profile;
+  // `profile_classes`, `improved_profile_classes`: the same conditioned on
+  // leg length (profile_classes.hpp); absent in older files.
+  std::optional<ProfileClasses> classes, improved_classes;
   // `spread`: single legs around the profile, for prediction intervals.
   std::optional<LegSpread> spread;
   // From `calibration`: what it was measured on (its domain of validity).
@@ -84,6 +88,13 @@ struct ProfileFile {
   // scales with the cost of an expansion, travel per cell with 1/v.
   scheduling::PathProfile path_profile(double expansion_cost, double speed,
                                        bool improved_order) const;
+  // The profile of legs of d cells (its class's), rescaled the same way;
+  // null when the file has no classes.
+  std::optional<scheduling::PathProfile> class_profile(double d, double expansion_cost,
+                                                       double speed, bool improved_order) const;
+  // A measured profile rescaled to another expansion cost and speed.
+  scheduling::PathProfile rescaled(const scheduling::PathProfile& measured, double expansion_cost,
+                                   double speed) const;
 };
 ProfileFile load_profile_file(const std::string& path);
 ProfileFile parse_profile_file(const std::string& text, const std::string& name);

@@ -358,13 +358,17 @@ void check_default_profile(Case& c, const scheduling::SchedulerTraits& scheduler
 }
 
 // `feasible`: scheduling::check_feasible accepts the schedule (Pr-III's
-// prefix keeps the given order and its profile).
+// prefix keeps the given order and its profile; pr1 plans each leg with its
+// class's profile where the profile has classes).
 void check_feasibility(const PreparedRun& run, const scheduling::PathProfile& profile,
                        const Findings& fail) {
+  const std::vector<scheduling::PathProfile> per_leg =
+      scenario_leg_profiles(run.scenario, schedule_distances(run.schedule));
   const scheduling::PathProfile given =
       scenario_profile(run.scenario, scheduling::ProfileVariant::given_order);
-  if (const auto bad = scheduling::check_feasible(run.schedule, profile, given))
-    fail("feasible", *bad);
+  const auto bad = per_leg.empty() ? scheduling::check_feasible(run.schedule, profile, given)
+                                   : scheduling::check_feasible(run.schedule, per_leg);
+  if (bad) fail("feasible", *bad);
 }
 
 // `tour`: the final tour is a permutation of the deliveries, the legs run

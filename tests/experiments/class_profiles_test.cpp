@@ -1,0 +1,94 @@
+// Path profiles conditioned on leg length (tools/scenario/profile_classes.hpp):
+// on a game map, where short legs are straight runs and long ones go round
+// walls, each class's profile predicts legs of its class it was not measured
+// on better than the pooled profile does; and a scenario's pr1 plans each leg
+// with its class's profile (feasible for them, not for the pooled one).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scheduling/feasibility.hpp"
+#include "tools/experiments/calibration.hpp"
+#include "tools/runs/planning.hpp"
+#include "tools/scenario/scenario.hpp"
+#include "tools/scenario/world_source.hpp"
+
+namespace {
+
+using namespace courier;
+
+PathCalibrationOptions den312d(std::uint64_t seed) {
+  PathCalibrationOptions o;
+  o.map = std::make_shared<const Grid>(
+      load_world_grid(std::string(COURIER_SOURCE_DIR) + "/tests/data/movingai/dao/den312d.map"));
+  o.width = o.map->width();
+  o.height = o.map->height();
+  o.legs = 1200;
+  o.seed = seed;
+  return o;
+}
+
+// Mean relative error, over the budgets, of `p` against the measured mean
+// travel per cell of the legs of class `c` (all legs when c is npos).
+double error_against(const scheduling::PathProfile& p, const PathCalibration& held_out,
+                     const ProfileClasses& classes, std::size_t c, double cost) {
+  double error = 0;
+  for (std::size_t j = 0; j < held_out.expansions_per_cell.size(); ++j) {
+    double travel = 0, distance = 0;
+    for (std::size_t i = 0; i < held_out.leg_distance.size(); ++i) {
+      const double d = held_out.leg_distance[i];
+      if (d <= 0 || classes.class_of(d) != c) continue;
+      travel += held_out.leg_travel[i][j];
+      distance += d;
+    }
+    const double measured = travel / distance;
+    error +=
+        std::abs(p.per_cell_travel(held_out.expansions_per_cell[j] * cost) - measured) / measured;
+  }
+  return error / static_cast<double>(held_out.expansions_per_cell.size());
+}
+
+}  // namespace
+
+TEST_CASE("each class's profile predicts held-out legs of its class better than the pooled one") {
+  const double cost = 0.3;
+  const PathCalibration measured = calibrate_path_profile(den312d(1));
+  const PathCalibration held_out = calibrate_path_profile(den312d(2));
+  const ProfileClasses classes = class_profiles(measured, cost);
+  REQUIRE(classes.bounds.size() == 2);
+  REQUIRE(classes.profiles.size() == 3);
+  const scheduling::PathProfile pooled = convex_profile(measured, cost);
+  double own_total = 0, pooled_total = 0;
+  for (std::size_t c = 0; c < 3; ++c) {
+    const double own = error_against(classes.profiles[c], held_out, classes, c, cost);
+    const double all = error_against(pooled, held_out, classes, c, cost);
+    MESSAGE("class ", c, ": own profile ", own, ", pooled ", all);
+    own_total += own;
+    pooled_total += all;
+  }
+  CHECK(own_total < 0.5 * pooled_total);
+}
+
+TEST_CASE("pr1 plans each leg with its class's profile; pr2's expected legs keep the pooled one") {
+  const std::string world =
+      "world: {width: 64, height: 64, obstacle_density: 0.2}\n"
+      "deliveries: 12\nseed: 5\n";
+  Scenario s = parse_scenario(world + "scheduler: pr1\n", "t.yaml");
+  const scheduling::Schedule schedule = plan_scenario(s);
+  const std::vector<scheduling::PathProfile> per_leg =
+      scenario_leg_profiles(s, schedule_distances(schedule));
+  REQUIRE(per_leg.size() == schedule.legs.size());
+  const auto problem = scheduling::check_feasible(schedule, per_leg);
+  INFO(problem.value_or(""));
+  CHECK_FALSE(problem.has_value());
+  CHECK(scheduling::check_feasible(schedule, scenario_profile(s)).has_value());
+  Scenario two = parse_scenario(world + "scheduler: pr2\n", "t.yaml");
+  CHECK(scenario_leg_profiles(two, schedule_distances(plan_scenario(two))).empty());
+  // An inline profile has no classes: one profile for every leg.
+  Scenario inline_profile = parse_scenario(
+      world + "scheduler: pr1\nprofile: {a: 1, b: 3, tau_pt: 0.5, speed: 1}\n", "t.yaml");
+  CHECK(scenario_leg_profiles(inline_profile, {10, 20}).empty());
+}

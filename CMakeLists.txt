@@ -18,6 +18,9 @@ endif()
 
 option(COURIER_WERROR "Treat warnings as errors" ON)
 option(COURIER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The Python module is not tested under the sanitizers (tests/python), so a
+# sanitized build need not spend minutes compiling it.
+option(COURIER_PYTHON "Build the Python module when pybind11 is found (tools/python)" ON)
 option(COURIER_BENCHMARKS "Build the Google Benchmark suite" OFF)
 option(COURIER_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see tools/fuzz)" OFF)
 option(COURIER_DEBUG_INFO "Release builds carry debug info (-g), for gdb (tools/gdb)" ON)

@@ -2,7 +2,8 @@
 // on a game map, where short legs are straight runs and long ones go round
 // walls, each class's profile predicts legs of its class it was not measured
 // on better than the pooled profile does; and a scenario's pr1 plans each leg
-// with its class's profile (feasible for them, not for the pooled one).
+// with its class's profile (feasible for them, not for the pooled one); profile
+// files read their classes and refuse malformed ones.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -11,8 +12,11 @@
 #include <vector>
 
 #include "scheduling/feasibility.hpp"
+#include "sim/input_error.hpp"
 #include "tools/experiments/calibration.hpp"
 #include "tools/runs/planning.hpp"
+#include "tools/scenario/default_profile.hpp"
+#include "tools/scenario/profile_yaml.hpp"
 #include "tools/scenario/scenario.hpp"
 #include "tools/scenario/world_source.hpp"
 
@@ -91,4 +95,40 @@ TEST_CASE("pr1 plans each leg with its class's profile; pr2's expected legs keep
   Scenario inline_profile = parse_scenario(
       world + "scheduler: pr1\nprofile: {a: 1, b: 3, tau_pt: 0.5, speed: 1}\n", "t.yaml");
   CHECK(scenario_leg_profiles(inline_profile, {10, 20}).empty());
+}
+
+TEST_CASE("profile files read their classes, and refuse malformed ones naming the line") {
+  const ProfileFile& builtin = default_profile_file();
+  REQUIRE(builtin.classes);
+  REQUIRE(builtin.improved_classes);
+  CHECK(builtin.classes->profiles.size() == builtin.classes->bounds.size() + 1);
+  // class c holds bounds[c-1] < d <= bounds[c].
+  const double b = builtin.classes->bounds.front();
+  CHECK(builtin.classes->class_of(b) == 0);
+  CHECK(builtin.classes->class_of(b + 0.5) == 1);
+  const std::string head = "profile: {breakpoints: [[0, 3], [1, 1]]}\n";
+  auto error_of = [&](const std::string& classes) -> std::string {
+    try {
+      parse_profile_file(head + classes, "p.yaml");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string decreasing = error_of(
+      "profile_classes:\n  bounds: [20, 10]\n  profiles:\n"
+      "    - {breakpoints: [[0, 3]]}\n    - {breakpoints: [[0, 3]]}\n    - {breakpoints: [[0, "
+      "3]]}\n");
+  CHECK(decreasing.find("p.yaml:3") != std::string::npos);
+  CHECK(decreasing.find("increasing") != std::string::npos);
+  const std::string missing = error_of(
+      "profile_classes:\n  bounds: [10, 20]\n  profiles:\n    - {breakpoints: [[0, 3]]}\n");
+  CHECK(missing.find("one profile per class") != std::string::npos);
+  const std::string concave = error_of(
+      "profile_classes:\n  bounds: [10]\n  profiles:\n"
+      "    - {breakpoints: [[0, 3], [1, 2.9], [2, 1]]}\n    - {breakpoints: [[0, 3]]}\n");
+  CHECK(concave.find("p.yaml:5") != std::string::npos);  // the first profile
+  CHECK(concave.find("not convex") != std::string::npos);
+  CHECK(error_of("profile_classes:\n  bounds: [10]\n  profiles:\n"
+                 "    - {breakpoints: [[0, 3]]}\n    - {breakpoints: [[0, 2]]}\n") == "");
 }

@@ -102,8 +102,7 @@ std::vector<double> leg_classes_of(const PreparedRun& run) {
   f[0] = spread->class_bounds[0];
   f[1] = spread->class_bounds[1];
   for (const LegRecord& leg : run.execution->legs()) {
-    // As LegSpread and ProfileClasses class them: bounds[c-1] < d <= bounds[c].
-    const std::size_t c = leg.distance <= f[0] ? 0 : leg.distance <= f[1] ? 1 : 2;
+    const std::size_t c = spread->class_of(leg.distance);
     const double predicted = leg.predicted_end - leg.predicted_begin,
                  simulated = leg.end - leg.begin;
     double* cls = &f[2 + 4 * c];

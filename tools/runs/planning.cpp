@@ -14,10 +14,27 @@
 
 namespace courier {
 
-scheduling::PathProfile scenario_profile(const Scenario& s) {
-  // pr2 and pr3 drive the improved tour's legs: its profile (default_profile.hpp).
+namespace {
+
+// The profile variant the scenario's scheduler plans with: pr2 and pr3 drive
+// the improved tour's legs (default_profile.hpp).
+scheduling::ProfileVariant variant_of(const Scenario& s) {
   const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
-  return scenario_profile(s, t != nullptr ? t->profile : scheduling::ProfileVariant::given_order);
+  return t != nullptr ? t->profile : scheduling::ProfileVariant::given_order;
+}
+
+// The profile file whose measurements go with scenario_profile: its own, or
+// the built-in's; null for an inline profile (nothing was measured).
+const ProfileFile* measured_file(const Scenario& s) {
+  if (s.profile_file) return s.profile_file.get();
+  if (s.profile || s.abstract()) return nullptr;
+  return &default_profile_file();
+}
+
+}  // namespace
+
+scheduling::PathProfile scenario_profile(const Scenario& s) {
+  return scenario_profile(s, variant_of(s));
 }
 
 scheduling::PathProfile scenario_profile(const Scenario& s, scheduling::ProfileVariant variant) {
@@ -34,9 +51,7 @@ scheduling::PathProfile scenario_profile(const Scenario& s, scheduling::ProfileV
 
 std::optional<ProfileClasses> scenario_profile_classes(const Scenario& s,
                                                        scheduling::ProfileVariant variant) {
-  const ProfileFile* file = s.profile_file              ? s.profile_file.get()
-                            : s.profile || s.abstract() ? nullptr
-                                                        : &default_profile_file();
+  const ProfileFile* file = measured_file(s);
   if (file == nullptr) return std::nullopt;
   const bool improved = variant == scheduling::ProfileVariant::improved_order;
   const std::optional<ProfileClasses>& measured =
@@ -60,10 +75,8 @@ std::vector<scheduling::PathProfile> scenario_leg_profiles(const Scenario& s,
 }
 
 const LegSpread* scenario_spread(const Scenario& s) {
-  if (s.profile_file) return s.profile_file->spread ? &*s.profile_file->spread : nullptr;
-  if (s.profile || s.abstract()) return nullptr;
-  const ProfileFile& builtin = default_profile_file();
-  return builtin.spread ? &*builtin.spread : nullptr;
+  const ProfileFile* file = measured_file(s);
+  return file != nullptr && file->spread ? &*file->spread : nullptr;
 }
 
 std::vector<double> schedule_distances(const scheduling::Schedule& schedule) {
@@ -201,11 +214,6 @@ LegProfile leg_profile_for(const Scenario& s, scheduling::ProfileVariant variant
   return [classes = std::make_shared<const ProfileClasses>(std::move(*classes))](double d) {
     return classes->of(d);
   };
-}
-
-scheduling::ProfileVariant variant_of(const Scenario& s) {
-  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
-  return t != nullptr ? t->profile : scheduling::ProfileVariant::given_order;
 }
 
 }  // namespace

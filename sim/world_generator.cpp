@@ -68,11 +68,7 @@ std::vector<int> component_labels(const Grid& grid) {
   return labels;
 }
 
-World place_locations(Grid grid, int deliveries, Rng& rng) {
-  if (deliveries < 0) {
-    throw InputError("", 0, 0,
-                     "number of deliveries must be >= 0, got " + std::to_string(deliveries));
-  }
+std::vector<Cell> largest_component(const Grid& grid) {
   const std::vector<int> labels = component_labels(grid);
   const int components = labels.empty() ? 0 : *std::max_element(labels.begin(), labels.end()) + 1;
   std::vector<std::size_t> sizes(static_cast<std::size_t>(components), 0);
@@ -81,7 +77,23 @@ World place_locations(Grid grid, int deliveries, Rng& rng) {
   }
   // max_element returns the first maximum: ties go to the lowest label.
   const auto largest = std::max_element(sizes.begin(), sizes.end());
-  const std::size_t available = largest == sizes.end() ? 0 : *largest;
+  std::vector<Cell> cells;
+  if (largest == sizes.end()) return cells;
+  const int label = static_cast<int>(largest - sizes.begin());
+  cells.reserve(*largest);
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (labels[i] == label) cells.push_back(grid.cell(i));
+  }
+  return cells;
+}
+
+World place_locations(Grid grid, int deliveries, Rng& rng) {
+  if (deliveries < 0) {
+    throw InputError("", 0, 0,
+                     "number of deliveries must be >= 0, got " + std::to_string(deliveries));
+  }
+  std::vector<Cell> candidates = largest_component(grid);
+  const std::size_t available = candidates.size();
   const std::size_t needed = static_cast<std::size_t>(deliveries) + 1;
   if (available < needed) {
     throw InputError("", 0, 0,
@@ -89,12 +101,6 @@ World place_locations(Grid grid, int deliveries, Rng& rng) {
                          " free cells in its largest component, need " + std::to_string(needed) +
                          " (a start and " + std::to_string(deliveries) + " deliveries)",
                      InputError::Kind::world);
-  }
-  const int label = static_cast<int>(largest - sizes.begin());
-  std::vector<Cell> candidates;
-  candidates.reserve(available);
-  for (std::size_t i = 0; i < labels.size(); ++i) {
-    if (labels[i] == label) candidates.push_back(grid.cell(i));
   }
   // Partial Fisher-Yates: the first `needed` entries become a uniform sample
   // without replacement, in a uniformly random order.

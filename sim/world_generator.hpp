@@ -35,6 +35,10 @@ Grid random_grid(int width, int height, double density, Rng& rng);
 // in row-major order.
 std::vector<int> component_labels(const Grid& grid);
 
+// The free cells of the largest 4-connected component (ties: lowest label),
+// in row-major order; empty when every cell is blocked.
+std::vector<Cell> largest_component(const Grid& grid);
+
 // Start and `deliveries` further cells, all distinct and free, drawn with
 // `rng` from the largest 4-connected component (ties: lowest label). Throws
 // InputError (no file) when the component has fewer than deliveries + 1

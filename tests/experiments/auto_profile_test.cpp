@@ -12,6 +12,9 @@
 #include <random>
 #include <string>
 
+#include "sim/input_error.hpp"
+#include "sim/world_generator.hpp"
+#include "tools/experiments/calibration.hpp"
 #include "tools/io/file_cache.hpp"
 #include "tools/io/text_file.hpp"
 #include "tools/scenario/scenario.hpp"
@@ -76,6 +79,51 @@ TEST_CASE("the cache key changes with every input the calibration depends on, an
   };
   CHECK(map_key("a.map") == map_key("b.map"));
   CHECK(map_key("a.map") != map_key("c.map"));
+}
+
+TEST_CASE(
+    "auto calibration measures fewer legs only beyond 512 x 512, keeping their total length") {
+  CHECK(auto_legs(24, 20) == kAutoLegs);
+  CHECK(auto_legs(512, 512) == kAutoLegs);
+  CHECK(auto_legs(1024, 1024) == kAutoLegs / 2);
+  CHECK(auto_legs(4096, 4096) == kAutoMinLegs);
+  CHECK(auto_legs(4096, 16) == kAutoLegs * 1024 / 4112);
+  int last = kAutoLegs;
+  for (int side = 2; side <= 4096; side += 37) {
+    const int legs = auto_legs(side, side);
+    CHECK(legs <= last);
+    CHECK(legs >= kAutoMinLegs);
+    last = legs;
+  }
+}
+
+TEST_CASE("tour trials draw from the largest component of the map, or of one random world") {
+  TempDir dir;
+  // Two rooms: the left one (3 x 3) is the larger.
+  std::ofstream(dir.path / "two.map")
+      << "type octile\nheight 3\nwidth 6\nmap\n...@..\n...@..\n...@@@\n";
+  std::ofstream(dir.path / "s.yaml") << "world: {map: two.map}\ndeliveries: 3\n";
+  CalibrationSetup setup =
+      scenario_calibration_setup(load_scenario((dir.path / "s.yaml").string()), 40, 3);
+  const std::vector<Cell> cells = tour_cells(setup.tour);
+  REQUIRE(cells.size() == 9);
+  for (const Cell c : cells) CHECK(c.x < 3);
+  // Filled once or computed per unit: the same records.
+  TourCalibrationOptions filled = setup.tour;
+  filled.cells = std::make_shared<const std::vector<Cell>>(cells);
+  for (std::size_t u = 0; u < tour_units(setup.tour); ++u)
+    CHECK(measure_tour_unit(setup.tour, u) == measure_tour_unit(filled, u));
+  // Random worlds: the free cells of one world drawn from the seed.
+  TourCalibrationOptions random;
+  random.width = 30, random.height = 20, random.density = 0.3, random.seed = 4;
+  const Grid g = random_grid(30, 20, 0.3, 4 * 7919);
+  CHECK(tour_cells(random) == largest_component(g));
+  // Too few cells for the tour: a clear error, not a hang.
+  TourCalibrationOptions small = setup.tour;
+  small.min_locations = small.max_locations = 10;
+  CHECK_THROWS_WITH_AS(measure_tour_unit(small, 0),
+                       doctest::Contains("9 free cells in its largest component, need 10"),
+                       InputError);
 }
 
 TEST_CASE("a cache entry is returned only whole and for its own key") {

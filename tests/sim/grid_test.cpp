@@ -213,6 +213,20 @@ TEST_CASE("component labels of a hand-drawn grid") {
   CHECK(component_labels(g) == std::vector<int>{0, 0, -1, 1, -1, -1, -1, 1, 2, -1, 1, 1});
 }
 
+TEST_CASE("largest_component gives the biggest component's cells in row-major order") {
+  const Grid g = grid_from({"..#..", "#####", "....."});
+  const std::vector<Cell> cells = largest_component(g);
+  REQUIRE(cells.size() == 5);
+  for (int x = 0; x < 5; ++x) CHECK(cells[static_cast<std::size_t>(x)] == Cell{x, 2});
+  // Ties go to the lowest label, as in place_locations.
+  CHECK(largest_component(grid_from({"..#..", "#####"})) == std::vector<Cell>{{0, 0}, {1, 0}});
+  CHECK(largest_component(grid_from({"###", "###"})).empty());
+  for (int t = 0; t < scaled(50); ++t) {
+    const Grid r = random_grid(20, 14, 0.35, static_cast<std::uint64_t>(t));
+    CHECK(largest_component(r).size() == largest_component_size(component_labels(r)));
+  }
+}
+
 TEST_CASE("on standard 64x64 worlds at p = 0.2 the largest component holds nearly all free cells") {
   // Measured mean over 2,000 seeds: 0.9967 (min 0.983); p = 0.2 is far from
   // the site-percolation threshold (free fraction 0.593).

@@ -202,6 +202,7 @@ void run_calibrate(CalibrateOptions o, Streams io) {
   link_tour_options(o.setup);
   if (o.tour().min_locations > o.tour().max_locations)
     throw InputError("--min-locations", 0, 0, "must not exceed --max-locations");
+  o.setup.tour.cells = std::make_shared<const std::vector<Cell>>(tour_cells(o.setup.tour));
   const std::size_t count = calibration_units(o.setup);
   const BatchOptions batch =
       batch_options(o.batch, calibration_fingerprint(o.setup), o.out, io.err, "units");

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <memory>
 #include <stdexcept>
 
 #include "tools/experiments/batch.hpp"
@@ -12,7 +14,7 @@ namespace courier {
 namespace {
 
 // Bumped whenever calibration computes something different for the same inputs.
-constexpr const char* kCalibrationVersion = "courier calibration 5";
+constexpr const char* kCalibrationVersion = "courier calibration 6";
 
 // One warning per mismatch between a profile file's domain and the scenario.
 void warn_outside_domain(const Scenario& s) {
@@ -42,6 +44,13 @@ void warn_outside_domain(const Scenario& s) {
 
 }  // namespace
 
+int auto_legs(int width, int height) {
+  const long side = static_cast<long>(width) + height;
+  return static_cast<int>(std::clamp(kAutoLegs * 1024L / std::max(side, 1L),
+                                     static_cast<long>(kAutoMinLegs),
+                                     static_cast<long>(kAutoLegs)));
+}
+
 bool uses_auto_profile(const Scenario& s) {
   if (s.auto_profile) return true;
   return !s.abstract() && !s.profile && !s.profile_file && !measured_by_default_profile(s);
@@ -63,8 +72,9 @@ void resolve_profile(Scenario& s, const FileCache& cache) {
                      "`profile: auto` needs a grid scenario (a world to calibrate on)");
   // The scenario's own world first: its errors (blocked or unreachable
   // cells, too few free cells) are the scenario's, not the calibration's.
-  (void)build_world(s);
-  const CalibrationSetup setup = scenario_calibration_setup(s, kAutoLegs, kAutoTourTrials);
+  const World world = build_world(s);
+  CalibrationSetup setup = scenario_calibration_setup(
+      s, auto_legs(world.grid.width(), world.grid.height()), kAutoTourTrials);
   const std::string key = auto_profile_key(setup);
   std::optional<std::string> text = cache.get(key);
   // An entry that does not parse (written by another version) is rebuilt.
@@ -77,7 +87,8 @@ void resolve_profile(Scenario& s, const FileCache& cache) {
   }
   if (!text) {
     log_info("{}: calibrating profiles for this kind of world ({} legs; cached in {})", s.file,
-             kAutoLegs, cache.folder().string());
+             setup.path.legs, cache.folder().string());
+    setup.tour.cells = std::make_shared<const std::vector<Cell>>(tour_cells(setup.tour));
     BatchOptions batch;
     batch.fingerprint = calibration_fingerprint(setup);
     const std::vector<std::string> records = run_batch(

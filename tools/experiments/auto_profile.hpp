@@ -5,7 +5,7 @@
 // built-in profile was measured on (random 64 x 64, density 0.2, the default
 // motion model): a map, another size or density, another motion model. The
 // calibration is exactly `courier calibrate --scenario FILE` with
-// kAutoLegs legs and kAutoTourTrials tours per n (profile_calibration.hpp),
+// auto_legs(W, H) legs and kAutoTourTrials tours per n (profile_calibration.hpp),
 // computed on first use with every core and kept in the cache
 // (tools/io/file_cache.hpp), keyed by everything it depends on: the map's
 // bytes or the world's size and density, motion, speed, expansion cost,
@@ -21,7 +21,14 @@
 namespace courier {
 
 inline constexpr int kAutoLegs = 2400;
+inline constexpr int kAutoMinLegs = 300;  // three classes of d (calibration.hpp)
 inline constexpr int kAutoTourTrials = 100;
+
+// The legs an auto calibration measures on a width x height world: kAutoLegs
+// up to 512 x 512, beyond that as many as hold the same total length of leg
+// (legs grow with W + H, and A*'s work on a leg faster still), at least
+// kAutoMinLegs.
+int auto_legs(int width, int height);
 
 // Whether `s` plans with an auto calibration (see above).
 bool uses_auto_profile(const Scenario& s);

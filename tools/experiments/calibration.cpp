@@ -384,15 +384,32 @@ std::size_t tour_units(const TourCalibrationOptions& o) {
          static_cast<std::size_t>(o.trials);
 }
 
+std::vector<Cell> tour_cells(const TourCalibrationOptions& o) {
+  if (o.map) return largest_component(*o.map);
+  return largest_component(random_grid(o.width, o.height, o.density, o.seed * 7919));
+}
+
 // Record: n, optimum (or reference), then the length after 0, 1, ... exchanges.
 std::string measure_tour_unit(const TourCalibrationOptions& o, std::size_t unit) {
   const int n = locations_of(o, unit);
   const auto t = static_cast<std::uint64_t>(unit % static_cast<std::size_t>(o.trials));
   const std::uint64_t seed = o.seed * 7919 + static_cast<std::uint64_t>(n) * 100003 + t;
-  const World w = calibration_world(o.map, o.width, o.height, o.density, n - 1, seed);
-  auto city = [&](int i) {
-    return i == 0 ? w.start : w.deliveries[static_cast<std::size_t>(i - 1)];
-  };
+  const std::shared_ptr<const std::vector<Cell>> cells =
+      o.cells ? o.cells : std::make_shared<const std::vector<Cell>>(tour_cells(o));
+  if (cells->size() < static_cast<std::size_t>(n))
+    throw InputError("", 0, 0,
+                     fmt::format("world has {} free cells in its largest component, need {} for "
+                                 "the tour calibration",
+                                 cells->size(), n),
+                     InputError::Kind::world);
+  // n distinct cells, uniformly, in the order drawn (the random tour).
+  Rng rng(seed);
+  std::vector<Cell> drawn;
+  while (drawn.size() < static_cast<std::size_t>(n)) {
+    const Cell c = (*cells)[static_cast<std::size_t>(rng.below(cells->size()))];
+    if (std::find(drawn.begin(), drawn.end(), c) == drawn.end()) drawn.push_back(c);
+  }
+  auto city = [&](int i) { return drawn[static_cast<std::size_t>(i)]; };
   const DistanceMatrix d =
       DistanceMatrix::from(n, [&](int i, int j) { return manhattan(city(i), city(j)); });
   Tour initial(n);
@@ -460,7 +477,9 @@ std::vector<TourCalibrationRow> reduce_tour_units(const TourCalibrationOptions& 
   return rows;
 }
 
-std::vector<TourCalibrationRow> calibrate_tour_profile(const TourCalibrationOptions& o) {
+std::vector<TourCalibrationRow> calibrate_tour_profile(const TourCalibrationOptions& options) {
+  TourCalibrationOptions o = options;
+  if (!o.cells) o.cells = std::make_shared<const std::vector<Cell>>(tour_cells(o));
   std::vector<std::string> records;
   for (std::size_t u = 0; u < tour_units(o); ++u) records.push_back(measure_tour_unit(o, u));
   return reduce_tour_units(o, records);

@@ -138,7 +138,18 @@ struct TourCalibrationOptions {
   std::uint64_t seed = 1;
   int min_locations = 4;
   int max_locations = 30;
+  // Where every trial draws its locations (tour_cells); filled once before
+  // measuring, since a big world's components take a while. When null each
+  // unit computes them itself.
+  std::shared_ptr<const std::vector<Cell>> cells;
 };
+
+// The cells tour trials draw their locations from: the free cells of the
+// largest 4-connected component of the map, or of one random world of the
+// options' size and density. Tours are measured in Manhattan distance, which
+// sees no obstacles, so one world serves every trial and a huge world is
+// built once, not once a trial.
+std::vector<Cell> tour_cells(const TourCalibrationOptions& options);
 
 inline constexpr int kExactTourMaxLocations = 16;  // Held-Karp's reach here
 

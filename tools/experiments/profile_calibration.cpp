@@ -87,7 +87,7 @@ std::string calibration_fingerprint(const CalibrationSetup& setup) {
   std::string budgets;
   for (double e : p.expansions_per_cell) budgets += fmt::format("{},", e);
   return fmt::format(
-             "calibrate v3 world={}x{} density={} map={} legs={} per_world={} seed={} speed={} "
+             "calibrate v4 world={}x{} density={} map={} legs={} per_world={} seed={} speed={} "
              "motion={},{} budgets={} tour_trials={} locations={}..{} orders=random,improved",
              p.width, p.height, p.density, p.map ? setup.map_hash : "none", p.legs,
              p.locations_per_world, p.seed, p.speed, p.motion.unplanned_speed_factor,

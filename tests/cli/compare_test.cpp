@@ -164,8 +164,9 @@ std::vector<double> numbers_of(const std::string& row) {
 }  // namespace
 
 TEST_CASE(
-    "closed loop: pr1-cl finishes before pr1 on standard scenarios, paired, and foresees "
-    "the rest of the tour better from the halfway arrival") {
+    "closed loop: pr1-cl finishes before pr1 on standard scenarios, paired, foresees "
+    "the rest of the tour better from the halfway arrival, and leaves under 10% of its planning "
+    "unused") {
   const Result r = run_courier(
       {"compare", "--trials", "200", "--seed", "1", "--schedulers", "pr1,pr1-cl", "--no-progress"});
   REQUIRE(r.status == 0);
@@ -182,6 +183,10 @@ TEST_CASE(
   REQUIRE(closed.size() == 3);
   CHECK(closed[1] < open[1]);
   for (double share : {open[0], closed[0]}) CHECK((share >= 0 && share <= 100));
+  // The closed loop sets aside the planning its legs are expected to use; the
+  // open loop's allotments leave much of theirs unused (A* completes early).
+  CHECK(closed[0] < 10);
+  CHECK(open[0] > 30);
 }
 
 TEST_CASE(

@@ -120,3 +120,36 @@ TEST_CASE(
   CHECK((*interval)[1] == doctest::Approx(driven));
   CHECK(driven < schedule.predicted_completion);
 }
+
+TEST_CASE("a closed loop's profile in expected use: travel at the planning legs use, and back") {
+  // Legs of one class needing 1, 2, ..., 8 expansions per cell to complete.
+  LegSpread spread;
+  spread.budgets = {0, 1, 4};
+  for (int k = 1; k <= 8; ++k) {
+    LegSpread::Leg leg;
+    leg.complete = k;
+    leg.travel = {1, 1, 1};
+    spread.legs.resize(1);
+    spread.legs[0].push_back(leg);
+  }
+  const double cost = 0.5, d = 10;  // 0.5 s an expansion: needs 0.5 .. 4 s per cell
+  const auto p = scheduling::PathProfile::piecewise({{0, 3}, {1, 2}, {2, 1.5}, {3, 1.3}});
+  auto used = [&](double x) {  // E[min(x, need)] per cell, by hand
+    double sum = 0;
+    for (int k = 1; k <= 8; ++k) sum += std::min(x, k * cost);
+    return sum / 8;
+  };
+  const scheduling::PathProfile q = expected_use_profile(spread, p, cost, d);
+  // Each breakpoint moves to the planning used there, keeping its travel.
+  for (const auto& b : p.breakpoints()) CHECK(q.per_cell_travel(used(b.x)) == doctest::Approx(b.y));
+  CHECK(q.breakpoints().back().x < p.breakpoints().back().x);
+  CHECK(q.complete_at() == doctest::Approx(used(1e9)));  // 2.25 s per cell
+  // The allotment under which a leg uses that much, seconds for the leg.
+  for (double x : {0.25, 0.5, 1.3, 2.0, 3.1, 3.9})
+    CHECK(allotment_for_use(spread, cost, d, used(x) * d) == doctest::Approx(x * d));
+  CHECK(allotment_for_use(spread, cost, d, used(1e9) * d) == doctest::Approx(4 * d));
+  // No measured legs: unchanged.
+  const LegSpread none;
+  CHECK(expected_use_profile(none, p, cost, d).breakpoints().size() == p.breakpoints().size());
+  CHECK(allotment_for_use(none, cost, d, 7.0) == 7.0);
+}

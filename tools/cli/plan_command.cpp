@@ -14,7 +14,6 @@
 #include "tools/experiments/auto_profile.hpp"
 #include "tools/io/json.hpp"
 #include "tools/runs/planning.hpp"
-#include "tools/runs/prediction_interval.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace courier {
@@ -104,12 +103,7 @@ void add_plan_command(CLI::App& app, Streams io) {
     if (!o->scheduler.empty()) s.scheduler = o->scheduler;
     const scheduling::Schedule schedule = plan_scenario(s);
     if (o->json)
-      io.out << dump_checked(schedule_json(schedule, prediction_interval(
-                                                         schedule, scenario_spread(s),
-                                                         s.expansion_cost, scenario_profile(s),
-                                                         scenario_leg_profiles(
-                                                             s, schedule_distances(schedule)))),
-                             o->scenario)
+      io.out << dump_checked(schedule_json(schedule, scenario_interval(s, schedule)), o->scenario)
              << '\n';
     else
       print_plan(io.out, schedule, o->width);

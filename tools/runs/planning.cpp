@@ -10,6 +10,7 @@
 #include "sim/closed_loop.hpp"
 #include "sim/deliberation_plan.hpp"
 #include "sim/input_error.hpp"
+#include "tools/runs/prediction_interval.hpp"
 #include "tools/scenario/default_profile.hpp"
 
 namespace courier {
@@ -29,6 +30,14 @@ const ProfileFile* measured_file(const Scenario& s) {
   if (s.profile_file) return s.profile_file.get();
   if (s.profile || s.abstract()) return nullptr;
   return &default_profile_file();
+}
+
+// Closed loop in the given order: it gets back what a complete plan leaves of
+// its allotment, so it plans each leg on its expected-use profile
+// (leg_spread.hpp). pr2-cl and pr3-cl drive the improved tour, whose legs the
+// spread (measured in the random order) does not describe.
+bool plans_expected_use(const scheduling::SchedulerTraits* t) {
+  return t != nullptr && t->closed_loop() && t->profile == scheduling::ProfileVariant::given_order;
 }
 
 }  // namespace
@@ -68,15 +77,29 @@ std::vector<scheduling::PathProfile> scenario_leg_profiles(const Scenario& s,
   const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
   if (t == nullptr || !t->make_per_leg) return {};
   const std::optional<ProfileClasses> classes = scenario_profile_classes(s, t->profile);
-  if (!classes) return {};
+  const LegSpread* spread = plans_expected_use(t) ? scenario_spread(s) : nullptr;
+  if (!classes && spread == nullptr) return {};
+  const scheduling::PathProfile pooled = scenario_profile(s);
   std::vector<scheduling::PathProfile> profiles;
-  for (const double d : legs) profiles.push_back(classes->of(d));
+  for (const double d : legs) {
+    const scheduling::PathProfile& own = classes ? classes->of(d) : pooled;
+    profiles.push_back(spread != nullptr ? expected_use_profile(*spread, own, s.expansion_cost, d)
+                                         : own);
+  }
   return profiles;
 }
 
 const LegSpread* scenario_spread(const Scenario& s) {
   const ProfileFile* file = measured_file(s);
   return file != nullptr && file->spread ? &*file->spread : nullptr;
+}
+
+std::optional<std::array<double, 2>> scenario_interval(const Scenario& s,
+                                                       const scheduling::Schedule& schedule) {
+  return prediction_interval(
+      schedule, scenario_spread(s), s.expansion_cost, scenario_profile(s),
+      scenario_leg_profiles(s, schedule_distances(schedule)),
+      plans_expected_use(scheduling::find_scheduler(s.scheduler)) && scenario_spread(s) != nullptr);
 }
 
 std::vector<double> schedule_distances(const scheduling::Schedule& schedule) {
@@ -222,6 +245,28 @@ Replanner replanner_for(const Scenario& s) {
   return sched1_replanner(scenario_profile(s), leg_profile_for(s, variant_of(s)));
 }
 
+namespace {
+
+// A rescheduler planning legs by their expected use, whose decisions give the
+// legs not begun yet the allotment under which they are expected to use what
+// Sched-1 set aside (allotment_for_use): each runs until its path is complete
+// or that allotment ends, as its profile assumed. The search under way keeps
+// its allotment unless `first` and it has not begun.
+Rescheduler in_allotments(Rescheduler solve, std::shared_ptr<const LegSpread> spread,
+                          double expansion_cost, bool first) {
+  return [solve = std::move(solve), spread, expansion_cost, first](const DecisionPoint& point) {
+    Decision decision = solve(point);
+    for (std::size_t i = 0; i < decision.allotments.size(); ++i) {
+      if (i == 0 && !(first && point.work_done == 0)) continue;
+      decision.allotments[i] = allotment_for_use(*spread, expansion_cost, point.open_distances[i],
+                                                 decision.allotments[i]);
+    }
+    return decision;
+  };
+}
+
+}  // namespace
+
 Rescheduler rescheduler_for(const Scenario& s) {
   const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
   if (t == nullptr || !t->closed_loop()) return nullptr;
@@ -238,16 +283,29 @@ Rescheduler rescheduler_for(const Scenario& s) {
       if (auto p = incomplete_profile(*spread, profile, cost, d, work)) return *p;
       return (leg_profile ? leg_profile(d) : profile).after(work / d);
     };
-  if (t->monitor == scheduling::Monitor::none)
-    return sched1_rescheduler(profile, s.speed, std::move(incomplete), leg_profile);
+  // The legs not begun yet: priced by the planning they will use.
+  LegProfile open_profile = leg_profile;
+  if (spread && plans_expected_use(t))
+    open_profile = [spread, profile, leg_profile, cost = s.expansion_cost](double d) {
+      return expected_use_profile(*spread, leg_profile ? leg_profile(d) : profile, cost, d);
+    };
+  if (t->monitor == scheduling::Monitor::none) {
+    Rescheduler solve = sched1_rescheduler(profile, s.speed, std::move(incomplete), open_profile);
+    if (!spread || !plans_expected_use(t)) return solve;
+    return in_allotments(std::move(solve), spread, s.expansion_cost, /*first=*/true);
+  }
   Outlook outlook = [spread, profile, cost = s.expansion_cost](double d) {
     if (!spread) return std::optional<SearchOutlook>();
     SearchOutlook o = search_outlook(*spread, profile, cost, d);
     if (o.work.empty()) return std::optional<SearchOutlook>();
     return std::optional<SearchOutlook>(std::move(o));
   };
-  return monitored_rescheduler(profile, s.speed, std::move(incomplete), std::move(outlook),
-                               t->monitor, s.monitoring_cost, leg_profile);
+  Rescheduler monitored =
+      monitored_rescheduler(profile, s.speed, std::move(incomplete), std::move(outlook), t->monitor,
+                            s.monitoring_cost, open_profile);
+  if (!spread || !plans_expected_use(t)) return monitored;
+  // The monitor decides the search under way in work itself.
+  return in_allotments(std::move(monitored), spread, s.expansion_cost, /*first=*/false);
 }
 
 Json schedule_json(const scheduling::Schedule& s,

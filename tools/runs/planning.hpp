@@ -50,6 +50,12 @@ std::vector<scheduling::PathProfile> scenario_leg_profiles(const Scenario& s,
 // inline profile (nothing was measured).
 const LegSpread* scenario_spread(const Scenario& s);
 
+// The central 90% interval of the completion of `schedule`, the scenario's
+// scheduler's plan (prediction_interval.hpp with the scenario's spread and
+// profiles); nothing without a measured spread.
+std::optional<std::array<double, 2>> scenario_interval(const Scenario& s,
+                                                       const scheduling::Schedule& schedule);
+
 // The distances of a schedule's legs, in order.
 std::vector<double> schedule_distances(const scheduling::Schedule& schedule);
 

@@ -11,7 +11,8 @@ namespace courier {
 
 std::optional<std::array<double, 2>> prediction_interval(
     const scheduling::Schedule& schedule, const LegSpread* spread, double expansion_cost,
-    const scheduling::PathProfile& profile, std::span<const scheduling::PathProfile> leg_profiles) {
+    const scheduling::PathProfile& profile, std::span<const scheduling::PathProfile> leg_profiles,
+    bool expected_use) {
   if (spread == nullptr || spread->empty() || schedule.legs.empty()) return std::nullopt;
   if (!leg_profiles.empty() && leg_profiles.size() != schedule.legs.size()) return std::nullopt;
   const scheduling::SchedulerTraits* traits = scheduling::find_scheduler(schedule.scheduler);
@@ -30,7 +31,13 @@ std::optional<std::array<double, 2>> prediction_interval(
   Rng rng(0x1b7e4a9d2c3f5e61ULL);
   std::vector<double> completion;
   completion.reserve(kIntervalDraws);
-  std::vector<double> slice_end(k), travel_of(k);
+  std::vector<double> slice_end(k), travel_of(k), allotment(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    const scheduling::LegPlan& leg = schedule.legs[i];
+    allotment[i] = expected_use
+                       ? allotment_for_use(*spread, expansion_cost, leg.distance, leg.deliberation)
+                       : leg.deliberation;
+  }
   for (int draw = 0; draw < kIntervalDraws; ++draw) {
     // Draw each leg from its class: how much planning it needs, and its
     // travel given what it gets (work-conserving: a leg's slice ends when
@@ -40,7 +47,7 @@ std::optional<std::array<double, 2>> prediction_interval(
       const scheduling::LegPlan& leg = schedule.legs[i];
       const LegSpread::Leg& measured = spread->draw(leg.distance, rng.uniform());
       const double need = measured.complete * expansion_cost * leg.distance;
-      const double allotted = leg.until_complete ? need : leg.deliberation;
+      const double allotted = leg.until_complete ? need : allotment[i];
       const double used = std::min(allotted, need);
       const double per_cell = leg.distance > 0 ? allotted / expansion_cost / leg.distance : 0;
       const double e = used >= need ? fully_planned : per_cell;
@@ -50,7 +57,7 @@ std::optional<std::array<double, 2>> prediction_interval(
       // complete plan: its travel is the one at full planning.
       const double predicted = leg.end - leg.begin;
       const scheduling::PathProfile& own = leg_profiles.empty() ? profile : leg_profiles[i];
-      const double at_allotment = own.per_cell_travel(allotted / leg.distance);
+      const double at_allotment = own.per_cell_travel(leg.deliberation / leg.distance);
       const double scale = leg.until_complete || leg.distance <= 0 || !(at_allotment > 0)
                                ? 1.0
                                : profile.per_cell_travel(e * expansion_cost) / at_allotment;

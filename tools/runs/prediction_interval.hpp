@@ -26,10 +26,13 @@ inline constexpr int kIntervalDraws = 2000;
 // budgets); `profile` is the pooled one the spread was measured against, and
 // the schedule's unless `leg_profiles` gives each leg's (conditioned on its
 // length). A leg whose plan completes early travels as planned to
-// completion. Null spread or an empty schedule: no interval.
+// completion. `expected_use`: the schedule's deliberation is what each leg is
+// expected to use (a closed loop's, leg_spread.hpp), and a leg is planned
+// under allotment_for_use's allotment. Null spread or an empty schedule: no
+// interval.
 std::optional<std::array<double, 2>> prediction_interval(
     const scheduling::Schedule& schedule, const LegSpread* spread, double expansion_cost,
     const scheduling::PathProfile& profile,
-    std::span<const scheduling::PathProfile> leg_profiles = {});
+    std::span<const scheduling::PathProfile> leg_profiles = {}, bool expected_use = false);
 
 }  // namespace courier

@@ -24,9 +24,7 @@ std::unique_ptr<PreparedRun> prepare_run(Scenario scenario) {
   const Scenario& s = run->scenario;
   run->world = build_world(s);
   run->schedule = plan_legs(s, leg_distances(run->world.start, run->world.deliveries), &run->world);
-  run->interval =
-      prediction_interval(run->schedule, scenario_spread(s), s.expansion_cost, scenario_profile(s),
-                          scenario_leg_profiles(s, schedule_distances(run->schedule)));
+  run->interval = scenario_interval(s, run->schedule);
   ExecutionConfig config;
   config.speed = s.speed;
   config.expansion_cost = s.expansion_cost;

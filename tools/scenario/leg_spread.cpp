@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace courier {
@@ -27,6 +28,34 @@ double LegSpread::travel_at(const Leg& leg, double e) const {
   return (1 - f) * leg.travel[j] + f * leg.travel[j + 1];
 }
 
+namespace {
+
+// The lower convex hull of points with increasing x (monotone chain), only
+// its falling part; nothing when rounding leaves it a hair non-convex.
+std::optional<scheduling::PathProfile> falling_hull(
+    const std::vector<scheduling::Breakpoint>& points) {
+  std::vector<scheduling::Breakpoint> hull;
+  for (const scheduling::Breakpoint& p : points) {
+    while (hull.size() >= 2) {
+      const scheduling::Breakpoint& a = hull[hull.size() - 2];
+      const scheduling::Breakpoint& b = hull.back();
+      if ((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x) > 0) break;
+      hull.pop_back();
+    }
+    hull.push_back(p);
+  }
+  std::vector<scheduling::Breakpoint> falling{hull.front()};
+  for (std::size_t i = 1; i < hull.size(); ++i)
+    if (hull[i].y < falling.back().y * (1 - 1e-12)) falling.push_back(hull[i]);
+  try {
+    return scheduling::PathProfile::piecewise(std::move(falling));
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
 std::optional<scheduling::PathProfile> incomplete_profile(const LegSpread& spread,
                                                           const scheduling::PathProfile& pooled,
                                                           double expansion_cost, double d,
@@ -45,25 +74,63 @@ std::optional<scheduling::PathProfile> incomplete_profile(const LegSpread& sprea
   std::vector<scheduling::Breakpoint> points{{0.0, y_at(e0)}};
   for (double e : spread.budgets)
     if (e > e0) points.push_back({(e - e0) * expansion_cost, y_at(e)});
-  // Lower convex hull (monotone chain), then only the falling part.
-  std::vector<scheduling::Breakpoint> hull;
-  for (const scheduling::Breakpoint& p : points) {
-    while (hull.size() >= 2) {
-      const scheduling::Breakpoint& a = hull[hull.size() - 2];
-      const scheduling::Breakpoint& b = hull.back();
-      if ((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x) > 0) break;
-      hull.pop_back();
-    }
-    hull.push_back(p);
+  return falling_hull(points);
+}
+
+namespace {
+
+// `profile` with each breakpoint's x replaced by the planning legs needing
+// `needs` (seconds per cell) use on average when capped there.
+std::optional<scheduling::PathProfile> in_expected_use(const scheduling::PathProfile& profile,
+                                                       const std::vector<double>& needs) {
+  if (needs.empty()) return std::nullopt;
+  auto used = [&](double x) {
+    double sum = 0;
+    for (const double need : needs) sum += std::min(x, need);
+    return sum / static_cast<double>(needs.size());
+  };
+  std::vector<scheduling::Breakpoint> points;
+  for (const scheduling::Breakpoint& p : profile.breakpoints()) {
+    const double x = used(p.x);
+    if (!points.empty() && x <= points.back().x * (1 + 1e-12) + 1e-15)
+      points.back().y = std::min(points.back().y, p.y);  // nothing more used: keep the best
+    else
+      points.push_back({x, p.y});
   }
-  std::vector<scheduling::Breakpoint> falling{hull.front()};
-  for (std::size_t i = 1; i < hull.size(); ++i)
-    if (hull[i].y < falling.back().y * (1 - 1e-12)) falling.push_back(hull[i]);
-  try {
-    return scheduling::PathProfile::piecewise(std::move(falling));
-  } catch (const std::invalid_argument&) {  // rounding made the hull a hair non-convex
-    return std::nullopt;
+  std::optional<scheduling::PathProfile> hull = falling_hull(points);
+  if (!hull) return std::nullopt;
+  const double all = used(std::numeric_limits<double>::infinity());
+  return hull->with_complete_at(std::max(all, hull->breakpoints().back().x));
+}
+
+}  // namespace
+
+scheduling::PathProfile expected_use_profile(const LegSpread& spread,
+                                             const scheduling::PathProfile& profile,
+                                             double expansion_cost, double d) {
+  if (spread.empty() || !(expansion_cost > 0)) return profile;
+  std::vector<double> needs;
+  for (const LegSpread::Leg& leg : spread.legs[spread.class_of(d)])
+    needs.push_back(leg.complete * expansion_cost);
+  return in_expected_use(profile, needs).value_or(profile);
+}
+
+double allotment_for_use(const LegSpread& spread, double expansion_cost, double d, double use) {
+  if (spread.empty() || !(expansion_cost > 0) || !(d > 0) || !(use > 0)) return use;
+  std::vector<double> needs;
+  for (const LegSpread::Leg& leg : spread.legs[spread.class_of(d)])
+    needs.push_back(leg.complete * expansion_cost);
+  if (needs.empty()) return use;
+  std::sort(needs.begin(), needs.end());
+  // used(x) = (sum of the needs below x + x * how many are not) / n: find x.
+  const double n = static_cast<double>(needs.size()), u = use / d;
+  double below = 0;
+  for (std::size_t k = 0; k < needs.size(); ++k) {
+    const double x = (u * n - below) / (n - static_cast<double>(k));
+    if (x <= needs[k]) return x * d;
+    below += needs[k];
   }
+  return needs.back() * d;  // every measured leg completes: plan until complete
 }
 
 SearchOutlook search_outlook(const LegSpread& spread, const scheduling::PathProfile& pooled,

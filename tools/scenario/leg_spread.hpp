@@ -59,4 +59,20 @@ std::optional<scheduling::PathProfile> incomplete_profile(const LegSpread& sprea
                                                           double expansion_cost, double d,
                                                           double work);
 
+// A leg's profile in the planning it is expected to use. Planned "until the
+// path is complete or the allotment x ends", a leg of d's class uses
+// E[min(x, its complete plan's cost)] per cell, over the measured legs; a
+// closed loop gets the rest of x back at once, so that, not x, is what the
+// planning costs it. The profile's travel at x, put at that expected use
+// (the lower hull, strictly falling): Sched-1 on it sets aside what the legs
+// will use, and the closed loop extends a leg still incomplete at the end of
+// its share. `profile` unchanged when the spread has no legs for d.
+scheduling::PathProfile expected_use_profile(const LegSpread& spread,
+                                             const scheduling::PathProfile& profile,
+                                             double expansion_cost, double d);
+// The allotment (seconds) under which a leg of d cells is expected to use
+// `use` seconds of planning, the inverse of expected_use_profile's mapping;
+// `use` itself when the spread has no legs for d.
+double allotment_for_use(const LegSpread& spread, double expansion_cost, double d, double use);
+
 }  // namespace courier

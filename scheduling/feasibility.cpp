@@ -80,16 +80,19 @@ std::optional<std::string> check_feasible(const Schedule& s,
     if (leg.expected) first_expected_begin = std::min(first_expected_begin, leg.begin);
     previous_end = leg.end;
   }
-  if (std::abs(s.predicted_completion - previous_end) > tol)
-    return describe("predicted completion ", s.predicted_completion, " is not the last leg's end ",
-                    previous_end);
+  double last_tour_end = 0;  // over all tour slices: the improved tour is known only then
+  for (const Slice& slice : s.processor)
+    if (slice.kind == SliceKind::tour) last_tour_end = std::max(last_tour_end, slice.end);
+  // The end: the robot's, or the processor's when tour improvement it waits
+  // for comes last (a Pr-III prefix re-solved with its window).
+  if (std::abs(s.predicted_completion - std::max(previous_end, last_tour_end)) > tol)
+    return describe("predicted completion ", s.predicted_completion,
+                    " is not the end of the last leg (", previous_end, ") or of tour improvement (",
+                    last_tour_end, ")");
 
   std::vector<double> planned(s.legs.size(), 0.0);
   double processor_free = 0;
   double tour = 0;
-  double last_tour_end = 0;  // over all tour slices: the improved tour is known only then
-  for (const Slice& slice : s.processor)
-    if (slice.kind == SliceKind::tour) last_tour_end = std::max(last_tour_end, slice.end);
   for (std::size_t n = 0; n < s.processor.size(); ++n) {
     const Slice& slice = s.processor[n];
     if (!(slice.start >= processor_free - tol && slice.end >= slice.start))

@@ -5,7 +5,9 @@
 //   - 0 <= delta_i <= tau-cap (the profile's d_i x_m); segment parts sum to
 //     delta_i and each fits its segment;
 //   - E_i = B_i + T(d_i, delta_i); B_1 >= 0 and B_i >= E_{i-1} (waiting is
-//     allowed, overlapping legs are not); predicted_completion = E_k;
+//     allowed, overlapping legs are not); predicted_completion = E_k, or the
+//     end of tour improvement when that is later (a Pr-III prefix re-solved
+//     with its window, run_state.hpp);
 //   - the processor is never double-booked: slices are ordered, start >= 0,
 //     each starts after the previous ends;
 //   - the path slices of leg i sum to delta_i and all end by B_i;

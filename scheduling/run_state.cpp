@@ -1,5 +1,6 @@
 #include "scheduling/run_state.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -22,6 +23,7 @@ Schedule sched1_from(const PathProfile& profile, const RunState& state) {
   require_time(state.now, "now");
   require_time(state.robot_busy, "robot_busy");
   require_time(state.work_done, "work_done");
+  require_time(state.window, "window");
   for (double d : state.open) require_time(d, "an open leg's distance");
   if (!state.open_profiles.empty() && state.open_profiles.size() != state.open.size())
     throw std::invalid_argument("run state: one profile per open leg, or none");
@@ -58,12 +60,16 @@ Schedule sched1_from(const PathProfile& profile, const RunState& state) {
     profiles[first] = *state.first_profile;
   else if (state.open[0] > 0 && state.work_done > 0)
     profiles[first] = profile_of(0).after(state.work_done / state.open[0]);
-  const std::vector<double> more = detail::sched1_deliberation(profiles, legs);
+  const std::vector<double> more = detail::sched1_deliberation(profiles, legs, state.window);
   for (std::size_t i = 0; i < state.open.size(); ++i) {
     builder.use_profile(profiles[first + i]);
     builder.add_leg(state.open[i], more[first + i]);
   }
-  return builder.finish(own_profile ? 1 : 0);
+  builder.add_tour_improvement(state.window);
+  const double end = std::max(builder.robot_time(), builder.processor_time());
+  Schedule rest = builder.finish(own_profile ? 1 : 0);
+  rest.predicted_completion = end;
+  return rest;
 }
 
 }  // namespace courier::scheduling

@@ -38,16 +38,22 @@ struct RunState {
   // empty: `profile` for every one. open[0]'s is shifted by its work done
   // unless first_profile says more.
   std::vector<PathProfile> open_profiles;
+  // Pr-III in its prefix: the open legs are the prefix's, and `window`
+  // seconds of tour improvement follow their planning, which the robot waits
+  // for at the prefix's end. The rest is then max(E, Delta + window), the
+  // prefix's objective in Pr-III (sched1.hpp's terminal value), with the
+  // improvement in the schedule as a tour slice. 0: none.
+  double window = 0;
 };
 
 // The rest of the schedule from `state`, in absolute time: one leg per open
 // leg, the processor's slices from now, legs beginning no earlier than
 // now + robot_busy; predicted_completion is the expected end of the tour
-// (now + robot_busy when no leg is open). The first open leg's deliberation
-// is what it gets from now on, on its own profile (the schedule's prefix is
-// 1 when that profile is not `profile`: check_feasible(schedule, profile,
-// first leg's profile) holds); the others' is their total. Throws std::invalid_argument for a
-// negative or non-finite field, work done beyond the first leg's useful planning or beyond now.
+// (now + robot_busy when no leg is open), or of the prefix and its window. The first open leg's
+// deliberation is what it gets from now on, on its own profile (the schedule's prefix is 1 when
+// that profile is not `profile`: check_feasible(schedule, profile, first leg's profile) holds); the
+// others' is their total. Throws std::invalid_argument for a negative or non-finite field, work
+// done beyond the first leg's useful planning or beyond now.
 Schedule sched1_from(const PathProfile& profile, const RunState& state);
 
 }  // namespace courier::scheduling

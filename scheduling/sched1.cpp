@@ -290,12 +290,12 @@ std::vector<double> sched1_deliberation(const PathProfile& profile, std::span<co
 }
 
 std::vector<double> sched1_deliberation(std::span<const PathProfile> profiles,
-                                        std::span<const double> legs) {
+                                        std::span<const double> legs, double window) {
   if (profiles.size() != legs.size())
     throw std::invalid_argument("Sched-1: " + std::to_string(profiles.size()) + " profiles for " +
                                 std::to_string(legs.size()) + " legs");
-  return convex_deliberation([&](std::size_t i) -> const PathProfile& { return profiles[i]; },
-                             legs);
+  return convex_deliberation([&](std::size_t i) -> const PathProfile& { return profiles[i]; }, legs,
+                             window);
 }
 
 Sched1Outcome sched1_outcome(const PathProfile& profile, std::span<const double> legs) {

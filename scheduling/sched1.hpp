@@ -62,9 +62,10 @@ struct Sched1Outcome {
   double completion = 0;
   double deliberation = 0;
 };
-// Per-leg profiles (legs validated by the caller).
+// Per-leg profiles (legs validated by the caller), with a terminal window as
+// above (0: none).
 std::vector<double> sched1_deliberation(std::span<const PathProfile> profiles,
-                                        std::span<const double> legs);
+                                        std::span<const double> legs, double window = 0);
 Sched1Outcome sched1_outcome(const PathProfile& profile, std::span<const double> legs);
 }  // namespace detail
 

@@ -13,6 +13,7 @@ scheduling::RunState run_state(const scheduling::PathProfile& profile, double sp
   for (const DecisionPoint::Travel& t : point.ahead)
     state.robot_busy += t.planned_cells / speed + profile.unplanned_travel(t.unplanned_distance);
   state.open = point.open_distances;
+  state.window = point.window;
   if (leg_profile)
     for (const double d : state.open) state.open_profiles.push_back(leg_profile(d));
   if (state.open.empty() || !(point.work_done > 0)) return state;
@@ -39,7 +40,7 @@ Decision decision_from(const scheduling::Schedule& rest, const DecisionPoint& po
   Decision decision;
   for (const scheduling::LegPlan& leg : rest.legs) decision.allotments.push_back(leg.deliberation);
   if (!decision.allotments.empty()) decision.allotments.front() += point.work_done;
-  decision.predicted_completion = rest.predicted_completion;
+  decision.predicted_completion = rest.predicted_completion + point.rest;
   return decision;
 }
 
@@ -115,7 +116,7 @@ Rescheduler monitored_rescheduler(const scheduling::PathProfile& profile, double
     }
     // The search goes on to the next monitoring point, or stops now.
     decision.allotments.front() = continue_now ? o->work[j + 1] : point.work_done;
-    decision.predicted_completion = value;
+    decision.predicted_completion = value + point.rest;
     return decision;
   };
 }

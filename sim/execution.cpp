@@ -291,12 +291,27 @@ DecisionPoint Execution::decision_point() const {
     }
     point.ahead.push_back(travel);
   }
-  for (int i = first_open; i < k; ++i) point.open_distances.push_back(legs_[i].distance);
+  const auto prefix = static_cast<int>(plan_.prefix);
+  point.given_order = first_open < prefix;
+  // Before tour improvement only the prefix is decided; the rest is the plan's.
+  const int open_end = improvement_pending_ ? prefix : k;
+  for (int i = first_open; i < open_end; ++i) point.open_distances.push_back(legs_[i].distance);
+  if (improvement_pending_) {
+    point.window = plan_.tour_improvement;
+    point.rest = plan_.predicted_completion -
+                 std::max(plan_.predicted_improvement_end, legs_[prefix - 1].predicted_end);
+  }
   return point;
 }
 
 std::optional<double> Execution::reschedule(double overhead) {
-  if (!rescheduler_ || improvement_pending_ || done()) return std::nullopt;
+  if (!rescheduler_ || done()) return std::nullopt;
+  // While tour improvement is pending only a prefix still being planned is
+  // decided (Pr-II improves first: nothing then).
+  if (improvement_pending_ &&
+      (plan_.prefix == 0 ||
+       static_cast<std::size_t>(slicing_ >= 0 ? slicing_ : next_slice_) >= plan_.prefix))
+    return std::nullopt;
   const DecisionPoint point = decision_point();
   const Decision decision = rescheduler_(point);
   if (decision.allotments.size() != point.open_distances.size())

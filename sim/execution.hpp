@@ -106,6 +106,15 @@ struct DecisionPoint {
   std::size_t first_open = 0;  // 0-based: the first leg whose planning is not over
   double work_done = 0;        // seconds it has been planned (its slice is under way), else 0
   std::vector<double> open_distances;  // Manhattan d of the open legs, in tour order
+  // The open legs keep the given order (a Pr-III prefix, or a Pr-III that
+  // plans the whole tour as given); else they are the improved tour's.
+  bool given_order = false;
+  // Pr-III before its tour improvement: the open legs are the prefix's, the
+  // plan's `window` seconds of improvement follow their planning, and the
+  // plan's `rest` seconds of tour follow the later of the robot's arrival at
+  // the prefix's end and the improvement's. Both 0 otherwise.
+  double window = 0;
+  double rest = 0;
 };
 struct Decision {
   std::vector<double> allotments;  // per open leg: its total deliberation, work done included

@@ -217,6 +217,33 @@ TEST_CASE(
   CHECK(line.find("better") != std::string::npos);
 }
 
+TEST_CASE("pr3-cl decides its prefix's planning as it goes, before tour improvement") {
+  const std::string slow =
+      std::string(COURIER_SOURCE_DIR) + "/scenarios/examples/slow-improvement.yaml";
+  Scratch scratch;
+  const std::string trace = scratch / "pr3-cl.jsonl";
+  const Result r =
+      run_courier({"run", slow, "--scheduler", "pr3-cl", "--seed", "1", "--trace", trace});
+  REQUIRE(r.status == 0);
+  std::ifstream in(trace);
+  std::string line;
+  REQUIRE(std::getline(in, line));
+  const std::size_t prefix = nlohmann::json::parse(line)["plan"]["prefix"].get<std::size_t>();
+  REQUIRE(prefix >= 2);  // the regime where a prefix pays
+  int decided = 0;
+  double improvement_start = -1;
+  std::vector<nlohmann::json> events;
+  while (std::getline(in, line)) events.push_back(nlohmann::json::parse(line));
+  for (const auto& e : events)
+    if (e.value("slice", "") == "tour") improvement_start = e["start"].get<double>();
+  REQUIRE(improvement_start > 0);
+  for (const auto& e : events)
+    if (e.contains("predicted_completion") && e["time"].get<double>() <= improvement_start &&
+        e.value("leg", 0) >= 1 && static_cast<std::size_t>(e.value("leg", 0)) <= prefix)
+      ++decided;
+  CHECK(decided >= static_cast<int>(prefix) - 1);
+}
+
 TEST_CASE("closed-loop compare gives the same bytes on 1 and 3 threads") {
   Scratch s;
   const std::vector<std::string> base{

@@ -41,6 +41,16 @@ RunState predicted_state(const Schedule& s, const std::vector<double>& legs, dou
   return state;
 }
 
+// check_feasible for the rest re-solved from `state`: the leg under way is
+// checked against the profile shifted by its work done.
+std::optional<std::string> rest_problem(const Schedule& rest, const PathProfile& profile,
+                                        const RunState& state) {
+  const PathProfile first = state.open[0] > 0 && state.work_done > 0
+                                ? profile.after(state.work_done / state.open[0])
+                                : profile;
+  return check_feasible(rest, profile, first);
+}
+
 }  // namespace
 
 TEST_CASE("re-solving from the predicted state reproduces the rest of the schedule") {
@@ -62,10 +72,7 @@ TEST_CASE("re-solving from the predicted state reproduces the rest of the schedu
       const Schedule rest = sched1_from(profile, state);
       INFO("instance " << n << ", t = " << t << ", " << state.open.size() << " open legs");
       if (!rest.legs.empty()) {
-        const PathProfile first = state.open[0] > 0 && state.work_done > 0
-                                      ? profile.after(state.work_done / state.open[0])
-                                      : profile;
-        const auto problem = check_feasible(rest, profile, first);
+        const auto problem = rest_problem(rest, profile, state);
         INFO(problem.value_or(""));
         REQUIRE_FALSE(problem.has_value());
       }
@@ -158,6 +165,62 @@ TEST_CASE("a real state differs from the prediction: the re-solved schedule is o
     }
     INFO("instance " << n);
     CHECK(std::abs(rest.predicted_completion - best) <= 1e-9 * best);
+  }
+}
+
+TEST_CASE("in a Pr-III prefix, re-solving with its window reproduces the prefix's plan") {
+  Draw draw(0x9e3f);
+  for (int n = 0; n < instances(300); ++n) {
+    const PathProfile profile =
+        n % 2 == 0 ? testing::random_convex_profile(draw) : testing::random_paper_profile(draw);
+    std::vector<double> prefix = testing::random_legs(draw, 6);
+    const double window = draw.uniform(0, 200);
+    // Pr-III's own prefix decision (pr3.cpp) and its value max(E, Delta + w).
+    const std::vector<double> delta = detail::sched1_deliberation(profile, prefix, window);
+    double arrival = 0, planning = 0;
+    for (std::size_t l = 0; l < prefix.size(); ++l) {
+      planning += delta[l];
+      arrival = std::max(arrival, planning) + profile.travel_time(prefix[l], delta[l]);
+    }
+    const double value = std::max(arrival, planning + window);
+    RunState start;
+    start.open = prefix;
+    start.window = window;
+    const Schedule s = sched1_from(profile, start);
+    INFO("instance " << n << ", window " << window);
+    const double scale = std::max(1.0, value);
+    CHECK(std::abs(s.predicted_completion - value) <= 1e-9 * scale);
+    CHECK(std::abs(s.tour_improvement - window) <= 1e-12 * scale);
+    for (std::size_t i = 0; i < prefix.size(); ++i)
+      CHECK(std::abs(s.legs[i].deliberation - delta[i]) <= 1e-9 * scale);
+    // Feasible, and when the robot waits for the improvement the end is its end.
+    CHECK_FALSE(check_feasible(s, profile).has_value());
+    if (value > s.legs.back().end * (1 + 1e-6) + 1e-6) {
+      Schedule robot_end = s;
+      robot_end.predicted_completion = s.legs.back().end;
+      CHECK(check_feasible(robot_end, profile).has_value());
+    }
+    // From the predicted state at each slice end and arrival: the same rest.
+    std::vector<double> times;
+    for (const Slice& slice : s.processor)
+      if (slice.kind == SliceKind::path) times.push_back(slice.end);
+    for (const LegPlan& leg : s.legs) times.push_back(leg.end);
+    for (double t : times) {
+      RunState state = predicted_state(s, prefix, t);
+      if (state.open.empty()) continue;
+      state.window = window;
+      const Schedule rest = sched1_from(profile, state);
+      INFO("t = " << t);
+      const auto problem = rest_problem(rest, profile, state);
+      INFO(problem.value_or(""));
+      CHECK_FALSE(problem.has_value());
+      CHECK(std::abs(rest.predicted_completion - value) <= 1e-9 * scale);
+      const std::size_t first = prefix.size() - state.open.size();
+      for (std::size_t i = 0; i < state.open.size(); ++i) {
+        const double total = rest.legs[i].deliberation + (i == 0 ? state.work_done : 0.0);
+        CHECK(std::abs(total - delta[first + i]) <= 1e-9 * scale);
+      }
+    }
   }
 }
 

@@ -267,16 +267,14 @@ Rescheduler in_allotments(Rescheduler solve, std::shared_ptr<const LegSpread> sp
 
 }  // namespace
 
-Rescheduler rescheduler_for(const Scenario& s) {
-  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
-  if (t == nullptr || !t->closed_loop()) return nullptr;
-  const scheduling::PathProfile profile = scenario_profile(s);
-  // The calibration's measured legs, once for both uses below.
-  const LegSpread* measured = scenario_spread(s);
-  const auto spread = measured != nullptr && !measured->empty()
-                          ? std::make_shared<const LegSpread>(*measured)
-                          : nullptr;
-  const LegProfile leg_profile = leg_profile_for(s, t->profile);
+namespace {
+
+// The closed loop of scheduler `t` for legs whose profile is `variant`.
+Rescheduler closed_loop(const Scenario& s, const scheduling::SchedulerTraits& t,
+                        scheduling::ProfileVariant variant,
+                        const std::shared_ptr<const LegSpread>& spread) {
+  const scheduling::PathProfile profile = scenario_profile(s, variant);
+  const LegProfile leg_profile = leg_profile_for(s, variant);
   IncompleteProfile incomplete;
   if (spread)
     incomplete = [spread, profile, leg_profile, cost = s.expansion_cost](double d, double work) {
@@ -284,14 +282,15 @@ Rescheduler rescheduler_for(const Scenario& s) {
       return (leg_profile ? leg_profile(d) : profile).after(work / d);
     };
   // The legs not begun yet: priced by the planning they will use.
+  const bool use = spread && plans_expected_use(&t);
   LegProfile open_profile = leg_profile;
-  if (spread && plans_expected_use(t))
+  if (use)
     open_profile = [spread, profile, leg_profile, cost = s.expansion_cost](double d) {
       return expected_use_profile(*spread, leg_profile ? leg_profile(d) : profile, cost, d);
     };
-  if (t->monitor == scheduling::Monitor::none) {
+  if (t.monitor == scheduling::Monitor::none) {
     Rescheduler solve = sched1_rescheduler(profile, s.speed, std::move(incomplete), open_profile);
-    if (!spread || !plans_expected_use(t)) return solve;
+    if (!use) return solve;
     return in_allotments(std::move(solve), spread, s.expansion_cost, /*first=*/true);
   }
   Outlook outlook = [spread, profile, cost = s.expansion_cost](double d) {
@@ -301,11 +300,31 @@ Rescheduler rescheduler_for(const Scenario& s) {
     return std::optional<SearchOutlook>(std::move(o));
   };
   Rescheduler monitored =
-      monitored_rescheduler(profile, s.speed, std::move(incomplete), std::move(outlook), t->monitor,
+      monitored_rescheduler(profile, s.speed, std::move(incomplete), std::move(outlook), t.monitor,
                             s.monitoring_cost, open_profile);
-  if (!spread || !plans_expected_use(t)) return monitored;
+  if (!use) return monitored;
   // The monitor decides the search under way in work itself.
   return in_allotments(std::move(monitored), spread, s.expansion_cost, /*first=*/false);
+}
+
+}  // namespace
+
+Rescheduler rescheduler_for(const Scenario& s) {
+  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
+  if (t == nullptr || !t->closed_loop()) return nullptr;
+  // The calibration's measured legs, once for every use.
+  const LegSpread* measured = scenario_spread(s);
+  const auto spread = measured != nullptr && !measured->empty()
+                          ? std::make_shared<const LegSpread>(*measured)
+                          : nullptr;
+  Rescheduler own = closed_loop(s, *t, t->profile, spread);
+  if (t->profile == scheduling::ProfileVariant::given_order) return own;
+  // pr2-cl, pr3-cl: a Pr-III prefix (or a whole tour planned as given) keeps
+  // the given order, and its legs their profile.
+  Rescheduler given = closed_loop(s, *t, scheduling::ProfileVariant::given_order, spread);
+  return [own = std::move(own), given = std::move(given)](const DecisionPoint& point) {
+    return point.given_order ? given(point) : own(point);
+  };
 }
 
 Json schedule_json(const scheduling::Schedule& s,

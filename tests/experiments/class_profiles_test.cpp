@@ -97,6 +97,33 @@ TEST_CASE("pr1 plans each leg with its class's profile; pr2's expected legs keep
   CHECK(scenario_leg_profiles(inline_profile, {10, 20}).empty());
 }
 
+TEST_CASE("pr2 and pr3 resample the improved tour's legs from the improved-order legs") {
+  const ProfileFile& file = default_profile_file();
+  REQUIRE(file.spread);
+  REQUIRE(file.improved_spread);
+  // 2-opt's legs are shorter: their classes' bounds lie below the given order's.
+  REQUIRE(file.improved_spread->class_bounds.size() == file.spread->class_bounds.size());
+  for (std::size_t c = 0; c < file.spread->class_bounds.size(); ++c)
+    CHECK(file.improved_spread->class_bounds[c] < file.spread->class_bounds[c]);
+  const std::string world =
+      "world: {width: 64, height: 64, obstacle_density: 0.2}\ndeliveries: 12\n";
+  for (const char* name : {"pr2", "pr3", "pr2-cl", "pr3-cl"}) {
+    const Scenario s = parse_scenario(world + "scheduler: " + name + "\n", "t.yaml");
+    CHECK(scenario_spread(s) == &*file.improved_spread);
+    CHECK(scenario_spread(s, scheduling::ProfileVariant::given_order) == &*file.spread);
+  }
+  for (const char* name : {"pr1", "pr1-cl", "greedy"}) {
+    const Scenario s = parse_scenario(world + "scheduler: " + name + "\n", "t.yaml");
+    CHECK(scenario_spread(s) == &*file.spread);
+  }
+  // A file without improved-order legs: the given order's, for every leg.
+  Scenario older = parse_scenario(world + "scheduler: pr2\n", "t.yaml");
+  ProfileFile without = file;
+  without.improved_spread.reset();
+  older.profile_file = std::make_shared<const ProfileFile>(std::move(without));
+  CHECK(scenario_spread(older) == &*older.profile_file->spread);
+}
+
 TEST_CASE("profile files read their classes, and refuse malformed ones naming the line") {
   const ProfileFile& builtin = default_profile_file();
   REQUIRE(builtin.classes);

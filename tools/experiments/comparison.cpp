@@ -97,7 +97,8 @@ Deliberation deliberation_of(const PreparedRun& run) {
 // calibration's tertiles (the spread's class bounds); nothing without them.
 std::vector<double> leg_classes_of(const PreparedRun& run) {
   std::vector<double> f(2 + 4 * kLegClasses, 0.0);
-  const LegSpread* spread = scenario_spread(run.scenario);
+  // One table for every scheduler: the given-order legs' classes.
+  const LegSpread* spread = scenario_spread(run.scenario, scheduling::ProfileVariant::given_order);
   if (spread == nullptr || spread->class_bounds.size() != kLegClasses - 1) return f;
   f[0] = spread->class_bounds[0];
   f[1] = spread->class_bounds[1];

@@ -182,22 +182,26 @@ std::string profile_file_text(const CalibrationSetup& setup, const CalibrationRe
     << "  spanning_tree_ratio:\n";
   for (const auto& t : r.tour)
     y << fmt::format("    - [{}, {}]\n", t.locations, t.limit_tree.value);
-  const LegSpread spread = leg_spread(c);
+  auto write_spread = [&y](const char* key, const LegSpread& spread) {
+    y << key << ":\n"
+      << "  class_bounds: " << list(spread.class_bounds) << "\n"
+      << "  budgets: " << list(spread.budgets) << "\n"
+      << "  legs:\n";
+    for (const auto& cls : spread.legs) {
+      for (std::size_t k = 0; k < cls.size(); ++k) {
+        std::vector<double> row{cls[k].complete};
+        row.insert(row.end(), cls[k].travel.begin(), cls[k].travel.end());
+        y << (k == 0 ? "    - - " : "      - ") << list(row) << "\n";
+      }
+    }
+  };
   y << "# Single legs around the profile (random order), for prediction intervals:\n"
     << "# per class of d (upper bounds), a sample of measured legs, each\n"
     << "# [expansions per cell of its complete plan, its travel over the profile's\n"
-    << "# at each budget (expansions per cell)].\n"
-    << "spread:\n"
-    << "  class_bounds: " << list(spread.class_bounds) << "\n"
-    << "  budgets: " << list(spread.budgets) << "\n"
-    << "  legs:\n";
-  for (const auto& cls : spread.legs) {
-    for (std::size_t k = 0; k < cls.size(); ++k) {
-      std::vector<double> row{cls[k].complete};
-      row.insert(row.end(), cls[k].travel.begin(), cls[k].travel.end());
-      y << (k == 0 ? "    - - " : "      - ") << list(row) << "\n";
-    }
-  }
+    << "# at each budget (expansions per cell)].\n";
+  write_spread("spread", leg_spread(c));
+  y << "# The same for the legs in 2-opt's improved order, around improved_profile.\n";
+  write_spread("improved_spread", leg_spread(r.improved));
   y << "calibration:\n";
   if (o.map)
     y << fmt::format("  world: {{map: {}, map_hash: {}, width: {}, height: {}}}\n", setup.map_name,

@@ -89,9 +89,14 @@ std::vector<scheduling::PathProfile> scenario_leg_profiles(const Scenario& s,
   return profiles;
 }
 
-const LegSpread* scenario_spread(const Scenario& s) {
+const LegSpread* scenario_spread(const Scenario& s) { return scenario_spread(s, variant_of(s)); }
+
+const LegSpread* scenario_spread(const Scenario& s, scheduling::ProfileVariant variant) {
   const ProfileFile* file = measured_file(s);
-  return file != nullptr && file->spread ? &*file->spread : nullptr;
+  if (file == nullptr) return nullptr;
+  if (variant == scheduling::ProfileVariant::improved_order && file->improved_spread)
+    return &*file->improved_spread;
+  return file->spread ? &*file->spread : nullptr;
 }
 
 std::optional<std::array<double, 2>> scenario_interval(const Scenario& s,
@@ -269,6 +274,15 @@ Rescheduler in_allotments(Rescheduler solve, std::shared_ptr<const LegSpread> sp
 
 namespace {
 
+// The calibration's measured legs of that order, shared by a rescheduler's
+// functions; null when none were measured.
+std::shared_ptr<const LegSpread> measured_legs(const Scenario& s,
+                                               scheduling::ProfileVariant variant) {
+  const LegSpread* measured = scenario_spread(s, variant);
+  if (measured == nullptr || measured->empty()) return nullptr;
+  return std::make_shared<const LegSpread>(*measured);
+}
+
 // The closed loop of scheduler `t` for legs whose profile is `variant`.
 Rescheduler closed_loop(const Scenario& s, const scheduling::SchedulerTraits& t,
                         scheduling::ProfileVariant variant,
@@ -312,16 +326,16 @@ Rescheduler closed_loop(const Scenario& s, const scheduling::SchedulerTraits& t,
 Rescheduler rescheduler_for(const Scenario& s) {
   const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
   if (t == nullptr || !t->closed_loop()) return nullptr;
-  // The calibration's measured legs, once for every use.
-  const LegSpread* measured = scenario_spread(s);
-  const auto spread = measured != nullptr && !measured->empty()
-                          ? std::make_shared<const LegSpread>(*measured)
-                          : nullptr;
+  // The given order's measured legs for every decision: what a search still
+  // incomplete can expect is better sampled there (2-opt's short legs are
+  // mostly complete early; with its legs pr2-cl and pr3-cl did worse).
+  const auto given_order = scheduling::ProfileVariant::given_order;
+  const std::shared_ptr<const LegSpread> spread = measured_legs(s, given_order);
   Rescheduler own = closed_loop(s, *t, t->profile, spread);
-  if (t->profile == scheduling::ProfileVariant::given_order) return own;
+  if (t->profile == given_order) return own;
   // pr2-cl, pr3-cl: a Pr-III prefix (or a whole tour planned as given) keeps
   // the given order, and its legs their profile.
-  Rescheduler given = closed_loop(s, *t, scheduling::ProfileVariant::given_order, spread);
+  Rescheduler given = closed_loop(s, *t, given_order, spread);
   return [own = std::move(own), given = std::move(given)](const DecisionPoint& point) {
     return point.given_order ? given(point) : own(point);
   };

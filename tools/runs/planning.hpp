@@ -49,6 +49,9 @@ std::vector<scheduling::PathProfile> scenario_leg_profiles(const Scenario& s,
 // prediction intervals): its profile file's, or the built-in's; null for an
 // inline profile (nothing was measured).
 const LegSpread* scenario_spread(const Scenario& s);
+// The same for legs of `variant`: the improved-order legs' spread when the
+// file has one (older files: the random-order one).
+const LegSpread* scenario_spread(const Scenario& s, scheduling::ProfileVariant variant);
 
 // The central 90% interval of the completion of `schedule`, the scenario's
 // scheduler's plan (prediction_interval.hpp with the scenario's spread and

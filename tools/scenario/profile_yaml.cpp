@@ -132,7 +132,7 @@ scheduling::TourProfile read_tour_profile(const YamlReader& node) {
 ProfileFile parse_profile_file(const std::string& text, const std::string& name) {
   const YamlReader root = YamlReader::parse(text, name);
   root.allow_only({"profile", "improved_profile", "profile_classes", "improved_profile_classes",
-                   "tour_profile", "tour_model", "spread", "calibration"});
+                   "tour_profile", "tour_model", "spread", "improved_spread", "calibration"});
   ProfileFile file{read_path_profile(root["profile"]),
                    std::nullopt,
                    std::nullopt,
@@ -140,6 +140,7 @@ ProfileFile parse_profile_file(const std::string& text, const std::string& name)
                    {},
                    {},
                    {},
+                   std::nullopt,
                    std::nullopt,
                    std::nullopt,
                    std::nullopt,
@@ -208,6 +209,7 @@ ProfileFile parse_profile_file(const std::string& text, const std::string& name)
     }
   }
   if (root.has("spread")) file.spread = read_leg_spread(root["spread"]);
+  if (root.has("improved_spread")) file.improved_spread = read_leg_spread(root["improved_spread"]);
   return file;
 }
 

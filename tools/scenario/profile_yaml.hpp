@@ -63,8 +63,9 @@ struct ProfileFile {
   // `profile_classes`, `improved_profile_classes`: the same conditioned on
   // leg length (profile_classes.hpp); absent in older files.
   std::optional<ProfileClasses> classes, improved_classes;
-  // `spread`: single legs around the profile, for prediction intervals.
-  std::optional<LegSpread> spread;
+  // `spread`: single legs around the profile, for prediction intervals;
+  // `improved_spread`: the same around improved_profile (absent in older files).
+  std::optional<LegSpread> spread, improved_spread;
   // From `calibration`: what it was measured on (its domain of validity).
   struct Domain {
     std::optional<int> width, height;

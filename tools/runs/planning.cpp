@@ -270,10 +270,6 @@ Rescheduler in_allotments(Rescheduler solve, std::shared_ptr<const LegSpread> sp
   };
 }
 
-}  // namespace
-
-namespace {
-
 // The calibration's measured legs of that order, shared by a rescheduler's
 // functions; null when none were measured.
 std::shared_ptr<const LegSpread> measured_legs(const Scenario& s,

@@ -294,10 +294,27 @@ Rescheduler closed_loop(const Scenario& s, const scheduling::SchedulerTraits& t,
   // The legs not begun yet: priced by the planning they will use.
   const bool use = spread && plans_expected_use(&t);
   LegProfile open_profile = leg_profile;
-  if (use)
-    open_profile = [spread, profile, leg_profile, cost = s.expansion_cost](double d) {
-      return expected_use_profile(*spread, leg_profile ? leg_profile(d) : profile, cost, d);
+  if (use) {
+    // One expected-use profile per pair of classes (the profile's of d, the
+    // spread's of d), made once: every decision asks for every open leg.
+    const std::optional<ProfileClasses> classes = scenario_profile_classes(s, variant);
+    const std::vector<double>& bounds = spread->class_bounds;
+    auto table = std::make_shared<std::vector<std::vector<scheduling::PathProfile>>>();
+    const std::size_t own_classes = classes ? classes->profiles.size() : 1;
+    for (std::size_t c = 0; c < own_classes; ++c) {
+      table->emplace_back();
+      for (std::size_t k = 0; k < spread->legs.size(); ++k) {
+        const double in_k = k < bounds.size() ? bounds[k]
+                            : bounds.empty()  ? 1.0
+                                              : 2 * bounds.back();
+        table->back().push_back(expected_use_profile(
+            *spread, classes ? classes->profiles[c] : profile, s.expansion_cost, in_k));
+      }
+    }
+    open_profile = [table, spread, classes](double d) {
+      return (*table)[classes ? classes->class_of(d) : 0][spread->class_of(d)];
     };
+  }
   if (t.monitor == scheduling::Monitor::none) {
     Rescheduler solve = sched1_rescheduler(profile, s.speed, std::move(incomplete), open_profile);
     if (!use) return solve;

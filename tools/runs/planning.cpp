@@ -1,5 +1,6 @@
 #include "tools/runs/planning.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -257,14 +258,28 @@ namespace {
 // Sched-1 set aside (allotment_for_use): each runs until its path is complete
 // or that allotment ends, as its profile assumed. The search under way keeps
 // its allotment unless `first` and it has not begun.
+// A leg length in the spread's class k (its classes are by upper bound).
+double distance_in_class(const LegSpread& spread, std::size_t k) {
+  const std::vector<double>& bounds = spread.class_bounds;
+  return k < bounds.size() ? bounds[k] : bounds.empty() ? 1.0 : 2 * bounds.back();
+}
+
 Rescheduler in_allotments(Rescheduler solve, std::shared_ptr<const LegSpread> spread,
                           double expansion_cost, bool first) {
-  return [solve = std::move(solve), spread, expansion_cost, first](const DecisionPoint& point) {
+  // Each class's complete costs, sorted once: asked for every open leg at
+  // every decision.
+  auto sorted = std::make_shared<std::vector<std::vector<double>>>();
+  for (std::size_t k = 0; k < spread->legs.size(); ++k) {
+    sorted->push_back(complete_costs(*spread, expansion_cost, distance_in_class(*spread, k)));
+    std::sort(sorted->back().begin(), sorted->back().end());
+  }
+  return [solve = std::move(solve), spread, sorted, first](const DecisionPoint& point) {
     Decision decision = solve(point);
     for (std::size_t i = 0; i < decision.allotments.size(); ++i) {
       if (i == 0 && !(first && point.work_done == 0)) continue;
-      decision.allotments[i] = allotment_for_use(*spread, expansion_cost, point.open_distances[i],
-                                                 decision.allotments[i]);
+      const double d = point.open_distances[i];
+      decision.allotments[i] =
+          allotment_for_use((*sorted)[spread->class_of(d)], d, decision.allotments[i]);
     }
     return decision;
   };
@@ -298,18 +313,14 @@ Rescheduler closed_loop(const Scenario& s, const scheduling::SchedulerTraits& t,
     // One expected-use profile per pair of classes (the profile's of d, the
     // spread's of d), made once: every decision asks for every open leg.
     const std::optional<ProfileClasses> classes = scenario_profile_classes(s, variant);
-    const std::vector<double>& bounds = spread->class_bounds;
     auto table = std::make_shared<std::vector<std::vector<scheduling::PathProfile>>>();
     const std::size_t own_classes = classes ? classes->profiles.size() : 1;
     for (std::size_t c = 0; c < own_classes; ++c) {
       table->emplace_back();
-      for (std::size_t k = 0; k < spread->legs.size(); ++k) {
-        const double in_k = k < bounds.size() ? bounds[k]
-                            : bounds.empty()  ? 1.0
-                                              : 2 * bounds.back();
-        table->back().push_back(expected_use_profile(
-            *spread, classes ? classes->profiles[c] : profile, s.expansion_cost, in_k));
-      }
+      for (std::size_t k = 0; k < spread->legs.size(); ++k)
+        table->back().push_back(
+            expected_use_profile(*spread, classes ? classes->profiles[c] : profile,
+                                 s.expansion_cost, distance_in_class(*spread, k)));
     }
     open_profile = [table, spread, classes](double d) {
       return (*table)[classes ? classes->class_of(d) : 0][spread->class_of(d)];

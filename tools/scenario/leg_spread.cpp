@@ -105,32 +105,39 @@ std::optional<scheduling::PathProfile> in_expected_use(const scheduling::PathPro
 
 }  // namespace
 
+std::vector<double> complete_costs(const LegSpread& spread, double expansion_cost, double d) {
+  std::vector<double> needs;
+  if (spread.empty()) return needs;
+  for (const LegSpread::Leg& leg : spread.legs[spread.class_of(d)])
+    needs.push_back(leg.complete * expansion_cost);
+  return needs;
+}
+
 scheduling::PathProfile expected_use_profile(const LegSpread& spread,
                                              const scheduling::PathProfile& profile,
                                              double expansion_cost, double d) {
   if (spread.empty() || !(expansion_cost > 0)) return profile;
-  std::vector<double> needs;
-  for (const LegSpread::Leg& leg : spread.legs[spread.class_of(d)])
-    needs.push_back(leg.complete * expansion_cost);
-  return in_expected_use(profile, needs).value_or(profile);
+  return in_expected_use(profile, complete_costs(spread, expansion_cost, d)).value_or(profile);
 }
 
 double allotment_for_use(const LegSpread& spread, double expansion_cost, double d, double use) {
-  if (spread.empty() || !(expansion_cost > 0) || !(d > 0) || !(use > 0)) return use;
-  std::vector<double> needs;
-  for (const LegSpread::Leg& leg : spread.legs[spread.class_of(d)])
-    needs.push_back(leg.complete * expansion_cost);
-  if (needs.empty()) return use;
+  if (spread.empty() || !(expansion_cost > 0)) return use;
+  std::vector<double> needs = complete_costs(spread, expansion_cost, d);
   std::sort(needs.begin(), needs.end());
+  return allotment_for_use(needs, d, use);
+}
+
+double allotment_for_use(std::span<const double> sorted_needs, double d, double use) {
+  if (sorted_needs.empty() || !(d > 0) || !(use > 0)) return use;
   // used(x) = (sum of the needs below x + x * how many are not) / n: find x.
-  const double n = static_cast<double>(needs.size()), u = use / d;
+  const double n = static_cast<double>(sorted_needs.size()), u = use / d;
   double below = 0;
-  for (std::size_t k = 0; k < needs.size(); ++k) {
+  for (std::size_t k = 0; k < sorted_needs.size(); ++k) {
     const double x = (u * n - below) / (n - static_cast<double>(k));
-    if (x <= needs[k]) return x * d;
-    below += needs[k];
+    if (x <= sorted_needs[k]) return x * d;
+    below += sorted_needs[k];
   }
-  return needs.back() * d;  // every measured leg completes: plan until complete
+  return sorted_needs.back() * d;  // every measured leg completes: plan until complete
 }
 
 SearchOutlook search_outlook(const LegSpread& spread, const scheduling::PathProfile& pooled,

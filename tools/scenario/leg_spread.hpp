@@ -14,6 +14,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "scheduling/path_profile.hpp"
@@ -74,5 +75,11 @@ scheduling::PathProfile expected_use_profile(const LegSpread& spread,
 // `use` seconds of planning, the inverse of expected_use_profile's mapping;
 // `use` itself when the spread has no legs for d.
 double allotment_for_use(const LegSpread& spread, double expansion_cost, double d, double use);
+// The same from the class's complete_costs, sorted (made once by a caller
+// that asks at every decision).
+double allotment_for_use(std::span<const double> sorted_needs, double d, double use);
+// What each measured leg of d's class needed to complete, seconds per cell,
+// in the sample's order; empty without a spread.
+std::vector<double> complete_costs(const LegSpread& spread, double expansion_cost, double d);
 
 }  // namespace courier

@@ -264,7 +264,7 @@ DecisionPoint Execution::decision_point() const {
   DecisionPoint point;
   point.now = sim_.now();
   const auto k = static_cast<int>(order_.size());
-  const int first_open = slicing_ >= 0 ? slicing_ : next_slice_;
+  const int first_open = this->first_open();
   point.first_open = static_cast<std::size_t>(first_open);
   if (slicing_ >= 0)
     point.work_done = sim_.now() - legs_[slicing_].deliberation_start - legs_[slicing_].monitoring;
@@ -309,8 +309,7 @@ std::optional<double> Execution::reschedule(double overhead) {
   // While tour improvement is pending only a prefix still being planned is
   // decided (Pr-II improves first: nothing then).
   if (improvement_pending_ &&
-      (plan_.prefix == 0 ||
-       static_cast<std::size_t>(slicing_ >= 0 ? slicing_ : next_slice_) >= plan_.prefix))
+      (plan_.prefix == 0 || static_cast<std::size_t>(first_open()) >= plan_.prefix))
     return std::nullopt;
   const DecisionPoint point = decision_point();
   const Decision decision = rescheduler_(point);

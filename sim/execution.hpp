@@ -242,6 +242,8 @@ class Execution {
   // or nothing when the run is open-loop or tour improvement is not over.
   std::optional<double> reschedule(double overhead = 0);
   DecisionPoint decision_point() const;
+  // The first leg whose planning is not over: the slice under way, or the next.
+  int first_open() const { return slicing_ >= 0 ? slicing_ : next_slice_; }
   // The slice under way gets `allotment` seconds in all instead (plus
   // `overhead` seconds of processor time, a monitoring point's).
   void resize_slice(double allotment, double overhead = 0);

@@ -14,6 +14,15 @@ namespace {
 
 using namespace courier;
 
+// The interval alone.
+std::optional<std::array<double, 2>> prediction_interval(const scheduling::Schedule& schedule,
+                                                         const LegSpread* spread, double cost,
+                                                         const scheduling::PathProfile& profile) {
+  const std::optional<CompletionDraws> draws = completion_draws(schedule, spread, cost, profile);
+  if (!draws) return std::nullopt;
+  return draws->interval;
+}
+
 // Legs whose travel multipliers are evenly spread over [lo, hi] at every
 // budget, and whose plans never complete early (the allotment is all used).
 LegSpread uniform_spread(double lo, double hi) {
@@ -152,4 +161,32 @@ TEST_CASE("a closed loop's profile in expected use: travel at the planning legs 
   const LegSpread none;
   CHECK(expected_use_profile(none, p, cost, d).breakpoints().size() == p.breakpoints().size());
   CHECK(allotment_for_use(none, cost, d, 7.0) == 7.0);
+}
+
+TEST_CASE("the draws' expected wait: E[max(plan end, arrival)] exceeds the max of expectations") {
+  // Leg 1 is planned for 10 s while the robot drives leg 0, whose expected
+  // travel is 10 s: the schedule's timeline has no wait. Leg 0 really takes
+  // 5 or 15 s, each half the time, and leg 1's plan never completes early,
+  // so the robot waits 5 s half the time: 2.5 s expected.
+  const auto profile = scheduling::PathProfile::piecewise({{0, 1}, {1, 0.5}});
+  scheduling::Schedule schedule;
+  schedule.scheduler = "pr1";
+  schedule.legs = {{10, 0, {}, 0, 10}, {10, 10, {}, 10, 10 + 10 * profile.per_cell_travel(1)}};
+  schedule.processor = {{scheduling::SliceKind::path, 1, 0, 10}};
+  schedule.predicted_completion = schedule.legs[1].end;
+  LegSpread spread;
+  spread.budgets = {0, 4};
+  spread.legs.assign(1, {{1e9, {0.5, 0.5}}, {1e9, {1.5, 1.5}}});
+  const std::optional<CompletionDraws> draws = completion_draws(schedule, &spread, 1, profile);
+  REQUIRE(draws);
+  REQUIRE(draws->waits.size() == 2);
+  CHECK(draws->waits[0] == 0);
+  CHECK(draws->waits[1] == doctest::Approx(2.5).epsilon(0.06));
+  // The legs' multipliers are the same at every budget: no spread, no wait.
+  spread.legs.assign(1, {{1e9, {1, 1}}});
+  CHECK(completion_draws(schedule, &spread, 1, profile)->waits[1] == 0);
+  // Plans that complete at once (no planning needed): the robot never waits
+  // for leg 1, although the schedule set 10 s aside for it.
+  spread.legs.assign(1, {{0, {0.5, 0.5}}, {0, {1.5, 1.5}}});
+  CHECK(completion_draws(schedule, &spread, 1, profile)->waits[1] == 0);
 }

@@ -101,12 +101,12 @@ void add_plan_command(CLI::App& app, Streams io) {
     resolve_profile(s);  // `profile: auto` (auto_profile.hpp)
     if (o->seed) s.seed = *o->seed;
     if (!o->scheduler.empty()) s.scheduler = o->scheduler;
-    const scheduling::Schedule schedule = plan_scenario(s);
+    const Prediction predicted = scenario_prediction(s, plan_scenario(s));
     if (o->json)
-      io.out << dump_checked(schedule_json(schedule, scenario_interval(s, schedule)), o->scenario)
+      io.out << dump_checked(schedule_json(predicted.schedule, predicted.interval), o->scenario)
              << '\n';
     else
-      print_plan(io.out, schedule, o->width);
+      print_plan(io.out, predicted.schedule, o->width);
   });
 }
 

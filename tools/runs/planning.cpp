@@ -100,12 +100,38 @@ const LegSpread* scenario_spread(const Scenario& s, scheduling::ProfileVariant v
   return file->spread ? &*file->spread : nullptr;
 }
 
-std::optional<std::array<double, 2>> scenario_interval(const Scenario& s,
-                                                       const scheduling::Schedule& schedule) {
-  return prediction_interval(
+namespace {
+
+// Where the prediction is the schedule's own timeline and a leg departs at
+// the later of the robot's arrival and its plan's end, planned while the
+// robot drives (pr1 and its closed loops). Greedy and plan-first wait for
+// planning alone; pr2's and pr3's up-front prediction is Sched-2's.
+bool departs_at_later_of_two(const scheduling::SchedulerTraits* t) {
+  return t != nullptr && !t->departs_after_arrival && !t->plans_everything_first &&
+         !t->needs_tour_profile;
+}
+
+}  // namespace
+
+Prediction scenario_prediction(const Scenario& s, scheduling::Schedule schedule) {
+  const std::optional<CompletionDraws> draws = completion_draws(
       schedule, scenario_spread(s), s.expansion_cost, scenario_profile(s),
       scenario_leg_profiles(s, schedule_distances(schedule)),
       plans_expected_use(scheduling::find_scheduler(s.scheduler)) && scenario_spread(s) != nullptr);
+  if (!draws) return {std::move(schedule), std::nullopt};
+  if (departs_at_later_of_two(scheduling::find_scheduler(s.scheduler))) {
+    // Each leg keeps its expected travel and waits as the draws expect.
+    double arrival = 0;
+    for (std::size_t i = 0; i < schedule.legs.size(); ++i) {
+      scheduling::LegPlan& leg = schedule.legs[i];
+      const double travel = leg.end - leg.begin;
+      leg.begin = arrival + draws->waits[i];
+      leg.end = leg.begin + travel;
+      arrival = leg.end;
+    }
+    schedule.predicted_completion = arrival;
+  }
+  return {std::move(schedule), draws->interval};
 }
 
 std::vector<double> schedule_distances(const scheduling::Schedule& schedule) {

@@ -53,11 +53,19 @@ const LegSpread* scenario_spread(const Scenario& s);
 // file has one (older files: the random-order one).
 const LegSpread* scenario_spread(const Scenario& s, scheduling::ProfileVariant variant);
 
-// The central 90% interval of the completion of `schedule`, the scenario's
-// scheduler's plan (prediction_interval.hpp with the scenario's spread and
-// profiles); nothing without a measured spread.
-std::optional<std::array<double, 2>> scenario_interval(const Scenario& s,
-                                                       const scheduling::Schedule& schedule);
+// What the scenario predicts for `schedule`, its scheduler's plan, when its
+// spread was measured (prediction_interval.hpp): the central 90% interval of
+// the completion and, where a leg departs at the later of the robot's
+// arrival and its plan's end (pr1 and its closed loops), the legs re-timed by
+// the waits the draws expect, which the scheduler's timeline leaves out
+// (E[max] > max of expectations), so that predicted_completion estimates the
+// mean completion. Each leg keeps its expected travel; the processor slices
+// are the schedule's. Without a spread: the schedule as it is, no interval.
+struct Prediction {
+  scheduling::Schedule schedule;
+  std::optional<std::array<double, 2>> interval;
+};
+Prediction scenario_prediction(const Scenario& s, scheduling::Schedule schedule);
 
 // The distances of a schedule's legs, in order.
 std::vector<double> schedule_distances(const scheduling::Schedule& schedule);

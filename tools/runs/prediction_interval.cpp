@@ -9,7 +9,7 @@
 
 namespace courier {
 
-std::optional<std::array<double, 2>> prediction_interval(
+std::optional<CompletionDraws> completion_draws(
     const scheduling::Schedule& schedule, const LegSpread* spread, double expansion_cost,
     const scheduling::PathProfile& profile, std::span<const scheduling::PathProfile> leg_profiles,
     bool expected_use) {
@@ -31,7 +31,7 @@ std::optional<std::array<double, 2>> prediction_interval(
   Rng rng(0x1b7e4a9d2c3f5e61ULL);
   std::vector<double> completion;
   completion.reserve(kIntervalDraws);
-  std::vector<double> slice_end(k), travel_of(k), allotment(k);
+  std::vector<double> slice_end(k), travel_of(k), allotment(k), wait_sum(k, 0.0);
   for (std::size_t i = 0; i < k; ++i) {
     const scheduling::LegPlan& leg = schedule.legs[i];
     allotment[i] = expected_use
@@ -67,11 +67,11 @@ std::optional<std::array<double, 2>> prediction_interval(
     }
     double arrival = 0;
     for (std::size_t i = 0; i < k; ++i) {
-      const scheduling::LegPlan& leg = schedule.legs[i];
       double ready = slice_end[i];
       if (on_arrival) ready = arrival + (slice_end[i] - planning_start);
       if (everything_first && i == 0) ready = slice_end[k - 1];
-      const double begin = std::max(i == 0 ? std::min(leg.begin, ready) : arrival, ready);
+      const double begin = std::max(arrival, ready);
+      wait_sum[i] += begin - arrival;
       arrival = begin + travel_of[i];
     }
     completion.push_back(arrival);
@@ -83,7 +83,9 @@ std::optional<std::array<double, 2>> prediction_interval(
     const std::size_t hi = std::min(lo + 1, completion.size() - 1);
     return completion[lo] + (at - static_cast<double>(lo)) * (completion[hi] - completion[lo]);
   };
-  return std::array<double, 2>{quantile(0.05), quantile(0.95)};
+  CompletionDraws draws{{quantile(0.05), quantile(0.95)}, {}};
+  for (const double w : wait_sum) draws.waits.push_back(w / kIntervalDraws);
+  return draws;
 }
 
 }  // namespace courier

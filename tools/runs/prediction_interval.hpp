@@ -1,4 +1,5 @@
-// The central 90% interval of a schedule's completion time.
+// The central 90% interval of a schedule's completion time, and the waits
+// the schedule's timeline leaves out.
 //
 // The schedule predicts each leg's expected travel; single legs spread
 // around it as calibration measured (tools/scenario/leg_spread.hpp). The
@@ -8,11 +9,19 @@
 // the robot has arrived and its planning has ended; greedy plans only on
 // arrival), and takes the 5% and 95% quantiles of the completions. The draws
 // come from a fixed seed, so the interval is the same bytes on every run.
+//
+// The draws also give each leg's expected wait: where a leg departs at the
+// later of two uncertain times (the robot's arrival and its plan's end),
+// E[max] exceeds the max of the expectations that the schedule's own
+// timeline uses (Jensen), so a schedule that plans each leg for exactly the
+// previous leg's expected travel predicts no wait, while the robot waits
+// whenever that leg comes in short.
 #pragma once
 
 #include <array>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "scheduling/path_profile.hpp"
 #include "scheduling/schedule.hpp"
@@ -22,6 +31,13 @@ namespace courier {
 
 inline constexpr int kIntervalDraws = 2000;
 
+struct CompletionDraws {
+  std::array<double, 2> interval;  // the central 90% of the draws' completions
+  // Per leg, the draws' mean wait before it: from the robot's arrival at the
+  // leg's start (time 0 for the first leg) to its departure.
+  std::vector<double> waits;
+};
+
 // `expansion_cost` converts deliberation seconds to expansions (the spread's
 // budgets); `profile` is the pooled one the spread was measured against, and
 // the schedule's unless `leg_profiles` gives each leg's (conditioned on its
@@ -30,7 +46,7 @@ inline constexpr int kIntervalDraws = 2000;
 // expected to use (a closed loop's, leg_spread.hpp), and a leg is planned
 // under allotment_for_use's allotment. Null spread or an empty schedule: no
 // interval.
-std::optional<std::array<double, 2>> prediction_interval(
+std::optional<CompletionDraws> completion_draws(
     const scheduling::Schedule& schedule, const LegSpread* spread, double expansion_cost,
     const scheduling::PathProfile& profile,
     std::span<const scheduling::PathProfile> leg_profiles = {}, bool expected_use = false);

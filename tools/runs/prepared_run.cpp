@@ -23,8 +23,11 @@ std::unique_ptr<PreparedRun> prepare_run(Scenario scenario) {
   run->scenario = std::move(scenario);
   const Scenario& s = run->scenario;
   run->world = build_world(s);
-  run->schedule = plan_legs(s, leg_distances(run->world.start, run->world.deliveries), &run->world);
-  run->interval = scenario_interval(s, run->schedule);
+  run->scheduled =
+      plan_legs(s, leg_distances(run->world.start, run->world.deliveries), &run->world);
+  Prediction predicted = scenario_prediction(s, run->scheduled);
+  run->schedule = std::move(predicted.schedule);
+  run->interval = predicted.interval;
   ExecutionConfig config;
   config.speed = s.speed;
   config.expansion_cost = s.expansion_cost;

@@ -363,12 +363,27 @@ void check_default_profile(Case& c, const scheduling::SchedulerTraits& scheduler
 void check_feasibility(const PreparedRun& run, const scheduling::PathProfile& profile,
                        const Findings& fail) {
   const std::vector<scheduling::PathProfile> per_leg =
-      scenario_leg_profiles(run.scenario, schedule_distances(run.schedule));
+      scenario_leg_profiles(run.scenario, schedule_distances(run.scheduled));
   const scheduling::PathProfile given =
       scenario_profile(run.scenario, scheduling::ProfileVariant::given_order);
-  const auto bad = per_leg.empty() ? scheduling::check_feasible(run.schedule, profile, given)
-                                   : scheduling::check_feasible(run.schedule, per_leg);
+  const auto bad = per_leg.empty() ? scheduling::check_feasible(run.scheduled, profile, given)
+                                   : scheduling::check_feasible(run.scheduled, per_leg);
   if (bad) fail("feasible", *bad);
+  // The prediction re-times the legs by expected waits and nothing else.
+  const scheduling::Schedule& predicted = run.schedule;
+  double arrival = 0;
+  for (std::size_t i = 0; i < predicted.legs.size(); ++i) {
+    const scheduling::LegPlan& a = predicted.legs[i];
+    const scheduling::LegPlan& b = run.scheduled.legs[i];
+    if (a.begin < arrival - 1e-9 * std::max(1.0, arrival) ||
+        !close(a.end - a.begin, b.end - b.begin) || a.deliberation != b.deliberation)
+      fail("feasible", fmt::format("predicted leg {} [{}, {}] against scheduled [{}, {}]", i + 1,
+                                   a.begin, a.end, b.begin, b.end));
+    arrival = a.end;
+  }
+  if (!predicted.legs.empty() && !close(predicted.predicted_completion, arrival))
+    fail("feasible", fmt::format("predicted completion {} is not the last leg's end {}",
+                                 predicted.predicted_completion, arrival));
 }
 
 // `tour`: the final tour is a permutation of the deliveries, the legs run

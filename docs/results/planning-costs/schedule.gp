@@ -27,17 +27,17 @@ $planning << EOD
 EOD
 $travel << EOD
 0 59.34679546793602 1 2
-59.34679546793602 132.80496405456984 2 2
-132.80496405456984 164.480261809076 3 2
-164.480261809076 245.87985402669725 4 2
-245.87985402669725 325.2940903365716 5 2
-325.2940903365716 345.5912930253515 6 2
-345.5912930253515 471.36769416419986 7 2
-471.36769416419986 540.1724206184706 8 2
-540.1724206184706 646.4623370738354 9 2
-646.4623370738354 682.707341875228 10 2
-682.707341875228 776.596768077467 11 2
-776.596768077467 876.6795085160924 12 2
+61.55157294528181 135.00974153191564 2 2
+135.36486350538325 167.04016125988943 3 2
+169.95571086903666 251.3553030866579 4 2
+251.83573692617685 331.24997323605123 5 2
+331.24997323605123 351.5471759248311 6 2
+354.7657113582279 480.5421124970763 7 2
+481.0464334084724 549.8511598627431 8 2
+550.5105862882218 656.8005027435867 9 2
+656.81930938975 693.0643141911426 10 2
+693.4232955871339 787.3127217893729 11 2
+788.9328711896559 889.0156116282812 12 2
 EOD
 $along << EOD
 49.5 73.5 2 1
@@ -61,13 +61,13 @@ $fallback << EOD
 654.4416573348237 752.985890257555 0 1
 799.985890257555 858.2165733482598 0 1
 EOD
-set title 'pr1, trial 0 (seed 1): predicted 876.7 s, simulated 858.2 s'
+set title 'pr1, trial 0 (seed 1): predicted 889.0 s, simulated 858.2 s'
 set xlabel 'time (s)'
 set ytics ('robot (simulated)' 1, 'robot (planned)' 2, 'processor (used)' 3, 'processor (planned)' 4)
 set yrange [0.4:4.6]
 set grid x
 set key outside bottom center horizontal maxrows 2
 set bmargin 7
-plot $planning using (($1+$2)/2):4:1:2:($4-0.3):($4+0.3) with boxxyerror lc rgb '#1f77b4' fs solid 1.0 border lc rgb 'white' title 'path planning', $travel using (($1+$2)/2):4:1:2:($4-0.3):($4+0.3) with boxxyerror lc rgb '#2ca02c' fs solid 1.0 border lc rgb 'white' title 'travel (planned)', $along using (($1+$2)/2):4:1:2:($4-0.3):($4+0.3) with boxxyerror lc rgb '#ff7f0e' fs solid 1.0 border lc rgb 'white' title 'simulated: along the plan', $fallback using (($1+$2)/2):4:1:2:($4-0.3):($4+0.3) with boxxyerror lc rgb '#8c3b00' fs solid 1.0 border lc rgb 'white' title 'simulated: fallback', $planning using (($1+$2)/2):4:($3 > 0 && $2 - $1 > 19.481766855913165 ? sprintf('%d', $3) : '') with labels tc rgb 'white' font ',9' notitle, $travel using (($1+$2)/2):4:($3 > 0 && $2 - $1 > 19.481766855913165 ? sprintf('%d', $3) : '') with labels tc rgb 'white' font ',9' notitle, $along using (($1+$2)/2):4:($3 > 0 && $2 - $1 > 19.481766855913165 ? sprintf('%d', $3) : '') with labels tc rgb 'white' font ',9' notitle, $fallback using (($1+$2)/2):4:($3 > 0 && $2 - $1 > 19.481766855913165 ? sprintf('%d', $3) : '') with labels tc rgb 'white' font ',9' notitle
+plot $planning using (($1+$2)/2):4:1:2:($4-0.3):($4+0.3) with boxxyerror lc rgb '#1f77b4' fs solid 1.0 border lc rgb 'white' title 'path planning', $travel using (($1+$2)/2):4:1:2:($4-0.3):($4+0.3) with boxxyerror lc rgb '#2ca02c' fs solid 1.0 border lc rgb 'white' title 'travel (planned)', $along using (($1+$2)/2):4:1:2:($4-0.3):($4+0.3) with boxxyerror lc rgb '#ff7f0e' fs solid 1.0 border lc rgb 'white' title 'simulated: along the plan', $fallback using (($1+$2)/2):4:1:2:($4-0.3):($4+0.3) with boxxyerror lc rgb '#8c3b00' fs solid 1.0 border lc rgb 'white' title 'simulated: fallback', $planning using (($1+$2)/2):4:($3 > 0 && $2 - $1 > 19.75590248062847 ? sprintf('%d', $3) : '') with labels tc rgb 'white' font ',9' notitle, $travel using (($1+$2)/2):4:($3 > 0 && $2 - $1 > 19.75590248062847 ? sprintf('%d', $3) : '') with labels tc rgb 'white' font ',9' notitle, $along using (($1+$2)/2):4:($3 > 0 && $2 - $1 > 19.75590248062847 ? sprintf('%d', $3) : '') with labels tc rgb 'white' font ',9' notitle, $fallback using (($1+$2)/2):4:($3 > 0 && $2 - $1 > 19.75590248062847 ? sprintf('%d', $3) : '') with labels tc rgb 'white' font ',9' notitle
 
 unset output

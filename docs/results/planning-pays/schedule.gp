@@ -27,18 +27,18 @@ $planning << EOD
 176.85 238.64999999999998 12 3
 EOD
 $travel << EOD
-8.437873946728295 36.187873946728295 1 2
-36.187873946728295 82.67451319965461 2 2
-82.67451319965461 107.79585324411028 3 2
-107.79585324411028 155.92724478387527 4 2
-155.92724478387527 202.8846999446216 5 2
-202.8846999446216 219.6322599742587 6 2
-219.6322599742587 298.8546894922994 7 2
-298.8546894922994 343.32595349256525 8 2
-343.32595349256525 410.0949566606705 9 2
-410.0949566606705 439.14668314075755 10 2
-439.14668314075755 498.1259692725838 11 2
-498.1259692725838 566.0077891601575 12 2
+5.36134216696932 33.11134216696932 1 2
+34.67588828058171 81.16252753350803 2 2
+81.16252753350803 106.28386757796369 3 2
+106.28386757796369 154.41525911772868 4 2
+154.41525911772868 201.372714278475 5 2
+201.372714278475 218.1202743081121 6 2
+218.1202743081121 297.34270382615284 7 2
+297.34270382615284 341.81396782641866 8 2
+341.81396782641866 408.5829709945239 9 2
+408.5829709945239 437.63469747461096 10 2
+437.63469747461096 496.6139836064372 11 2
+496.6139836064372 564.4958034940109 12 2
 EOD
 $along << EOD
 3 22 1 1
@@ -54,13 +54,13 @@ $along << EOD
 382.7 443.7 11 1
 443.7 506.7 12 1
 EOD
-set title 'pr1, trial 0 (seed 1): predicted 566.0 s, simulated 506.7 s'
+set title 'pr1, trial 0 (seed 1): predicted 564.5 s, simulated 506.7 s'
 set xlabel 'time (s)'
 set ytics ('robot (simulated)' 1, 'robot (planned)' 2, 'processor (used)' 3, 'processor (planned)' 4)
 set yrange [0.4:4.6]
 set grid x
 set key outside bottom center horizontal maxrows 2
 set bmargin 7
-plot $planning using (($1+$2)/2):4:1:2:($4-0.3):($4+0.3) with boxxyerror lc rgb '#1f77b4' fs solid 1.0 border lc rgb 'white' title 'path planning', $travel using (($1+$2)/2):4:1:2:($4-0.3):($4+0.3) with boxxyerror lc rgb '#2ca02c' fs solid 1.0 border lc rgb 'white' title 'travel (planned)', $along using (($1+$2)/2):4:1:2:($4-0.3):($4+0.3) with boxxyerror lc rgb '#ff7f0e' fs solid 1.0 border lc rgb 'white' title 'simulated: along the plan', $planning using (($1+$2)/2):4:($3 > 0 && $2 - $1 > 12.577950870225722 ? sprintf('%d', $3) : '') with labels tc rgb 'white' font ',9' notitle, $travel using (($1+$2)/2):4:($3 > 0 && $2 - $1 > 12.577950870225722 ? sprintf('%d', $3) : '') with labels tc rgb 'white' font ',9' notitle, $along using (($1+$2)/2):4:($3 > 0 && $2 - $1 > 12.577950870225722 ? sprintf('%d', $3) : '') with labels tc rgb 'white' font ',9' notitle
+plot $planning using (($1+$2)/2):4:1:2:($4-0.3):($4+0.3) with boxxyerror lc rgb '#1f77b4' fs solid 1.0 border lc rgb 'white' title 'path planning', $travel using (($1+$2)/2):4:1:2:($4-0.3):($4+0.3) with boxxyerror lc rgb '#2ca02c' fs solid 1.0 border lc rgb 'white' title 'travel (planned)', $along using (($1+$2)/2):4:1:2:($4-0.3):($4+0.3) with boxxyerror lc rgb '#ff7f0e' fs solid 1.0 border lc rgb 'white' title 'simulated: along the plan', $planning using (($1+$2)/2):4:($3 > 0 && $2 - $1 > 12.5443511887558 ? sprintf('%d', $3) : '') with labels tc rgb 'white' font ',9' notitle, $travel using (($1+$2)/2):4:($3 > 0 && $2 - $1 > 12.5443511887558 ? sprintf('%d', $3) : '') with labels tc rgb 'white' font ',9' notitle, $along using (($1+$2)/2):4:($3 > 0 && $2 - $1 > 12.5443511887558 ? sprintf('%d', $3) : '') with labels tc rgb 'white' font ',9' notitle
 
 unset output

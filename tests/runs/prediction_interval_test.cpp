@@ -190,3 +190,42 @@ TEST_CASE("the draws' expected wait: E[max(plan end, arrival)] exceeds the max o
   spread.legs.assign(1, {{0, {0.5, 0.5}}, {0, {1.5, 1.5}}});
   CHECK(completion_draws(schedule, &spread, 1, profile)->waits[1] == 0);
 }
+
+TEST_CASE("an expected improved tour is drawn as a real one: its length spread, its legs unequal") {
+  // Two expected legs of 10 cells, no planning, travel 1 s a cell: the
+  // schedule predicts 20 s. Legs travel exactly as expected (multiplier 1).
+  const auto profile = scheduling::PathProfile::piecewise({{0, 1}, {1, 0.5}});
+  scheduling::Schedule schedule;
+  schedule.scheduler = "pr2";
+  schedule.legs = {{10, 0, {}, 0, 10, true}, {10, 0, {}, 10, 20, true}};
+  schedule.predicted_completion = 20;
+  LegSpread spread;
+  spread.budgets = {0, 4};
+  spread.legs.assign(1, {{1e9, {1, 1}, 4}, {1e9, {1, 1}, 16}});
+  // The tour model's residual uniform on [0.8, 1.2] (two quantiles): the
+  // completion is 20 x it, so the central 90% is [16.4, 23.6].
+  const std::vector<double> residuals{0.8, 1.2};
+  const auto draws = completion_draws(schedule, &spread, 1, profile, {}, false, residuals);
+  REQUIRE(draws);
+  CHECK(draws->interval[0] == doctest::Approx(16.4).epsilon(0.01));
+  CHECK(draws->interval[1] == doctest::Approx(23.6).epsilon(0.01));
+  // Without a residual the drawn legs (4 and 16 cells, in any mix) are
+  // scaled to add up to the expected tour: every draw takes 20 s.
+  const auto fixed = completion_draws(schedule, &spread, 1, profile);
+  REQUIRE(fixed);
+  CHECK(fixed->interval[0] == doctest::Approx(20));
+  CHECK(fixed->interval[1] == doctest::Approx(20));
+  // Unequal legs matter once travel depends on length: multipliers of 2 on
+  // the short leg's kind and 1 on the long one's widen the interval.
+  spread.legs.assign(1, {{1e9, {2, 2}, 4}, {1e9, {1, 1}, 16}});
+  const auto unequal = completion_draws(schedule, &spread, 1, profile);
+  REQUIRE(unequal);
+  CHECK(unequal->interval[1] - unequal->interval[0] > 5);
+  // Legs known in advance (pr1's) are neither resized nor scaled by the
+  // tour model's residual.
+  for (auto& leg : schedule.legs) leg.expected = false;
+  schedule.scheduler = "pr1";
+  const auto given = completion_draws(schedule, &spread, 1, profile, {}, false, residuals);
+  REQUIRE(given);
+  CHECK(given->interval == completion_draws(schedule, &spread, 1, profile)->interval);
+}

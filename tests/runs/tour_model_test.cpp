@@ -12,7 +12,9 @@
 #include "planners/spanning_tree.hpp"
 #include "planners/two_opt.hpp"
 #include "scheduling/scheduler.hpp"
+#include "sim/input_error.hpp"
 #include "tools/runs/planning.hpp"
+#include "tools/runs/prepared_run.hpp"
 #include "tools/scenario/default_profile.hpp"
 #include "tools/scenario/scenario.hpp"
 
@@ -117,4 +119,62 @@ TEST_CASE("a profile file without spanning_tree_ratio falls back to kappa(n) sqr
   const auto unknown = conditional.tour_for(7, 0.2);
   REQUIRE(unknown);
   CHECK(unknown->optimal_length() == doctest::Approx(0.8 * std::sqrt(7.0 * 50 * 20)));
+}
+
+TEST_CASE("the tour model's residuals cover 2-opt's result around D* as often as they say") {
+  // The built-in calibration's quantiles of (2-opt's local optimum) / D*
+  // for 13 locations, against 2-opt on worlds it never saw.
+  const std::vector<double> q = default_profile_file().tour_residuals(13);
+  REQUIRE(q.size() == 21);
+  int inside = 0;
+  const int worlds = 200;
+  for (int seed = 1001; seed < 1001 + worlds; ++seed) {
+    Scenario s = parse_scenario(standard("pr2", seed), "t.yaml");
+    const World w = build_world(s);
+    const auto tour = scenario_tour_profile(s, w.deliveries.size(), &w);
+    REQUIRE(tour);
+    const double r = local_optimum(w) / tour->optimal_length();
+    inside += q[1] <= r && r <= q[19] ? 1 : 0;  // its 5% and 95% quantiles
+  }
+  const double coverage = static_cast<double>(inside) / worlds;
+  MESSAGE("2-opt within the residuals' central 90%: ", coverage);
+  CHECK(coverage > 0.84);
+  CHECK(coverage < 0.96);
+}
+
+TEST_CASE("profile files read the residual quantiles, and refuse unordered ones naming the line") {
+  const std::string head =
+      "profile: {breakpoints: [[0, 3], [1, 1]]}\n"
+      "tour_model:\n  kappa: [[4, 0.7], [10, 0.9]]\n  lambda: [[4, 1.0], [10, 0.5]]\n"
+      "  spanning_tree_ratio: [[4, 1.1], [10, 1.2]]\n";
+  const ProfileFile file =
+      parse_profile_file(head + "  spanning_tree_residuals: [[4, 0.9, 1.0, 1.2]]\n", "p.yaml");
+  CHECK(file.tour_residuals(4) == std::vector<double>{0.9, 1.0, 1.2});
+  CHECK(file.tour_residuals(5).empty());
+  std::string error;
+  try {
+    parse_profile_file(head + "  spanning_tree_residuals:\n    - [4, 0.9, 1.2, 1.0]\n", "p.yaml");
+  } catch (const InputError& e) {
+    error = e.what();
+  }
+  CHECK(error.find("p.yaml:7") != std::string::npos);
+  CHECK(error.find("increasing") != std::string::npos);
+}
+
+TEST_CASE("pr2's up-front 90% interval covers about 90% of simulated standard worlds") {
+  // It resamples the tour model's residual and unequal legs; with equal legs
+  // of the predicted tour alone it covered under 80% here.
+  int covered = 0;
+  const int worlds = 200;
+  for (int seed = 1; seed <= worlds; ++seed) {
+    const auto run = prepare_run(parse_scenario(standard("pr2", seed), "t.yaml"));
+    REQUIRE(run->interval);
+    run->execution->run();
+    const double simulated = run->execution->simulated_completion();
+    covered += (*run->interval)[0] <= simulated && simulated <= (*run->interval)[1] ? 1 : 0;
+  }
+  const double coverage = static_cast<double>(covered) / worlds;
+  MESSAGE("pr2's interval covers ", coverage);
+  CHECK(coverage > 0.82);
+  CHECK(coverage < 0.96);
 }

@@ -14,7 +14,7 @@ namespace courier {
 namespace {
 
 // Bumped whenever calibration computes something different for the same inputs.
-constexpr const char* kCalibrationVersion = "courier calibration 7";
+constexpr const char* kCalibrationVersion = "courier calibration 8";
 
 // One warning per mismatch between a profile file's domain and the scenario.
 void warn_outside_domain(const Scenario& s) {

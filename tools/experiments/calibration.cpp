@@ -274,6 +274,7 @@ LegSpread leg_spread(const PathCalibration& c) {
       const std::size_t i = m[k * m.size() / n];
       LegSpread::Leg leg;
       leg.complete = c.leg_complete[i];
+      leg.distance = c.leg_distance[i];
       for (std::size_t j = 0; j < c.expansions_per_cell.size(); ++j)
         leg.travel.push_back(c.leg_travel[i][j] / (c.leg_distance[i] * c.travel_per_cell[j].value));
       spread.legs[cls].push_back(std::move(leg));
@@ -472,6 +473,18 @@ std::vector<TourCalibrationRow> reduce_tour_units(const TourCalibrationOptions& 
     row.two_opt_ratio = ratio_of_means(local, optimal);
     row.exchanges = mean_exchanges;
     row.fraction = std::move(fraction);
+    std::vector<double> residual;
+    for (std::size_t i = 0; i < local.size(); ++i)
+      if (tree[i] > 0) residual.push_back(local[i] / (row.limit_tree.value * tree[i]));
+    std::sort(residual.begin(), residual.end());
+    for (std::size_t q = 0; !residual.empty() && q < kResidualQuantiles; ++q) {
+      const double at = static_cast<double>(q) / static_cast<double>(kResidualQuantiles - 1) *
+                        static_cast<double>(residual.size() - 1);
+      const auto lo = static_cast<std::size_t>(at);
+      const std::size_t hi = std::min(lo + 1, residual.size() - 1);
+      row.tree_residuals.push_back(residual[lo] +
+                                   (at - static_cast<double>(lo)) * (residual[hi] - residual[lo]));
+    }
     rows.push_back(std::move(row));
   }
   return rows;

@@ -163,7 +163,12 @@ struct TourCalibrationRow {
   Estimate two_opt_ratio;        // local optimum / optimum (ratio of means)
   Estimate exchanges;            // to the local optimum
   std::vector<double> fraction;  // pooled F(k), k = 0, 1, ... (the fitted points)
+  // The spread of the conditional model: each trial's local optimum over
+  // limit_tree x its spanning tree, at its kResidualQuantiles quantiles
+  // (0%, 5%, ..., 100%).
+  std::vector<double> tree_residuals;
 };
+inline constexpr std::size_t kResidualQuantiles = 21;
 
 std::size_t tour_units(const TourCalibrationOptions& options);
 std::string measure_tour_unit(const TourCalibrationOptions& options, std::size_t unit);

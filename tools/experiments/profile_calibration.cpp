@@ -182,6 +182,14 @@ std::string profile_file_text(const CalibrationSetup& setup, const CalibrationRe
     << "  spanning_tree_ratio:\n";
   for (const auto& t : r.tour)
     y << fmt::format("    - [{}, {}]\n", t.locations, t.limit_tree.value);
+  y << "  # Its spread: each trial's 2-opt local optimum over that, per n, at the\n"
+    << "  # quantiles 0%, 5%, ..., 100% (prediction intervals resample it).\n"
+    << "  spanning_tree_residuals:\n";
+  for (const auto& t : r.tour) {
+    std::vector<double> row{static_cast<double>(t.locations)};
+    row.insert(row.end(), t.tree_residuals.begin(), t.tree_residuals.end());
+    y << "    - " << list(row) << "\n";
+  }
   auto write_spread = [&y](const char* key, const LegSpread& spread) {
     y << key << ":\n"
       << "  class_bounds: " << list(spread.class_bounds) << "\n"
@@ -194,11 +202,17 @@ std::string profile_file_text(const CalibrationSetup& setup, const CalibrationRe
         y << (k == 0 ? "    - - " : "      - ") << list(row) << "\n";
       }
     }
+    y << "  distances:\n";
+    for (const auto& cls : spread.legs) {
+      std::vector<double> d;
+      for (const LegSpread::Leg& leg : cls) d.push_back(leg.distance);
+      y << "    - " << list(d) << "\n";
+    }
   };
   y << "# Single legs around the profile (random order), for prediction intervals:\n"
     << "# per class of d (upper bounds), a sample of measured legs, each\n"
     << "# [expansions per cell of its complete plan, its travel over the profile's\n"
-    << "# at each budget (expansions per cell)].\n";
+    << "# at each budget (expansions per cell)]; distances: each leg's d.\n";
   write_spread("spread", leg_spread(c));
   y << "# The same for the legs in 2-opt's improved order, around improved_profile.\n";
   write_spread("improved_spread", leg_spread(r.improved));

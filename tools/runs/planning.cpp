@@ -111,13 +111,29 @@ bool departs_at_later_of_two(const scheduling::SchedulerTraits* t) {
          !t->needs_tour_profile;
 }
 
+// The spread of the tour model's D* for an expected improved tour of
+// `locations` locations: the residual quantiles of the file whose tour model
+// scenario_tour_profile uses. None for an inline tour profile or an abstract
+// scenario (whose D* is not conditioned on where the locations are).
+std::vector<double> tour_residuals(const Scenario& s, int locations) {
+  if (s.tour_profile || s.abstract()) return {};
+  for (const auto& file : {s.tour_file, s.profile_file})
+    if (file && !file->kappa.empty()) return file->tour_residuals(locations);
+  return default_profile_file().tour_residuals(locations);
+}
+
 }  // namespace
 
 Prediction scenario_prediction(const Scenario& s, scheduling::Schedule schedule) {
+  const auto expected = std::count_if(schedule.legs.begin(), schedule.legs.end(),
+                                      [](const scheduling::LegPlan& leg) { return leg.expected; });
+  const std::vector<double> residuals =
+      expected > 0 ? tour_residuals(s, static_cast<int>(expected) + 1) : std::vector<double>{};
   const std::optional<CompletionDraws> draws = completion_draws(
       schedule, scenario_spread(s), s.expansion_cost, scenario_profile(s),
       scenario_leg_profiles(s, schedule_distances(schedule)),
-      plans_expected_use(scheduling::find_scheduler(s.scheduler)) && scenario_spread(s) != nullptr);
+      plans_expected_use(scheduling::find_scheduler(s.scheduler)) && scenario_spread(s) != nullptr,
+      residuals);
   if (!draws) return {std::move(schedule), std::nullopt};
   if (departs_at_later_of_two(scheduling::find_scheduler(s.scheduler))) {
     // Each leg keeps its expected travel and waits as the draws expect.

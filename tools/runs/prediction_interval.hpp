@@ -44,11 +44,16 @@ struct CompletionDraws {
 // length). A leg whose plan completes early travels as planned to
 // completion. `expected_use`: the schedule's deliberation is what each leg is
 // expected to use (a closed loop's, leg_spread.hpp), and a leg is planned
-// under allotment_for_use's allotment. Null spread or an empty schedule: no
-// interval.
+// under allotment_for_use's allotment. The legs of an expected improved tour
+// (pr2, pr3: equal legs adding up to the tour model's prediction) are drawn
+// as a real tour's: measured legs of unequal lengths (where the spread knows
+// its legs' d), scaled to add up to that prediction times a residual of the
+// tour model drawn from `tour_residuals` (its quantiles; empty: none). Null
+// spread or an empty schedule: no interval.
 std::optional<CompletionDraws> completion_draws(
     const scheduling::Schedule& schedule, const LegSpread* spread, double expansion_cost,
     const scheduling::PathProfile& profile,
-    std::span<const scheduling::PathProfile> leg_profiles = {}, bool expected_use = false);
+    std::span<const scheduling::PathProfile> leg_profiles = {}, bool expected_use = false,
+    std::span<const double> tour_residuals = {});
 
 }  // namespace courier

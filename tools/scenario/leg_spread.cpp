@@ -19,6 +19,23 @@ const LegSpread::Leg& LegSpread::draw(double d, double u) const {
   return sample[std::min(i, sample.size() - 1)];
 }
 
+bool LegSpread::has_distances() const {
+  if (legs.empty()) return false;
+  for (const std::vector<Leg>& sample : legs)
+    for (const Leg& leg : sample)
+      if (!(leg.distance > 0)) return false;
+  return true;
+}
+
+const LegSpread::Leg& LegSpread::draw_any(double u) const {
+  const double at = u * static_cast<double>(legs.size());
+  const std::size_t c = std::min(static_cast<std::size_t>(at), legs.size() - 1);
+  const std::vector<Leg>& sample = legs[c];
+  const auto i =
+      static_cast<std::size_t>((at - static_cast<double>(c)) * static_cast<double>(sample.size()));
+  return sample[std::min(i, sample.size() - 1)];
+}
+
 double LegSpread::travel_at(const Leg& leg, double e) const {
   if (budgets.size() == 1 || e <= budgets.front()) return leg.travel.front();
   if (e >= budgets.back()) return leg.travel.back();

@@ -8,8 +8,10 @@
 // the data: tertiles), `legs` keeps a sample of measured legs, each with the
 // expansions per cell its complete plan took and, at each calibration budget
 // e (expansions per cell), its travel over the pooled expected travel for its
-// d. Resampling whole legs keeps the two together. Stored in profile files as
-// `spread` (tools/scenario/profile_yaml.hpp).
+// d. Resampling whole legs keeps the two together. Each leg also keeps its d,
+// so that the legs of a tour not yet known (pr2's and pr3's expected improved
+// tour) can be drawn with the unequal lengths real tours have. Stored in
+// profile files as `spread` (tools/scenario/profile_yaml.hpp).
 #pragma once
 
 #include <cstddef>
@@ -26,12 +28,18 @@ struct LegSpread {
   struct Leg {
     double complete = 0;         // expansions per cell of its complete plan
     std::vector<double> travel;  // per budget: travel / (d * pooled travel per cell)
+    double distance = 0;         // its d, cells (0: a file from before distances were kept)
   };
   std::vector<double> class_bounds;    // increasing upper bounds of d; the last class is open
   std::vector<double> budgets;         // expansions per cell, increasing
   std::vector<std::vector<Leg>> legs;  // [class] sampled legs
 
   bool empty() const { return budgets.empty() || legs.empty(); }
+  // Every sampled leg knows its d.
+  bool has_distances() const;
+  // A measured leg of any class, for a uniform draw u in [0, 1): the classes
+  // are tertiles of d, so each is drawn a third of the time.
+  const Leg& draw_any(double u) const;
   std::size_t class_of(double d) const;
   // A measured leg of d's class, for a uniform draw u in [0, 1).
   const Leg& draw(double d, double u) const;

@@ -20,9 +20,10 @@ auto located(const YamlReader& node, F&& make) {
 }
 
 // `spread` (leg_spread.hpp): class_bounds, budgets, legs[class] of
-// [complete, travel at each budget].
+// [complete, travel at each budget], and (optional) distances[class], each
+// leg's d.
 LegSpread read_leg_spread(const YamlReader& node) {
-  node.allow_only({"class_bounds", "budgets", "legs"});
+  node.allow_only({"class_bounds", "budgets", "legs", "distances"});
   auto numbers = [](const YamlReader& list) {
     list.expect_sequence();
     std::vector<double> v;
@@ -49,6 +50,21 @@ LegSpread read_leg_spread(const YamlReader& node) {
       legs.push_back({row.front(), {row.begin() + 1, row.end()}});
     }
     spread.legs.push_back(std::move(legs));
+  }
+  if (!node.has("distances")) return spread;
+  const YamlReader distances = node["distances"];
+  distances.expect_sequence();
+  if (distances.size() != spread.legs.size())
+    distances.fail("expected one list of distances per class of d (as legs)");
+  for (std::size_t c = 0; c < distances.size(); ++c) {
+    const std::vector<double> d = numbers(distances.at(c));
+    if (d.size() != spread.legs[c].size())
+      distances.at(c).fail("expected one distance per leg of the class (" +
+                           std::to_string(spread.legs[c].size()) + ")");
+    for (std::size_t k = 0; k < d.size(); ++k) {
+      if (!(d[k] > 0)) distances.at(c).at(k).fail("expected a distance > 0");
+      spread.legs[c][k].distance = d[k];
+    }
   }
   return spread;
 }
@@ -140,6 +156,7 @@ ProfileFile parse_profile_file(const std::string& text, const std::string& name)
                    {},
                    {},
                    {},
+                   {},
                    std::nullopt,
                    std::nullopt,
                    std::nullopt,
@@ -150,7 +167,24 @@ ProfileFile parse_profile_file(const std::string& text, const std::string& name)
                    name};
   if (root.has("tour_model")) {
     const YamlReader model = root["tour_model"];
-    model.allow_only({"kappa", "lambda", "spanning_tree_ratio"});
+    model.allow_only({"kappa", "lambda", "spanning_tree_ratio", "spanning_tree_residuals"});
+    if (model.has("spanning_tree_residuals")) {
+      const YamlReader table = model["spanning_tree_residuals"];
+      table.expect_sequence();
+      for (std::size_t i = 0; i < table.size(); ++i) {
+        const YamlReader row = table.at(i);
+        row.expect_sequence();
+        if (row.size() < 3) row.fail("expected [n, quantiles of the residual (at least two)]");
+        const int n = static_cast<int>(row.at(0).as_int(1, 1000000));
+        std::vector<double> q;
+        for (std::size_t j = 1; j < row.size(); ++j) {
+          q.push_back(row.at(j).as_double(1e-6, 1e6));
+          if (q.size() > 1 && q.back() < q[q.size() - 2])
+            row.at(j).fail("expected quantiles in increasing order");
+        }
+        file.tree_residuals.emplace_back(n, std::move(q));
+      }
+    }
     for (const char* key : {"kappa", "lambda", "spanning_tree_ratio"}) {
       if (!model.has(key) && std::string(key) == "spanning_tree_ratio") continue;  // optional
       const YamlReader table = model[key];
@@ -275,6 +309,12 @@ std::optional<scheduling::TourProfile> ProfileFile::tour_for(int locations, doub
     lengths.push_back({static_cast<std::size_t>(n), optimal(n)});
   return scheduling::TourProfile(optimal(locations), lambda, exchange_cost)
       .with_optimal_lengths(std::move(lengths));
+}
+
+std::vector<double> ProfileFile::tour_residuals(int locations) const {
+  for (const auto& [n, quantiles] : tree_residuals)
+    if (n == locations) return quantiles;
+  return {};
 }
 
 ProfileFile load_profile_file(const std::string& path) {

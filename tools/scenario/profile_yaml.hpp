@@ -54,6 +54,10 @@ struct ProfileFile {
   // spanning tree, for a tour whose locations are known (empty in files
   // calibrated before it was measured).
   std::vector<std::pair<int, double>> tree_ratio;
+  // `spanning_tree_residuals`: per n, the quantiles 0%, 5%, ..., 100% of
+  // 2-opt's local optimum over that D*, as calibration measured it (empty in
+  // older files).
+  std::vector<std::pair<int, std::vector<double>>> tree_residuals;
   // From `calibration.paper_form`: the paper's one-slope fit to the same
   // measurements, kept to compare against.
   std::optional<scheduling::PathProfile> paper_form;
@@ -84,6 +88,9 @@ struct ProfileFile {
   // Null when it has no tour model or does not cover n.
   std::optional<scheduling::TourProfile> tour_for(int locations, double exchange_cost,
                                                   const TourKnowledge& known = {}) const;
+  // The spread of tour_for's conditional D* for `locations` locations: its
+  // residual quantiles; empty when the file has none for that n.
+  std::vector<double> tour_residuals(int locations) const;
   // Its path profile (the improved-order one when asked and present)
   // rescaled to another expansion cost and speed: deliberation per cell
   // scales with the cost of an expansion, travel per cell with 1/v.

@@ -76,7 +76,11 @@ std::optional<CompletionDraws> completion_draws(
           picked[i] != nullptr ? measured.distance * expected_total / drawn_total : leg.distance;
       if (leg.expected) d *= tour_scale;
       const double need = measured.complete * expansion_cost * d;
-      const double allotted = leg.until_complete ? need : allotment[i];
+      // A leg of the expected tour keeps its planning per cell: Sched-1 on a
+      // per-cell profile gives the real legs about the same (a breakpoint).
+      const double allotted = leg.until_complete                 ? need
+                              : leg.expected && leg.distance > 0 ? allotment[i] * d / leg.distance
+                                                                 : allotment[i];
       const double used = std::min(allotted, need);
       const double per_cell = d > 0 ? allotted / expansion_cost / d : 0;
       const double e = used >= need ? fully_planned : per_cell;

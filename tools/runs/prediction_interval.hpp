@@ -48,7 +48,8 @@ struct CompletionDraws {
 // (pr2, pr3: equal legs adding up to the tour model's prediction) are drawn
 // as a real tour's: measured legs of unequal lengths (where the spread knows
 // its legs' d), scaled to add up to that prediction times a residual of the
-// tour model drawn from `tour_residuals` (its quantiles; empty: none). Null
+// tour model drawn from `tour_residuals` (its quantiles; empty: none), each
+// planned for the expected leg's deliberation per cell. Null
 // spread or an empty schedule: no interval.
 std::optional<CompletionDraws> completion_draws(
     const scheduling::Schedule& schedule, const LegSpread* spread, double expansion_cost,

@@ -77,10 +77,12 @@ void resolve_profile(Scenario& s, const FileCache& cache) {
       s, auto_legs(world.grid.width(), world.grid.height()), kAutoTourTrials);
   const std::string key = auto_profile_key(setup);
   std::optional<std::string> text = cache.get(key);
-  // An entry that does not parse (written by another version) is rebuilt.
+  // An entry that does not parse (written by another version) is rebuilt;
+  // one that does is used as parsed (parsing is most of a cached run).
+  std::optional<ProfileFile> cached;
   if (text) {
     try {
-      (void)parse_profile_file(*text, cache.entry_path(key).string());
+      cached = parse_profile_file(*text, cache.entry_path(key).string());
     } catch (const InputError&) {
       text.reset();
     }
@@ -106,7 +108,7 @@ void resolve_profile(Scenario& s, const FileCache& cache) {
     cache.put(key, *text);
   }
   s.profile_file = std::make_shared<const ProfileFile>(
-      parse_profile_file(*text, cache.entry_path(key).string()));
+      cached ? std::move(*cached) : parse_profile_file(*text, cache.entry_path(key).string()));
   s.auto_profile = true;
 }
 

@@ -17,6 +17,7 @@
 #include "sim/rng.hpp"
 #include "sim/world_generator.hpp"
 #include "tools/experiments/batch.hpp"
+#include "tools/scenario/quantile.hpp"
 
 namespace courier {
 namespace {
@@ -477,14 +478,9 @@ std::vector<TourCalibrationRow> reduce_tour_units(const TourCalibrationOptions& 
     for (std::size_t i = 0; i < local.size(); ++i)
       if (tree[i] > 0) residual.push_back(local[i] / (row.limit_tree.value * tree[i]));
     std::sort(residual.begin(), residual.end());
-    for (std::size_t q = 0; !residual.empty() && q < kResidualQuantiles; ++q) {
-      const double at = static_cast<double>(q) / static_cast<double>(kResidualQuantiles - 1) *
-                        static_cast<double>(residual.size() - 1);
-      const auto lo = static_cast<std::size_t>(at);
-      const std::size_t hi = std::min(lo + 1, residual.size() - 1);
-      row.tree_residuals.push_back(residual[lo] +
-                                   (at - static_cast<double>(lo)) * (residual[hi] - residual[lo]));
-    }
+    for (std::size_t q = 0; !residual.empty() && q < kResidualQuantiles; ++q)
+      row.tree_residuals.push_back(at_quantile(
+          residual, static_cast<double>(q) / static_cast<double>(kResidualQuantiles - 1)));
     rows.push_back(std::move(row));
   }
   return rows;

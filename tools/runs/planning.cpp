@@ -129,13 +129,14 @@ Prediction scenario_prediction(const Scenario& s, scheduling::Schedule schedule)
                                       [](const scheduling::LegPlan& leg) { return leg.expected; });
   const std::vector<double> residuals =
       expected > 0 ? tour_residuals(s, static_cast<int>(expected) + 1) : std::vector<double>{};
-  const std::optional<CompletionDraws> draws = completion_draws(
-      schedule, scenario_spread(s), s.expansion_cost, scenario_profile(s),
-      scenario_leg_profiles(s, schedule_distances(schedule)),
-      plans_expected_use(scheduling::find_scheduler(s.scheduler)) && scenario_spread(s) != nullptr,
-      residuals);
+  const scheduling::SchedulerTraits* traits = scheduling::find_scheduler(s.scheduler);
+  const LegSpread* spread = scenario_spread(s);
+  const std::optional<CompletionDraws> draws =
+      completion_draws(schedule, spread, s.expansion_cost, scenario_profile(s),
+                       scenario_leg_profiles(s, schedule_distances(schedule)),
+                       plans_expected_use(traits) && spread != nullptr, residuals);
   if (!draws) return {std::move(schedule), std::nullopt};
-  if (departs_at_later_of_two(scheduling::find_scheduler(s.scheduler))) {
+  if (departs_at_later_of_two(traits)) {
     // Each leg keeps its expected travel and waits as the draws expect.
     double arrival = 0;
     for (std::size_t i = 0; i < schedule.legs.size(); ++i) {

@@ -6,18 +6,11 @@
 
 #include "scheduling/scheduler.hpp"
 #include "sim/rng.hpp"
+#include "tools/scenario/quantile.hpp"
 
 namespace courier {
 
 namespace {
-
-// The value at quantile q of `sorted`, linearly between neighbours.
-double at_quantile(std::span<const double> sorted, double q) {
-  const double at = q * static_cast<double>(sorted.size() - 1);
-  const auto lo = std::min(static_cast<std::size_t>(at), sorted.size() - 1);
-  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (at - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
-}
 
 struct LegOutcome {
   double used = 0;    // seconds of planning (work-conserving: until complete)

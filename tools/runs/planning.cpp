@@ -296,17 +296,17 @@ Replanner replanner_for(const Scenario& s) {
 
 namespace {
 
-// A rescheduler planning legs by their expected use, whose decisions give the
-// legs not begun yet the allotment under which they are expected to use what
-// Sched-1 set aside (allotment_for_use): each runs until its path is complete
-// or that allotment ends, as its profile assumed. The search under way keeps
-// its allotment unless `first` and it has not begun.
 // A leg length in the spread's class k (its classes are by upper bound).
 double distance_in_class(const LegSpread& spread, std::size_t k) {
   const std::vector<double>& bounds = spread.class_bounds;
   return k < bounds.size() ? bounds[k] : bounds.empty() ? 1.0 : 2 * bounds.back();
 }
 
+// A rescheduler planning legs by their expected use, whose decisions give the
+// legs not begun yet the allotment under which they are expected to use what
+// Sched-1 set aside (allotment_for_use): each runs until its path is complete
+// or that allotment ends, as its profile assumed. The search under way keeps
+// its allotment unless `first` and it has not begun.
 Rescheduler in_allotments(Rescheduler solve, std::shared_ptr<const LegSpread> spread,
                           double expansion_cost, bool first) {
   // Each class's complete costs, sorted once: asked for every open leg at

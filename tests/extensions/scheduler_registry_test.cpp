@@ -20,7 +20,8 @@ const PathProfile kPaper = PathProfile::paper(1.0, 3.0, 0.5, 1.0);
 const std::vector<double> kLegs{10, 4, 7};
 
 // Half of what the profile can use on every leg.
-Schedule half(const PathProfile& p, std::span<const double> legs, const std::optional<TourProfile>&) {
+Schedule half(const PathProfile& p, std::span<const double> legs,
+              const std::optional<TourProfile>&) {
   std::vector<double> delta;
   for (double d : legs) delta.push_back(p.max_useful_deliberation(d) / 2);
   return allotted_schedule(p, legs, delta, "ignored: the row's name wins");

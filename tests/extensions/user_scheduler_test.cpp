@@ -68,9 +68,8 @@ TEST_CASE("compare puts steepest beside pr1, paired against the baselines") {
   CHECK(r.out.find("steepest vs none") != std::string::npos);
   CHECK(r.out.find("pr1 vs none") != std::string::npos);
   // :paper works for it too (the paper's one-slope fit of the same calibration).
-  const auto paper =
-      run_courier({"compare", "--trials", "2", "--schedulers", "steepest,steepest:paper",
-                   "--no-progress"});
+  const auto paper = run_courier(
+      {"compare", "--trials", "2", "--schedulers", "steepest,steepest:paper", "--no-progress"});
   REQUIRE(paper.status == 0);
   CHECK(paper.out.find("steepest vs steepest:paper") != std::string::npos);
 }

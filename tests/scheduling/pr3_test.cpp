@@ -50,8 +50,8 @@ Instance random_instance(Draw& draw, int max_legs, bool slow) {
   std::vector<double> legs = testing::random_legs(draw, max_legs);
   double d_s = 0;
   for (double d : legs) d_s += d;
-  const double t0 = slow ? std::max(1e-3, unplanned(given, legs)) / draw.uniform(2, 30)
-                         : draw.decades(-2, 1);
+  const double t0 =
+      slow ? std::max(1e-3, unplanned(given, legs)) / draw.uniform(2, 30) : draw.decades(-2, 1);
   const double lambda = draw.uniform(slow ? 0.2 : 0.05, 0.8);
   TourProfile tour(d_s * draw.uniform(0.3, 1.0), lambda, t0);
   return {std::move(improved), std::move(given), std::move(legs), std::move(tour)};
@@ -154,9 +154,8 @@ struct Model {
     return {in.legs.begin(), in.legs.begin() + static_cast<long>(i)};
   }
   double length(std::uint64_t m) const {
-    return d_star +
-           std::exp(-in.tour.lambda_for(in.legs.size() - i + 1) * static_cast<double>(m)) *
-               (d_s - d_star);
+    return d_star + std::exp(-in.tour.lambda_for(in.legs.size() - i + 1) * static_cast<double>(m)) *
+                        (d_s - d_star);
   }
   double value(std::uint64_t m) const {
     return lp_prefix(in.given, prefix(), static_cast<double>(m) * in.tour.exchange_time()) +
@@ -171,7 +170,8 @@ double pr2_whole(const Instance& in) {
   if (!model.option) return INFINITY;
   double best = INFINITY;
   for (std::uint64_t m = 1;; ++m) {
-    const double v = static_cast<double>(m) * in.tour.exchange_time() + model.alpha * model.length(m);
+    const double v =
+        static_cast<double>(m) * in.tour.exchange_time() + model.alpha * model.length(m);
     best = std::min(best, v);
     if (v > best && static_cast<double>(m) * in.tour.exchange_time() > best) break;
   }
@@ -235,7 +235,8 @@ TEST_CASE("Pr-III's choice is the least of its model, every prefix and exchange 
   }
 }
 
-TEST_CASE("Pr-III is feasible and never worse in expectation than Pr-I or Pr-II (whole exchanges)") {
+TEST_CASE(
+    "Pr-III is feasible and never worse in expectation than Pr-I or Pr-II (whole exchanges)") {
   Draw draw(0x33);
   int strictly_better = 0, with_prefix = 0;
   for (int n = 0; n < instances(500); ++n) {
@@ -302,15 +303,15 @@ TEST_CASE("each suffix is priced with its own D*: a table D*(n), or sqrt(n_i / n
     REQUIRE(s.prefix < legs.size());
     const std::size_t n = legs.size() - s.prefix + 1;
     double rest = 0, expected = 0;
-    for (std::size_t i = s.prefix; i < legs.size(); ++i) rest += legs[i], expected += s.legs[i].distance;
+    for (std::size_t i = s.prefix; i < legs.size(); ++i)
+      rest += legs[i], expected += s.legs[i].distance;
     const double d_star = tour.optimal_lengths().empty()
                               ? 0.5 * d_s * std::sqrt(static_cast<double>(n) / 9)
                               : table[n - 3].length;
     const double m = std::round(s.tour_improvement / tour.exchange_time());
     CHECK(expected == doctest::Approx(d_star + std::exp(-0.29 * m) * (rest - d_star)));
   }
-  CHECK(detail::pr3_choice(p, p, legs, tabled).value <
-        detail::pr3_choice(p, p, legs, plain).value);
+  CHECK(detail::pr3_choice(p, p, legs, tabled).value < detail::pr3_choice(p, p, legs, plain).value);
 }
 
 TEST_CASE("a suffix of one leg is not improved, and lambda(k + 1) must be calibrated") {

@@ -147,9 +147,13 @@ TEST_CASE("D* of part of the tour: a calibrated table D*(n), else sqrt(n / whole
         "no optimal_length for n = 3: calibrated for 4..16");
   CHECK(table.lambda_for(3) == 0.3);  // lambda itself has no range
   CHECK(mentions(message_of([&] { plain.with_optimal_lengths({}); }), "optimal_length"));
-  CHECK(mentions(message_of([&] { plain.with_optimal_lengths({{4, 1.0}, {4, 2.0}}); }),
+  CHECK(mentions(message_of([&] {
+                   plain.with_optimal_lengths({{4, 1.0}, {4, 2.0}});
+                 }),
                  "optimal_length[1].n"));
-  CHECK(mentions(message_of([&] { plain.with_optimal_lengths({{4, -1.0}}); }),
+  CHECK(mentions(message_of([&] {
+                   plain.with_optimal_lengths({{4, -1.0}});
+                 }),
                  "optimal_length[0].length"));
 }
 

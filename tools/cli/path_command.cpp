@@ -75,8 +75,8 @@ void run_scen(const PathOptions& o, Streams io) {
   std::vector<ScenResult> results;
   for (std::size_t k = 0; k < count; ++k) {
     const ScenProblem& p = all[k];
-    const std::string where = fmt::format("problem {} ({},{} to {},{})", k + 1, p.start.x,
-                                          p.start.y, p.goal.x, p.goal.y);
+    const std::string where =
+        fmt::format("problem {} ({},{} to {},{})", k + 1, p.start.x, p.start.y, p.goal.x, p.goal.y);
     if (p.width != grid.width() || p.height != grid.height())
       throw InputError(o.scen, 0, 0,
                        fmt::format("{} is for a {} x {} map; {} is {} x {}", where, p.width,
@@ -95,7 +95,8 @@ void run_scen(const PathOptions& o, Streams io) {
                                    "listed octile optimum {}: the problems do not fit {}",
                                    where, r.length, p.optimal_length, o.world));
     if (r.length != r.bfs)
-      throw std::runtime_error(fmt::format("{}: A* found {} moves, BFS {}", where, r.length, r.bfs));
+      throw std::runtime_error(
+          fmt::format("{}: A* found {} moves, BFS {}", where, r.length, r.bfs));
     results.push_back(r);
   }
 
@@ -112,8 +113,8 @@ void run_scen(const PathOptions& o, Streams io) {
     io.out << dump_checked(Json{{"scen", o.scen},
                                 {"map", o.world},
                                 {"problems", problems},
-                                {"within_bounds", std::all_of(results.begin(), results.end(),
-                                                              within_bounds)}},
+                                {"within_bounds",
+                                 std::all_of(results.begin(), results.end(), within_bounds)}},
                            o.scen)
            << '\n';
     return;

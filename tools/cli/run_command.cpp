@@ -66,10 +66,11 @@ void add_run_command(CLI::App& app, Streams io) {
     if (o->seed) s.seed = *o->seed;
     if (!o->scheduler.empty()) s.scheduler = o->scheduler;
     const auto prepared = prepare_run(std::move(s));
-    log_info("scenario {} (seed {}): scheduler {} predicts completion at {:.2f} s; simulating {} "
-             "legs",
-             prepared->scenario.name, prepared->scenario.seed, prepared->schedule.scheduler,
-             prepared->schedule.predicted_completion, prepared->schedule.legs.size());
+    log_info(
+        "scenario {} (seed {}): scheduler {} predicts completion at {:.2f} s; simulating {} "
+        "legs",
+        prepared->scenario.name, prepared->scenario.seed, prepared->schedule.scheduler,
+        prepared->schedule.predicted_completion, prepared->schedule.legs.size());
     std::ostringstream trace;
     TraceSink sink;
     std::optional<ReplayPage> page;

@@ -119,11 +119,12 @@ const char* const kHelp =
     "a script (--commands FILE, piped stdin) stops at its first bad command with status 2\n";
 
 // Full command names, and their abbreviations.
-constexpr std::string_view kCommands[] = {"step", "until",   "next", "state", "map",  "schedule",
-                                          "summary", "run", "help", "quit",  "exit"};
+constexpr std::string_view kCommands[] = {"step",    "until", "next", "state", "map", "schedule",
+                                          "summary", "run",   "help", "quit",  "exit"};
 constexpr std::pair<std::string_view, std::string_view> kAbbreviations[] = {
-    {"s", "step"}, {"u", "until"}, {"n", "next"}, {"t", "state"}, {"m", "map"}, {"p", "schedule"},
-    {"y", "summary"}, {"r", "run"}, {"c", "run"}, {"h", "help"}, {"?", "help"}, {"q", "quit"}};
+    {"s", "step"}, {"u", "until"},    {"n", "next"},    {"t", "state"},
+    {"m", "map"},  {"p", "schedule"}, {"y", "summary"}, {"r", "run"},
+    {"c", "run"},  {"h", "help"},     {"?", "help"},    {"q", "quit"}};
 
 // The command `word` names: itself, its abbreviation's, or the one command it
 // is a prefix of. An error message instead when none or several match.
@@ -233,8 +234,8 @@ class Stepper {
       if (expect_args(command, args, 0)) schedule();
     } else if (command == "summary") {
       if (expect_args(command, args, 0))
-        io_.out << run_summary(*run_, {slices_done_,
-                                       tour_done_ || run_->schedule.tour_improvement <= 0});
+        io_.out << run_summary(*run_,
+                               {slices_done_, tour_done_ || run_->schedule.tour_improvement <= 0});
     } else if (command == "help") {
       io_.out << kHelp;
     }
@@ -515,15 +516,16 @@ class Stepper {
           seconds_or_dash(slices_done_ > i, leg.deliberation_end - leg.deliberation_start),
           seconds_or_dash(leg.started, leg.begin), seconds_or_dash(leg.finished, leg.end));
     }
-    out += "(d: Manhattan cells; delib: deliberation, 'full' until complete; '>' the current "
-           "leg; '-' not yet realised)\n";
+    out +=
+        "(d: Manhattan cells; delib: deliberation, 'full' until complete; '>' the current "
+        "leg; '-' not yet realised)\n";
     io_.out << out;
   }
 
   std::unique_ptr<PreparedRun> run_;
   Streams io_;
-  std::string last_error_;     // of the last command; empty if it was good
-  bool report_errors_ = true;  // print "error: ..." (a terminal session)
+  std::string last_error_;          // of the last command; empty if it was good
+  bool report_errors_ = true;       // print "error: ..." (a terminal session)
   std::vector<TraceEntry> traced_;  // entries of the event being run
   std::size_t slices_done_ = 0;     // path-planning slices ended (legs are taken in order)
   bool tour_done_ = false;

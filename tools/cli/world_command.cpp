@@ -34,8 +34,8 @@ void run_world(const WorldOptions& o, Streams io) {
   const World w = build_world(s);
   save_map(w.grid, o.out);
   const std::size_t blocked = w.grid.size() - w.grid.free_count();
-  io.out << fmt::format("wrote {}: {} x {}, {} blocked cells ('@'), scenario {} (seed {})\n",
-                        o.out, w.grid.width(), w.grid.height(), blocked, s.name, s.seed);
+  io.out << fmt::format("wrote {}: {} x {}, {} blocked cells ('@'), scenario {} (seed {})\n", o.out,
+                        w.grid.width(), w.grid.height(), blocked, s.name, s.seed);
   io.out << fmt::format("start {},{}\ndeliveries (initial order):", w.start.x, w.start.y);
   for (const Cell c : w.deliveries) io.out << fmt::format(" {},{}", c.x, c.y);
   io.out << '\n';
@@ -46,8 +46,9 @@ void run_world(const WorldOptions& o, Streams io) {
 void add_world_command(CLI::App& app, Streams io) {
   auto o = std::make_shared<WorldOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "world", "Export a grid scenario's world (generated from its seed, or loaded) as a Moving "
-               "AI .map file; print its start and deliveries");
+      "world",
+      "Export a grid scenario's world (generated from its seed, or loaded) as a Moving "
+      "AI .map file; print its start and deliveries");
   cmd->add_option("scenario", o->scenario, "Grid scenario YAML file")
       ->required()
       ->type_name("FILE");

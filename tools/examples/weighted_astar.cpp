@@ -31,8 +31,7 @@ double WeightedAStar::best_cost() const {
 PathPlanner weighted_astar_planner(double weight) {
   checked_weight(weight);
   return [weight](const GridEnvironment& env, Cell from, Cell to) -> std::unique_ptr<PathSearch> {
-    return std::make_unique<AnytimePathSearch<WeightedAStar>>(
-        WeightedAStar(env, from, to, weight));
+    return std::make_unique<AnytimePathSearch<WeightedAStar>>(WeightedAStar(env, from, to, weight));
   };
 }
 

@@ -76,8 +76,7 @@ void check_output_path(const std::string& path, std::string_view option, bool fo
   namespace fs = std::filesystem;
   const std::string name(option);
   auto refuse = [&](const std::string& why) {
-    throw InputError(name + " " + path, 0, 0, "cannot write here: " + why,
-                     InputError::Kind::usage);
+    throw InputError(name + " " + path, 0, 0, "cannot write here: " + why, InputError::Kind::usage);
   };
   if (path.empty()) refuse("the path is empty");
   std::error_code ec;
@@ -91,8 +90,7 @@ void check_output_path(const std::string& path, std::string_view option, bool fo
     // Created with its parents: the nearest folder that exists must be writable.
     fs::path existing = fs::absolute(fs::path(path), ec).parent_path();
     while (!existing.empty() && !fs::exists(existing, ec)) existing = existing.parent_path();
-    if (!fs::is_directory(existing, ec))
-      refuse("'" + existing.string() + "' is not a folder");
+    if (!fs::is_directory(existing, ec)) refuse("'" + existing.string() + "' is not a folder");
     if (::access(existing.c_str(), W_OK | X_OK) != 0)
       refuse("the folder '" + existing.string() + "' is not writable");
     return;

@@ -19,6 +19,7 @@ add_test(NAME data_checksums COMMAND sha256sum -c --quiet SHA256SUMS WORKING_DIR
 add_subdirectory(sim)
 add_subdirectory(planners)
 add_subdirectory(scheduling)
+add_subdirectory(scenario)
 add_subdirectory(runs)
 add_subdirectory(experiments)
 add_subdirectory(cli)

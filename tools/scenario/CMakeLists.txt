@@ -13,6 +13,7 @@ add_library(courier_scenario
   ${CMAKE_CURRENT_BINARY_DIR}/default_profile_text.cpp
   map_files.cpp
   leg_spread.cpp
+  number_table.cpp
   tsplib.cpp
   world_source.cpp)
 add_library(courier::scenario ALIAS courier_scenario)

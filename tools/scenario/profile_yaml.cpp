@@ -1,8 +1,11 @@
 #include "tools/scenario/profile_yaml.hpp"
 
+#include "tools/scenario/number_table.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 
 namespace courier {
@@ -19,10 +22,17 @@ auto located(const YamlReader& node, F&& make) {
   }
 }
 
+// A lifted table (number_table.hpp) that is not what its key needs. It is
+// never shown: parse_profile_file then reads the whole text through yaml-cpp,
+// which reports the problem at its line.
+struct LiftedTableError {};
+
 // `spread` (leg_spread.hpp): class_bounds, budgets, legs[class] of
 // [complete, travel at each budget], and (optional) distances[class], each
-// leg's d.
-LegSpread read_leg_spread(const YamlReader& node) {
+// leg's d. `lifted_legs`, `lifted_distances`: those tables when they were
+// lifted out of the text (then their nodes are empty), else null.
+LegSpread read_leg_spread(const YamlReader& node, const NumberTable* lifted_legs,
+                          const NumberTable* lifted_distances) {
   node.allow_only({"class_bounds", "budgets", "legs", "distances"});
   auto numbers = [](const YamlReader& list) {
     list.expect_sequence();
@@ -34,6 +44,41 @@ LegSpread read_leg_spread(const YamlReader& node) {
   spread.class_bounds = numbers(node["class_bounds"]);
   spread.budgets = numbers(node["budgets"]);
   if (spread.budgets.empty()) node["budgets"].fail("expected at least one budget");
+  auto in_range = [](const std::vector<double>& v) {
+    for (double x : v)
+      if (x < 0 || x > 1e12) throw LiftedTableError{};
+  };
+  if (lifted_legs) {
+    if (lifted_legs->depth != 3 || lifted_legs->groups.size() != spread.class_bounds.size() + 1)
+      throw LiftedTableError{};
+    for (const auto& rows : lifted_legs->groups) {
+      if (rows.empty()) throw LiftedTableError{};
+      std::vector<LegSpread::Leg> cls;
+      for (const std::vector<double>& row : rows) {
+        in_range(row);
+        if (row.size() != 1 + spread.budgets.size()) throw LiftedTableError{};
+        cls.push_back({row.front(), {row.begin() + 1, row.end()}});
+      }
+      spread.legs.push_back(std::move(cls));
+    }
+  }
+  if (lifted_legs && lifted_distances) {
+    if (lifted_distances->depth != 2 || lifted_distances->groups.size() != spread.legs.size())
+      throw LiftedTableError{};
+    for (std::size_t c = 0; c < spread.legs.size(); ++c) {
+      const std::vector<double>& d = lifted_distances->groups[c].front();
+      in_range(d);
+      if (d.size() != spread.legs[c].size()) throw LiftedTableError{};
+      for (std::size_t k = 0; k < d.size(); ++k) {
+        if (!(d[k] > 0)) throw LiftedTableError{};
+        spread.legs[c][k].distance = d[k];
+      }
+    }
+    return spread;
+  }
+  if (lifted_legs && !node.has("distances")) return spread;
+  // One table lifted and the other not: read both from the text.
+  if (lifted_legs || lifted_distances) throw LiftedTableError{};
   const YamlReader classes = node["legs"];
   classes.expect_sequence();
   if (classes.size() != spread.class_bounds.size() + 1)
@@ -145,8 +190,16 @@ scheduling::TourProfile read_tour_profile(const YamlReader& node) {
   return located(lambda, [&] { return scheduling::TourProfile(optimal, table, exchange); });
 }
 
-ProfileFile parse_profile_file(const std::string& text, const std::string& name) {
-  const YamlReader root = YamlReader::parse(text, name);
+namespace {
+
+// The profile file at `root`; `tables`: its leg tables lifted out of the text.
+ProfileFile read_profile_file(const YamlReader& root,
+                              const std::map<std::string, NumberTable>& tables,
+                              const std::string& name) {
+  auto lifted = [&tables](const std::string& key) -> const NumberTable* {
+    const auto it = tables.find(key);
+    return it == tables.end() ? nullptr : &it->second;
+  };
   root.allow_only({"profile", "improved_profile", "profile_classes", "improved_profile_classes",
                    "tour_profile", "tour_model", "spread", "improved_spread", "calibration"});
   ProfileFile file{read_path_profile(root["profile"]),
@@ -242,9 +295,33 @@ ProfileFile parse_profile_file(const std::string& text, const std::string& name)
         file.domain.wall_following_speed_factor = m["wall_following_speed_factor"].as_double(0, 1);
     }
   }
-  if (root.has("spread")) file.spread = read_leg_spread(root["spread"]);
-  if (root.has("improved_spread")) file.improved_spread = read_leg_spread(root["improved_spread"]);
+  for (const std::string key : {"spread", "improved_spread"}) {
+    if (!root.has(key)) {
+      if (lifted(key + ".legs") || lifted(key + ".distances")) throw LiftedTableError{};
+      continue;
+    }
+    (key == "spread" ? file.spread : file.improved_spread) =
+        read_leg_spread(root[key], lifted(key + ".legs"), lifted(key + ".distances"));
+  }
   return file;
+}
+
+}  // namespace
+
+ProfileFile parse_profile_file(const std::string& text, const std::string& name) {
+  std::string rest = text;
+  const std::map<std::string, NumberTable> tables = lift_number_tables(
+      rest,
+      {"spread.legs", "spread.distances", "improved_spread.legs", "improved_spread.distances"});
+  if (!tables.empty()) {
+    try {
+      return read_profile_file(YamlReader::parse(rest, name), tables, name);
+    } catch (const InputError&) {
+      // Reported below, as yaml-cpp reads the whole text.
+    } catch (const LiftedTableError&) {
+    }
+  }
+  return read_profile_file(YamlReader::parse(text, name), {}, name);
 }
 
 scheduling::PathProfile ProfileFile::path_profile(double cost, double v,

@@ -1,0 +1,1 @@
+courier_test(number_table_test courier::scenario)

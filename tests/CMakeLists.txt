@@ -27,16 +27,17 @@ add_subdirectory(package)
 add_subdirectory(extensions)
 add_subdirectory(python)
 
-# The layers (README.md, "Architecture"): every #include respects them, and
-# nothing refers to the sibling folder shared/. The self-test checks that the checker fails on
-# a tree with violations.
+# The layers (README.md, "Architecture"): every #include respects them,
+# nothing refers to the sibling folder shared/, and every repository path a
+# comment cites exists. The self-test checks that the checker fails on a tree
+# with violations.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME layering_test COMMAND Python3::Interpreter
   ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py ${PROJECT_SOURCE_DIR})
 add_test(NAME layering_self_test COMMAND Python3::Interpreter
   ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py --self-test)
 
-# README's result tables are generated from docs/results (tools/readme-results),
-# never typed: they must match the summaries tools/reproduce-results wrote.
+# docs/results.md is generated from docs/results (tools/readme-results), never
+# typed: it must match the summaries tools/reproduce-results wrote.
 add_test(NAME readme_results_test COMMAND Python3::Interpreter
   ${PROJECT_SOURCE_DIR}/tools/readme-results --check ${PROJECT_SOURCE_DIR})

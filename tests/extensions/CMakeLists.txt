@@ -1,4 +1,4 @@
-# The extension points (README.md, "Extending courier") and their worked
+# The extension points (README.md, "Where to add things") and their worked
 # examples in tools/examples: a registered scheduler, a plugged-in anytime
 # path planner, a profile from a function or a file.
 courier_test(scheduler_registry_test courier::scheduling Threads::Threads)

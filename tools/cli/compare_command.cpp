@@ -27,7 +27,7 @@ namespace courier {
 namespace {
 
 // Trials when --trials is not given: the standard scenario's 200 (the
-// results in README.md), and 20 per scenario file: enough for intervals and
+// results in docs/results.md), and 20 per scenario file: enough for intervals and
 // verdicts, quick enough to try.
 constexpr int kStandardTrials = 200;
 constexpr int kFileTrials = 20;

@@ -1,4 +1,4 @@
-# Worked examples of the extension points (README.md, "Extending courier"):
+# Worked examples of the extension points (README.md, "Where to add things"):
 # a scheduler registered with its traits, an anytime path planner plugged in
 # through the anytime concept, a profile from a function or a file; and
 # courier-examples, the command line with them registered. They sit above

@@ -1,6 +1,6 @@
 # tools/: everything above sim/, in layers, lowest first. Each folder is one
 # CMake target and includes only the folders listed before it (README.md,
-# "Architecture"; tests/layering_test.py checks it):
+# "Architecture"; tests/layering/check_layers.py checks it):
 #   io           capped reads, atomic writes, JSON            -> sim
 #   scenario     YAML reader, scenarios, profiles, TSPLIB    -> io
 #   runs         scenario -> schedule -> execution, reports  -> scenario

@@ -1,7 +1,8 @@
-// Batches (tools/batch.hpp) and estimates (tools/estimate.hpp): results in
-// index order whatever the thread count, shards that merge into exactly the
-// single run, journals that resume without redoing or losing a unit, and
-// confidence intervals against hand computation.
+// Batches (tools/experiments/batch.hpp) and estimates
+// (tools/experiments/estimate.hpp): results in index order whatever the
+// thread count, shards that merge into exactly the single run, journals that
+// resume without redoing or losing a unit, and confidence intervals against
+// hand computation.
 #include <doctest/doctest.h>
 
 #include <unistd.h>

@@ -1,5 +1,5 @@
 // The command-line flags of batch commands (calibrate, compare): threads,
-// shards, merging and the progress bar. See tools/batch.hpp.
+// shards, merging and the progress bar. See tools/experiments/batch.hpp.
 #pragma once
 
 #include <CLI/CLI.hpp>

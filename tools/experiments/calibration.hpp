@@ -1,5 +1,5 @@
 // Calibration of the performance profiles by Monte Carlo over standard
-// worlds, as a batch of independent units (tools/batch.hpp): the worlds of
+// worlds, as a batch of independent units (tools/experiments/batch.hpp): the worlds of
 // the path-planning calibration, then the random tours of the
 // tour-improvement one. Each unit is a pure function of the options and its
 // index and returns a text record; the reduction reads the records in index

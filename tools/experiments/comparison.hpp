@@ -1,6 +1,6 @@
 // A comparison of schedulers: trials of scenarios, each simulated under every
 // scheduler, predicted against simulated completion. What `courier compare`
-// computes; a trial is a unit of a batch (tools/batch.hpp), so comparisons
+// computes; a trial is a unit of a batch (tools/experiments/batch.hpp), so comparisons
 // run on every core, shard and resume like calibrations.
 //
 // Trial u of a comparison with T trials per template is template u / T with

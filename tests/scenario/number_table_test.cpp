@@ -94,8 +94,8 @@ TEST_CASE("a table in any other form stays for yaml-cpp") {
       "spread:\n  legs:\n    - - [1_000, 2]\n",
       "spread:\n  legs:\n    - - [1, 2]  # trailing comment\n",
       "spread:\n  legs:\n    - - [1, 2, ]\n",
-      "spread:\n  legs:\n    - - [1, 2]\n    - [3, 4]\n",              // depths mixed
-      "spread:\n  legs:\n    - - [1, 2]\n    other: 3\n",             // more of the value
+      "spread:\n  legs:\n    - - [1, 2]\n    - [3, 4]\n",                 // depths mixed
+      "spread:\n  legs:\n    - - [1, 2]\n    other: 3\n",                 // more of the value
       "spread:\n  legs:\n    - - [1, 2]\n# a comment\n      - [3, 4]\n",  // continues after it
       "spread:\n  legs: &a\n    - - [1, 2]\n",
       "spreads:\n  legs:\n    - - [1, 2]\n",
@@ -132,9 +132,9 @@ TEST_CASE("a wrong lifted table is reported as yaml-cpp reports it") {
   const std::size_t row = text.find("    - - [", text.find("\nspread:")) + 9;
   const std::string first = text.substr(row, text.find(',', row) - row);  // its first number
   const std::vector<std::string> wrong = {
-      replaced("    - - [" + first + ",", "    - - [1e13,"),                // out of range
+      replaced("    - - [" + first + ",", "    - - [1e13,"),  // out of range
       replaced("    - - [" + first + ",", "    - - [1, 2]\n      - [" + first + ","),  // too short
-      replaced("  distances:\n    - [", "  distances:\n    - [0, "),    // a distance 0, one too many
+      replaced("  distances:\n    - [", "  distances:\n    - [0, "),  // a distance 0, one too many
   };
   for (const std::string& t : wrong) {
     std::string lifted = t;

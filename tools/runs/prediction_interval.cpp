@@ -17,28 +17,67 @@ struct LegOutcome {
   double travel = 0;  // seconds
 };
 
-// One drawn leg: `measured` at d cells, planned under `allotted` seconds. A
-// plan complete before its allotment ends stops there and is driven as a
-// complete plan (its travel is the one at full planning). `own`: the
-// profile the schedule predicted the leg's travel with.
-LegOutcome outcome(const scheduling::LegPlan& leg, const LegSpread& spread,
-                   const LegSpread::Leg& measured, double d, double allotted, double expansion_cost,
-                   const scheduling::PathProfile& pooled, const scheduling::PathProfile& own) {
+// A budget of e expansions per cell, looked up once for many draws: the
+// pooled expected travel per cell there and where e falls among the spread's.
+struct AtBudget {
+  double e = 0;
+  double pooled = 0;
+  LegSpread::Budget where;
+};
+
+AtBudget at_budget(const LegSpread& spread, const scheduling::PathProfile& pooled, double e,
+                   double expansion_cost) {
+  return {e, pooled.per_cell_travel(e * expansion_cost), spread.at(e)};
+}
+
+// A leg of the schedule's own tour, as every draw plans it: its budget when
+// its plan is cut at its allotment and when it is complete, and the travel
+// per cell the schedule predicted at its allotment (on `own`).
+struct GivenLeg {
+  AtBudget cut, complete;
+  double at_allotment = 0;
+};
+
+GivenLeg given_leg(const scheduling::LegPlan& leg, const LegSpread& spread, double allotted,
+                   double expansion_cost, const scheduling::PathProfile& pooled,
+                   const scheduling::PathProfile& own) {
+  const double d = leg.distance;
+  const double per_cell = d > 0 ? allotted / expansion_cost / d : 0;
+  return {at_budget(spread, pooled, per_cell, expansion_cost),
+          at_budget(spread, pooled, spread.budgets.back(), expansion_cost),
+          own.per_cell_travel(leg.deliberation / leg.distance)};
+}
+
+// One drawn leg of the expected tour: `measured` at d cells, planned under
+// `allotted` seconds. A plan complete before its allotment ends stops there
+// and is driven as a complete plan (its travel is the one at full planning).
+LegOutcome expected_outcome(const scheduling::LegPlan& leg, const LegSpread& spread,
+                            const LegSpread::Leg& measured, double d, double allotted,
+                            double expansion_cost, const scheduling::PathProfile& pooled) {
   const double need = measured.complete * expansion_cost * d;
   if (leg.until_complete) allotted = need;
   const double used = std::min(allotted, need);
   const double per_cell = d > 0 ? allotted / expansion_cost / d : 0;
   const double e = used >= need ? spread.budgets.back() : per_cell;
   // The multiplier is relative to the pooled expected travel at e.
-  if (leg.expected)  // a leg of the expected tour, at its drawn length
-    return {used, d * pooled.per_cell_travel(e * expansion_cost) * spread.travel_at(measured, e)};
-  // The schedule predicted the leg's travel at its allotment, on `own`.
+  return {used, d * pooled.per_cell_travel(e * expansion_cost) * spread.travel_at(measured, e)};
+}
+
+// One drawn leg of the schedule's own tour (`given` looked up for it), the
+// same way: the schedule predicted its travel at its allotment, scaled to
+// the budget it drew.
+LegOutcome given_outcome(const scheduling::LegPlan& leg, const GivenLeg& given,
+                         const LegSpread& spread, const LegSpread::Leg& measured, double allotted,
+                         double expansion_cost) {
+  const double need = measured.complete * expansion_cost * leg.distance;
+  if (leg.until_complete) allotted = need;
+  const double used = std::min(allotted, need);
+  const AtBudget& b = used >= need ? given.complete : given.cut;
   const double predicted = leg.end - leg.begin;
-  const double at_allotment = own.per_cell_travel(leg.deliberation / leg.distance);
-  const double scale = leg.until_complete || leg.distance <= 0 || !(at_allotment > 0)
+  const double scale = leg.until_complete || leg.distance <= 0 || !(given.at_allotment > 0)
                            ? 1.0
-                           : pooled.per_cell_travel(e * expansion_cost) / at_allotment;
-  return {used, predicted * scale * spread.travel_at(measured, e)};
+                           : b.pooled / given.at_allotment;
+  return {used, predicted * scale * spread.travel_at(measured, b.where)};
 }
 
 }  // namespace
@@ -81,6 +120,11 @@ std::optional<CompletionDraws> completion_draws(
   std::vector<double> completion, slice_end(k), travel_of(k), wait_sum(k, 0.0);
   completion.reserve(kIntervalDraws);
   std::vector<const LegSpread::Leg*> picked(k, nullptr);
+  std::vector<GivenLeg> given(k);
+  for (std::size_t i = 0; i < k; ++i)
+    if (!legs[i].expected)
+      given[i] = given_leg(legs[i], *spread, allotment[i], expansion_cost, profile,
+                           leg_profiles.empty() ? profile : leg_profiles[i]);
   for (int draw = 0; draw < kIntervalDraws; ++draw) {
     // (One uniform a draw for the residual, with or without a model's.)
     const double u = expected_total > 0 ? rng.uniform() : 0.0;
@@ -105,8 +149,10 @@ std::optional<CompletionDraws> completion_draws(
       if (leg.expected) d *= residual;
       const double allotted =
           leg.expected && leg.distance > 0 ? allotment[i] * d / leg.distance : allotment[i];
-      const LegOutcome o = outcome(leg, *spread, measured, d, allotted, expansion_cost, profile,
-                                   leg_profiles.empty() ? profile : leg_profiles[i]);
+      const LegOutcome o =
+          leg.expected
+              ? expected_outcome(leg, *spread, measured, d, allotted, expansion_cost, profile)
+              : given_outcome(leg, given[i], *spread, measured, allotted, expansion_cost);
       travel_of[i] = o.travel;
       slice_end[i] = processor + o.used;
       if (!on_arrival) processor = slice_end[i];

@@ -41,14 +41,28 @@ const LegSpread::Leg& LegSpread::draw_any(double u) const {
   return pick(legs[c], at - static_cast<double>(c));
 }
 
-double LegSpread::travel_at(const Leg& leg, double e) const {
-  if (budgets.size() == 1 || e <= budgets.front()) return leg.travel.front();
-  if (e >= budgets.back()) return leg.travel.back();
-  std::size_t j = 0;
-  while (budgets[j + 1] < e) ++j;
-  const double f = (e - budgets[j]) / (budgets[j + 1] - budgets[j]);
-  return (1 - f) * leg.travel[j] + f * leg.travel[j + 1];
+LegSpread::Budget LegSpread::at(double e) const {
+  if (budgets.size() == 1 || e <= budgets.front()) return {};
+  if (e >= budgets.back()) return {0, 0, Budget::last};
+  // The first j with e <= budgets[j + 1].
+  const auto j = static_cast<std::size_t>(std::lower_bound(budgets.begin() + 1, budgets.end(), e) -
+                                          (budgets.begin() + 1));
+  return {j, (e - budgets[j]) / (budgets[j + 1] - budgets[j]), Budget::between};
 }
+
+double LegSpread::travel_at(const Leg& leg, const Budget& b) const {
+  switch (b.where) {
+    case Budget::first:
+      return leg.travel.front();
+    case Budget::last:
+      return leg.travel.back();
+    case Budget::between:
+      break;
+  }
+  return (1 - b.f) * leg.travel[b.j] + b.f * leg.travel[b.j + 1];
+}
+
+double LegSpread::travel_at(const Leg& leg, double e) const { return travel_at(leg, at(e)); }
 
 namespace {
 

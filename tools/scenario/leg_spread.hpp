@@ -45,6 +45,15 @@ struct LegSpread {
   const Leg& draw(double d, double u) const;
   // A leg's travel multiplier at e expansions per cell, between budgets.
   double travel_at(const Leg& leg, double e) const;
+  // Where e falls among the budgets, looked up once for many legs:
+  // travel_at(leg, at(e)) == travel_at(leg, e).
+  struct Budget {
+    std::size_t j = 0;  // between budgets j and j + 1 (or the first / last)
+    double f = 0;       // the fraction of the way from j to j + 1
+    enum { first, between, last } where = first;
+  };
+  Budget at(double e) const;
+  double travel_at(const Leg& leg, const Budget& b) const;
 };
 
 // What more planning buys a leg of d cells whose search is still incomplete

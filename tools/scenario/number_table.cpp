@@ -60,8 +60,7 @@ std::optional<std::vector<double>> flow_numbers(std::string_view s) {
 
 int indent_of(std::string_view line) {
   int n = 0;
-  while (static_cast<std::size_t>(n) < line.size() && line[static_cast<std::size_t>(n)] == ' ')
-    ++n;
+  while (static_cast<std::size_t>(n) < line.size() && line[static_cast<std::size_t>(n)] == ' ') ++n;
   return n;
 }
 
@@ -74,8 +73,8 @@ bool blank_or_comment(std::string_view line) {
 // The table whose rows start at lines[first]; `end` is set one past its last
 // row. Nothing when the rows are not all in calibrate's form, or when a line
 // after them could still belong to the table.
-std::optional<NumberTable> read_table(const std::vector<std::string_view>& lines,
-                                      std::size_t first, std::size_t& end) {
+std::optional<NumberTable> read_table(const std::vector<std::string_view>& lines, std::size_t first,
+                                      std::size_t& end) {
   constexpr std::string_view open3 = "    - - ", more3 = "      - ", row2 = "    - ";
   NumberTable table;
   std::size_t i = first;
@@ -106,8 +105,8 @@ std::optional<NumberTable> read_table(const std::vector<std::string_view>& lines
   // YAML lets comments and blank lines sit inside a block list: the table
   // has ended only where the next content is indented less than its rows.
   for (; i < lines.size(); ++i)
-    if (!blank_or_comment(lines[i])) return indent_of(lines[i]) <= 2 ? std::optional(table)
-                                                                     : std::nullopt;
+    if (!blank_or_comment(lines[i]))
+      return indent_of(lines[i]) <= 2 ? std::optional(table) : std::nullopt;
   return table;
 }
 

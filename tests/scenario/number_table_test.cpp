@@ -72,14 +72,24 @@ TEST_CASE("calibrate's tables are lifted exactly, their lines blanked") {
   std::string text = kTables;
   const auto tables = lift_number_tables(text, {"spread.legs", "spread.distances"});
   REQUIRE(tables.size() == 2);
+  // The values of each group's rows, and which were written as integers.
+  auto values = [](const NumberTable& t) {
+    std::vector<std::vector<std::vector<double>>> v;
+    for (const auto& group : t.groups) {
+      v.emplace_back();
+      for (const NumberRow& row : group) v.back().push_back(row.values);
+    }
+    return v;
+  };
   const NumberTable& legs = tables.at("spread.legs");
   CHECK(legs.depth == 3);
-  REQUIRE(legs.groups.size() == 2);
-  CHECK(legs.groups[0] == std::vector<std::vector<double>>{{2, 0.5, 1e-05}, {1.5, 0.25, 3}});
-  CHECK(legs.groups[1] == std::vector<std::vector<double>>{{4, 1, 2}});
+  CHECK(values(legs) == std::vector<std::vector<std::vector<double>>>{
+                            {{2, 0.5, 1e-05}, {1.5, 0.25, 3}}, {{4, 1, 2}}});
+  CHECK(legs.groups[0][0].integer == std::vector<bool>{true, false, false});
+  CHECK(legs.groups[0][1].integer == std::vector<bool>{false, false, true});
   const NumberTable& d = tables.at("spread.distances");
   CHECK(d.depth == 2);
-  CHECK(d.groups == std::vector<std::vector<std::vector<double>>>{{{1, 2}}, {{33}}});
+  CHECK(values(d) == std::vector<std::vector<std::vector<double>>>{{{1, 2}}, {{33}}});
   CHECK(text == "spread:\n  legs:\n\n\n\n  distances:\n\n\nother: 1\n");
 }
 
@@ -135,13 +145,22 @@ TEST_CASE("a wrong lifted table is reported as yaml-cpp reports it") {
       replaced("    - - [" + first + ",", "    - - [1e13,"),  // out of range
       replaced("    - - [" + first + ",", "    - - [1, 2]\n      - [" + first + ","),  // too short
       replaced("  distances:\n    - [", "  distances:\n    - [0, "),  // a distance 0, one too many
+      replaced("  spanning_tree_residuals:\n    - [4,", "  spanning_tree_residuals:\n    - [4.0,"),
   };
   for (const std::string& t : wrong) {
     std::string lifted = t;
-    CHECK(lift_number_tables(lifted, {"spread.legs", "spread.distances"}).size() == 2);
+    CHECK(lift_number_tables(
+              lifted, {"spread.legs", "spread.distances", "tour_model.spanning_tree_residuals"})
+              .size() == 3);
     const std::string fast = error_of(t);
     CHECK_FALSE(fast.empty());
     CHECK(fast == error_of(unliftable(t)));
     CHECK(fast.find("p.yaml:") == 0);  // located
   }
+  // "04" is not an integer to the lifted reader, so yaml-cpp reads the file
+  // (as 4).
+  const std::string leading_zero =
+      replaced("  spanning_tree_residuals:\n    - [4,", "  spanning_tree_residuals:\n    - [04,");
+  CHECK(parse_profile_file(leading_zero, "p.yaml").tree_residuals ==
+        parse_profile_file(text, "p.yaml").tree_residuals);
 }

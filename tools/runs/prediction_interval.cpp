@@ -36,6 +36,7 @@ AtBudget at_budget(const LegSpread& spread, const scheduling::PathProfile& poole
 struct GivenLeg {
   AtBudget cut, complete;
   double at_allotment = 0;
+  std::size_t cls = 0;  // its class of d in the spread
 };
 
 GivenLeg given_leg(const scheduling::LegPlan& leg, const LegSpread& spread, double allotted,
@@ -45,7 +46,7 @@ GivenLeg given_leg(const scheduling::LegPlan& leg, const LegSpread& spread, doub
   const double per_cell = d > 0 ? allotted / expansion_cost / d : 0;
   return {at_budget(spread, pooled, per_cell, expansion_cost),
           at_budget(spread, pooled, spread.budgets.back(), expansion_cost),
-          own.per_cell_travel(leg.deliberation / leg.distance)};
+          own.per_cell_travel(leg.deliberation / leg.distance), spread.class_of(d)};
 }
 
 // One drawn leg of the expected tour: `measured` at d cells, planned under
@@ -143,7 +144,10 @@ std::optional<CompletionDraws> completion_draws(
     for (std::size_t i = 0; i < k; ++i) {
       const scheduling::LegPlan& leg = legs[i];
       const LegSpread::Leg& measured =
-          picked[i] != nullptr ? *picked[i] : spread->draw(leg.distance, rng.uniform());
+          picked[i] != nullptr
+              ? *picked[i]
+              : spread->draw_in(leg.expected ? spread->class_of(leg.distance) : given[i].cls,
+                                rng.uniform());
       double d =
           picked[i] != nullptr ? measured.distance * expected_total / drawn_total : leg.distance;
       if (leg.expected) d *= residual;

@@ -13,20 +13,6 @@ std::size_t LegSpread::class_of(double d) const {
   return std::min(c, legs.size() - 1);
 }
 
-namespace {
-
-// The leg of `sample` a uniform draw u in [0, 1) picks.
-const LegSpread::Leg& pick(const std::vector<LegSpread::Leg>& sample, double u) {
-  const auto i = static_cast<std::size_t>(u * static_cast<double>(sample.size()));
-  return sample[std::min(i, sample.size() - 1)];
-}
-
-}  // namespace
-
-const LegSpread::Leg& LegSpread::draw(double d, double u) const {
-  return pick(legs[class_of(d)], u);
-}
-
 bool LegSpread::has_distances() const {
   if (legs.empty()) return false;
   for (const std::vector<Leg>& sample : legs)
@@ -38,7 +24,7 @@ bool LegSpread::has_distances() const {
 const LegSpread::Leg& LegSpread::draw_any(double u) const {
   const double at = u * static_cast<double>(legs.size());
   const std::size_t c = std::min(static_cast<std::size_t>(at), legs.size() - 1);
-  return pick(legs[c], at - static_cast<double>(c));
+  return draw_in(c, at - static_cast<double>(c));
 }
 
 LegSpread::Budget LegSpread::at(double e) const {

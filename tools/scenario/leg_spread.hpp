@@ -14,6 +14,7 @@
 // profile files as `spread` (tools/scenario/profile_yaml.hpp).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -42,7 +43,13 @@ struct LegSpread {
   const Leg& draw_any(double u) const;
   std::size_t class_of(double d) const;
   // A measured leg of d's class, for a uniform draw u in [0, 1).
-  const Leg& draw(double d, double u) const;
+  const Leg& draw(double d, double u) const { return draw_in(class_of(d), u); }
+  // A measured leg of class c, the same way.
+  const Leg& draw_in(std::size_t c, double u) const {
+    const std::vector<Leg>& sample = legs[c];
+    const auto i = static_cast<std::size_t>(u * static_cast<double>(sample.size()));
+    return sample[std::min(i, sample.size() - 1)];
+  }
   // A leg's travel multiplier at e expansions per cell, between budgets.
   double travel_at(const Leg& leg, double e) const;
   // Where e falls among the budgets, looked up once for many legs:

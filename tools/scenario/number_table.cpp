@@ -32,25 +32,33 @@ std::string_view trim_end(std::string_view s) {
 // "[1, 2.5, 3e-05]" and nothing after it: the numbers, when each is one that
 // yaml-cpp reads the same way (finite, plain decimal: what from_chars takes
 // whole between the separators).
-std::optional<std::vector<double>> flow_numbers(std::string_view s) {
+bool integer_literal(std::string_view s) {
+  if (s.starts_with('-')) s.remove_prefix(1);
+  if (s.empty() || (s.front() == '0' && s.size() > 1)) return false;
+  return s.find_first_not_of("0123456789") == std::string_view::npos;
+}
+
+std::optional<NumberRow> flow_numbers(std::string_view s) {
   s = trim_end(s);
   if (s.size() < 2 || s.front() != '[' || s.back() != ']') return std::nullopt;
   s = s.substr(1, s.size() - 2);
-  std::vector<double> values;
+  NumberRow row;
   std::size_t i = 0;
   auto skip = [&] {
     while (i < s.size() && s[i] == ' ') ++i;
   };
   skip();
-  if (i == s.size()) return values;
+  if (i == s.size()) return row;
   while (true) {
     double value = 0;
     const auto [end, error] = std::from_chars(s.data() + i, s.data() + s.size(), value);
     if (error != std::errc() || !std::isfinite(value)) return std::nullopt;
-    i = static_cast<std::size_t>(end - s.data());
-    values.push_back(value);
+    const auto stop = static_cast<std::size_t>(end - s.data());
+    row.values.push_back(value);
+    row.integer.push_back(integer_literal(s.substr(i, stop - i)));
+    i = stop;
     skip();
-    if (i == s.size()) return values;
+    if (i == s.size()) return row;
     if (s[i] != ',') return std::nullopt;
     ++i;
     skip();
@@ -95,7 +103,7 @@ std::optional<NumberTable> read_table(const std::vector<std::string_view>& lines
     if (table.depth != 0 && table.depth != depth) return std::nullopt;
     if (!opens && table.groups.empty()) return std::nullopt;
     table.depth = depth;
-    std::optional<std::vector<double>> row = flow_numbers(rest);
+    std::optional<NumberRow> row = flow_numbers(rest);
     if (!row) return std::nullopt;
     if (opens) table.groups.emplace_back();
     table.groups.back().push_back(std::move(*row));

@@ -21,12 +21,19 @@
 
 namespace courier {
 
+struct NumberRow {
+  std::vector<double> values;
+  // Which values were written as integers ("12", "-3", "0"; not "12.0",
+  // "1e3" or "012"): what yaml-cpp would read as one.
+  std::vector<bool> integer;
+};
+
 struct NumberTable {
   // depth 2: a list of lists of numbers, one row per group ("    - [1, 2]");
   // depth 3: a list of lists of lists ("    - - [1, 2]" opens a group,
   // "      - [3, 4]" continues it).
   int depth = 0;
-  std::vector<std::vector<std::vector<double>>> groups;  // [group][row][value]
+  std::vector<std::vector<NumberRow>> groups;  // [group][row]
 };
 
 // Lifts the tables named by `keys`, each "SECTION.KEY": a top-level key

@@ -44,8 +44,8 @@ LegSpread read_leg_spread(const YamlReader& node, const NumberTable* lifted_legs
   spread.class_bounds = numbers(node["class_bounds"]);
   spread.budgets = numbers(node["budgets"]);
   if (spread.budgets.empty()) node["budgets"].fail("expected at least one budget");
-  auto in_range = [](const std::vector<double>& v) {
-    for (double x : v)
+  auto in_range = [](const NumberRow& row) {
+    for (double x : row.values)
       if (x < 0 || x > 1e12) throw LiftedTableError{};
   };
   if (lifted_legs) {
@@ -54,10 +54,11 @@ LegSpread read_leg_spread(const YamlReader& node, const NumberTable* lifted_legs
     for (const auto& rows : lifted_legs->groups) {
       if (rows.empty()) throw LiftedTableError{};
       std::vector<LegSpread::Leg> cls;
-      for (const std::vector<double>& row : rows) {
+      for (const NumberRow& row : rows) {
         in_range(row);
-        if (row.size() != 1 + spread.budgets.size()) throw LiftedTableError{};
-        cls.push_back({row.front(), {row.begin() + 1, row.end()}});
+        const std::vector<double>& v = row.values;
+        if (v.size() != 1 + spread.budgets.size()) throw LiftedTableError{};
+        cls.push_back({v.front(), {v.begin() + 1, v.end()}});
       }
       spread.legs.push_back(std::move(cls));
     }
@@ -66,8 +67,9 @@ LegSpread read_leg_spread(const YamlReader& node, const NumberTable* lifted_legs
     if (lifted_distances->depth != 2 || lifted_distances->groups.size() != spread.legs.size())
       throw LiftedTableError{};
     for (std::size_t c = 0; c < spread.legs.size(); ++c) {
-      const std::vector<double>& d = lifted_distances->groups[c].front();
-      in_range(d);
+      const NumberRow& row = lifted_distances->groups[c].front();
+      in_range(row);
+      const std::vector<double>& d = row.values;
       if (d.size() != spread.legs[c].size()) throw LiftedTableError{};
       for (std::size_t k = 0; k < d.size(); ++k) {
         if (!(d[k] > 0)) throw LiftedTableError{};
@@ -218,10 +220,23 @@ ProfileFile read_profile_file(const YamlReader& root,
                    std::nullopt,
                    {},
                    name};
+  if (lifted("tour_model.spanning_tree_residuals") && !root.has("tour_model"))
+    throw LiftedTableError{};
   if (root.has("tour_model")) {
     const YamlReader model = root["tour_model"];
     model.allow_only({"kappa", "lambda", "spanning_tree_ratio", "spanning_tree_residuals"});
-    if (model.has("spanning_tree_residuals")) {
+    if (const NumberTable* rows = lifted("tour_model.spanning_tree_residuals")) {
+      if (!model.has("spanning_tree_residuals") || rows->depth != 2) throw LiftedTableError{};
+      for (const std::vector<NumberRow>& group : rows->groups) {
+        const NumberRow& row = group.front();
+        const std::vector<double>& v = row.values;
+        if (v.size() < 3 || !row.integer[0] || v[0] < 1 || v[0] > 1000000) throw LiftedTableError{};
+        for (std::size_t j = 1; j < v.size(); ++j)
+          if (v[j] < 1e-6 || v[j] > 1e6 || (j > 1 && v[j] < v[j - 1])) throw LiftedTableError{};
+        file.tree_residuals.emplace_back(static_cast<int>(v[0]),
+                                         std::vector<double>(v.begin() + 1, v.end()));
+      }
+    } else if (model.has("spanning_tree_residuals")) {
       const YamlReader table = model["spanning_tree_residuals"];
       table.expect_sequence();
       for (std::size_t i = 0; i < table.size(); ++i) {
@@ -310,9 +325,9 @@ ProfileFile read_profile_file(const YamlReader& root,
 
 ProfileFile parse_profile_file(const std::string& text, const std::string& name) {
   std::string rest = text;
-  const std::map<std::string, NumberTable> tables = lift_number_tables(
-      rest,
-      {"spread.legs", "spread.distances", "improved_spread.legs", "improved_spread.distances"});
+  const std::map<std::string, NumberTable> tables =
+      lift_number_tables(rest, {"spread.legs", "spread.distances", "improved_spread.legs",
+                                "improved_spread.distances", "tour_model.spanning_tree_residuals"});
   if (!tables.empty()) {
     try {
       return read_profile_file(YamlReader::parse(rest, name), tables, name);

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "scheduling/scheduler.hpp"
@@ -119,8 +120,13 @@ std::vector<double> leg_classes_of(const PreparedRun& run) {
 
 std::string run_trial(const ComparisonSetup& setup, std::size_t trial) {
   std::string record;
+  // One world for all the schedulers of a trial: it depends on the scenario
+  // and the trial's seed, never on the scheduler.
+  std::optional<World> world;
   for (const SchedulerSpec& spec : setup.schedulers) {
-    const auto run = prepare_run(trial_scenario(setup, trial, spec));
+    Scenario s = trial_scenario(setup, trial, spec);
+    if (!world && !s.abstract()) world = build_world(s);
+    const auto run = prepare_run(std::move(s), world ? &*world : nullptr);
     run->execution->run();
     if (!run->execution->violations().empty())
       throw std::runtime_error(

@@ -30,55 +30,49 @@ AtBudget at_budget(const LegSpread& spread, const scheduling::PathProfile& poole
   return {e, pooled.per_cell_travel(e * expansion_cost), spread.at(e)};
 }
 
-// A leg of the schedule's own tour, as every draw plans it: its budget when
-// its plan is cut at its allotment and when it is complete, and the travel
-// per cell the schedule predicted at its allotment (on `own`).
-struct GivenLeg {
+// A leg as every draw plans it: its budget when its plan is cut at its
+// allotment and when it is complete, looked up once. A leg of the expected
+// tour is drawn at another length each time but keeps its deliberation per
+// cell, so its cut budget is the same for every draw. `at_allotment`: for a
+// leg of the schedule's own tour, the travel per cell the schedule predicted
+// at its allotment (on `own`).
+struct PlannedLeg {
   AtBudget cut, complete;
   double at_allotment = 0;
-  std::size_t cls = 0;  // its class of d in the spread
+  std::size_t cls = 0;  // its class of d in the spread (own tour only)
 };
 
-GivenLeg given_leg(const scheduling::LegPlan& leg, const LegSpread& spread, double allotted,
-                   double expansion_cost, const scheduling::PathProfile& pooled,
-                   const scheduling::PathProfile& own) {
+PlannedLeg planned_leg(const scheduling::LegPlan& leg, const LegSpread& spread, double allotted,
+                       double expansion_cost, const scheduling::PathProfile& pooled,
+                       const scheduling::PathProfile& own) {
   const double d = leg.distance;
   const double per_cell = d > 0 ? allotted / expansion_cost / d : 0;
-  return {at_budget(spread, pooled, per_cell, expansion_cost),
-          at_budget(spread, pooled, spread.budgets.back(), expansion_cost),
-          own.per_cell_travel(leg.deliberation / leg.distance), spread.class_of(d)};
+  const AtBudget cut = at_budget(spread, pooled, per_cell, expansion_cost);
+  const AtBudget complete = at_budget(spread, pooled, spread.budgets.back(), expansion_cost);
+  if (leg.expected) return {cut, complete, 0, 0};
+  return {cut, complete, own.per_cell_travel(leg.deliberation / d), spread.class_of(d)};
 }
 
-// One drawn leg of the expected tour: `measured` at d cells, planned under
-// `allotted` seconds. A plan complete before its allotment ends stops there
-// and is driven as a complete plan (its travel is the one at full planning).
-LegOutcome expected_outcome(const scheduling::LegPlan& leg, const LegSpread& spread,
-                            const LegSpread::Leg& measured, double d, double allotted,
-                            double expansion_cost, const scheduling::PathProfile& pooled) {
+// One drawn leg: `measured` at d cells, planned under `allotted` seconds. A
+// plan complete before its allotment ends stops there and is driven as a
+// complete plan (its travel is the one at full planning). The multiplier is
+// relative to the pooled expected travel at the budget; a leg of the
+// expected tour travels d times that, a leg of the schedule's own tour what
+// the schedule predicted at its allotment, scaled to the budget it drew.
+LegOutcome outcome(const scheduling::LegPlan& leg, const PlannedLeg& planned,
+                   const LegSpread& spread, const LegSpread::Leg& measured, double d,
+                   double allotted, double expansion_cost) {
   const double need = measured.complete * expansion_cost * d;
   if (leg.until_complete) allotted = need;
   const double used = std::min(allotted, need);
-  const double per_cell = d > 0 ? allotted / expansion_cost / d : 0;
-  const double e = used >= need ? spread.budgets.back() : per_cell;
-  // The multiplier is relative to the pooled expected travel at e.
-  return {used, d * pooled.per_cell_travel(e * expansion_cost) * spread.travel_at(measured, e)};
-}
-
-// One drawn leg of the schedule's own tour (`given` looked up for it), the
-// same way: the schedule predicted its travel at its allotment, scaled to
-// the budget it drew.
-LegOutcome given_outcome(const scheduling::LegPlan& leg, const GivenLeg& given,
-                         const LegSpread& spread, const LegSpread::Leg& measured, double allotted,
-                         double expansion_cost) {
-  const double need = measured.complete * expansion_cost * leg.distance;
-  if (leg.until_complete) allotted = need;
-  const double used = std::min(allotted, need);
-  const AtBudget& b = used >= need ? given.complete : given.cut;
+  const AtBudget& b = used >= need ? planned.complete : planned.cut;
+  const double multiplier = spread.travel_at(measured, b.where);
+  if (leg.expected) return {used, d * b.pooled * multiplier};
   const double predicted = leg.end - leg.begin;
-  const double scale = leg.until_complete || leg.distance <= 0 || !(given.at_allotment > 0)
+  const double scale = leg.until_complete || leg.distance <= 0 || !(planned.at_allotment > 0)
                            ? 1.0
-                           : b.pooled / given.at_allotment;
-  return {used, predicted * scale * spread.travel_at(measured, b.where)};
+                           : b.pooled / planned.at_allotment;
+  return {used, predicted * scale * multiplier};
 }
 
 }  // namespace
@@ -121,11 +115,10 @@ std::optional<CompletionDraws> completion_draws(
   std::vector<double> completion, slice_end(k), travel_of(k), wait_sum(k, 0.0);
   completion.reserve(kIntervalDraws);
   std::vector<const LegSpread::Leg*> picked(k, nullptr);
-  std::vector<GivenLeg> given(k);
+  std::vector<PlannedLeg> planned(k);
   for (std::size_t i = 0; i < k; ++i)
-    if (!legs[i].expected)
-      given[i] = given_leg(legs[i], *spread, allotment[i], expansion_cost, profile,
-                           leg_profiles.empty() ? profile : leg_profiles[i]);
+    planned[i] = planned_leg(legs[i], *spread, allotment[i], expansion_cost, profile,
+                             leg_profiles.empty() ? profile : leg_profiles[i]);
   for (int draw = 0; draw < kIntervalDraws; ++draw) {
     // (One uniform a draw for the residual, with or without a model's.)
     const double u = expected_total > 0 ? rng.uniform() : 0.0;
@@ -146,17 +139,14 @@ std::optional<CompletionDraws> completion_draws(
       const LegSpread::Leg& measured =
           picked[i] != nullptr
               ? *picked[i]
-              : spread->draw_in(leg.expected ? spread->class_of(leg.distance) : given[i].cls,
+              : spread->draw_in(leg.expected ? spread->class_of(leg.distance) : planned[i].cls,
                                 rng.uniform());
       double d =
           picked[i] != nullptr ? measured.distance * expected_total / drawn_total : leg.distance;
       if (leg.expected) d *= residual;
       const double allotted =
           leg.expected && leg.distance > 0 ? allotment[i] * d / leg.distance : allotment[i];
-      const LegOutcome o =
-          leg.expected
-              ? expected_outcome(leg, *spread, measured, d, allotted, expansion_cost, profile)
-              : given_outcome(leg, given[i], *spread, measured, allotted, expansion_cost);
+      const LegOutcome o = outcome(leg, planned[i], *spread, measured, d, allotted, expansion_cost);
       travel_of[i] = o.travel;
       slice_end[i] = processor + o.used;
       if (!on_arrival) processor = slice_end[i];

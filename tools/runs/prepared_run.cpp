@@ -14,7 +14,7 @@
 
 namespace courier {
 
-std::unique_ptr<PreparedRun> prepare_run(Scenario scenario) {
+std::unique_ptr<PreparedRun> prepare_run(Scenario scenario, const World* world) {
   if (scenario.abstract())
     throw InputError(
         scenario.file, 0, 0,
@@ -22,7 +22,7 @@ std::unique_ptr<PreparedRun> prepare_run(Scenario scenario) {
   auto run = std::make_unique<PreparedRun>();
   run->scenario = std::move(scenario);
   const Scenario& s = run->scenario;
-  run->world = build_world(s);
+  run->world = world != nullptr ? *world : build_world(s);
   run->scheduled =
       plan_legs(s, leg_distances(run->world.start, run->world.deliveries), &run->world);
   Prediction predicted = scenario_prediction(s, run->scheduled);

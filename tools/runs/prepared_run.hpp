@@ -29,7 +29,10 @@ struct PreparedRun {
 };
 
 // Throws InputError for bad scenarios (abstract ones included: they have no world).
-std::unique_ptr<PreparedRun> prepare_run(Scenario scenario);
+// `world`: the scenario's world when the caller built it already
+// (build_world(scenario)), as compare does once per trial for all its
+// schedulers.
+std::unique_ptr<PreparedRun> prepare_run(Scenario scenario, const World* world = nullptr);
 
 // For schedulers that improve the tour (pr2, pr3), once the run is done: the
 // completion Sched-1 predicts on the improved tour's actual legs (the leg

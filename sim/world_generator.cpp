@@ -44,27 +44,37 @@ Grid random_grid(int width, int height, double density, std::uint64_t seed) {
 // Flood fill from each unlabelled free cell in row-major order; the explicit
 // stack keeps big open maps off the call stack.
 std::vector<int> component_labels(const Grid& grid) {
+  // A flood fill over row-major indices (a 512 x 512 map is a quarter of a
+  // million cells, labelled at every run): components are numbered in the
+  // order of their first cell, whatever order each is filled in.
+  const int width = grid.width(), height = grid.height();
   std::vector<int> labels(grid.size(), -1);
-  std::vector<Cell> stack;
+  for (std::size_t i = 0; i < grid.size(); ++i)
+    if (grid.blocked(grid.cell(i))) labels[i] = -2;
+  std::vector<int> stack;
   int next_label = 0;
-  for (std::size_t i = 0; i < grid.size(); ++i) {
-    const Cell seed = grid.cell(i);
-    if (labels[i] != -1 || grid.blocked(seed)) continue;
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (labels[i] != -1) continue;
     labels[i] = next_label;
-    stack.push_back(seed);
+    stack.push_back(static_cast<int>(i));
     while (!stack.empty()) {
-      const Cell c = stack.back();
+      const int c = stack.back();
       stack.pop_back();
-      for (const Cell move : kMoves) {
-        const Cell n = c + move;
-        if (grid.free(n) && labels[grid.index(n)] == -1) {
-          labels[grid.index(n)] = next_label;
+      const int x = c % width, y = c / width;
+      auto visit = [&](int n) {
+        if (labels[static_cast<std::size_t>(n)] == -1) {
+          labels[static_cast<std::size_t>(n)] = next_label;
           stack.push_back(n);
         }
-      }
+      };
+      if (x > 0) visit(c - 1);
+      if (x + 1 < width) visit(c + 1);
+      if (y > 0) visit(c - width);
+      if (y + 1 < height) visit(c + width);
     }
     ++next_label;
   }
+  for (int& label : labels) label = std::max(label, -1);
   return labels;
 }
 

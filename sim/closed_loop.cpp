@@ -83,15 +83,15 @@ Rescheduler monitored_rescheduler(const scheduling::PathProfile& profile, double
     while (j + 1 < o->work.size() && o->work[j + 1] <= point.work_done * (1 + 1e-9) + 1e-12) ++j;
     const std::size_t last = o->work.size() - 1;
     // Along the chain of "still incomplete" states: the time each point is
-    // reached, stopping's value there, and going on one step.
+    // reached, stopping's value there, and going on one step (from the last
+    // point, to completion: its chance is 1).
     std::vector<double> at(last + 1, point.now), stop(last + 1, 0), done(last + 1, 0);
     for (std::size_t i = j; i <= last; ++i) {
       if (i > j) at[i] = at[i - 1] + (o->work[i] - o->work[i - 1]) + monitoring_cost;
       stop[i] = completion_if_stopped(profile, state, at[i], o->stop_travel[i]);
-      if (i < last)
-        done[i] = completion_if_stopped(
-            profile, state, at[i] + (o->complete_work[i] - o->work[i]) + monitoring_cost,
-            o->complete_travel[i]);
+      done[i] = completion_if_stopped(profile, state,
+                                      at[i] + (o->complete_work[i] - o->work[i]) + monitoring_cost,
+                                      o->complete_travel[i]);
     }
     auto go_on = [&](std::size_t i, double next_value) {
       const double q = o->complete_by_next[i];
@@ -99,23 +99,27 @@ Rescheduler monitored_rescheduler(const scheduling::PathProfile& profile, double
     };
     bool continue_now = false;
     double value = stop[j];
-    if (j < last) {
-      if (monitor == scheduling::Monitor::myopic) {
-        const double one_more = go_on(j, stop[j + 1]);
-        continue_now = one_more < stop[j];
-        value = std::min(one_more, stop[j]);
-      } else {
-        double v = stop[last];
-        for (std::size_t i = last; i-- > j;) {
-          const double on = go_on(i, v);
-          if (i == j) continue_now = on < stop[i];
-          v = std::min(stop[i], on);
-        }
-        value = v;
+    if (monitor == scheduling::Monitor::myopic) {
+      const double one_more = go_on(j, j < last ? stop[j + 1] : done[j]);
+      continue_now = one_more < stop[j];
+      value = std::min(one_more, stop[j]);
+    } else {
+      double v = done[last];  // past the last point: never reached (its chance 1)
+      for (std::size_t i = last + 1; i-- > j;) {
+        const double on = go_on(i, v);
+        if (i == j) continue_now = on < stop[i];
+        v = std::min(stop[i], on);
       }
+      value = v;
     }
-    // The search goes on to the next monitoring point, or stops now.
-    decision.allotments.front() = continue_now ? o->work[j + 1] : point.work_done;
+    // The search goes on to the next monitoring point (from the last, on to
+    // completion), or stops now.
+    double until = o->work[std::min(j + 1, last)];
+    if (j == last) {
+      const double chunk = std::max(o->final_work - o->work[last], o->work[last] - o->work[0]);
+      until = std::max(o->final_work, point.work_done + chunk);
+    }
+    decision.allotments.front() = continue_now ? until : point.work_done;
     decision.predicted_completion = value + point.rest;
     return decision;
   };

@@ -8,6 +8,12 @@
 // chance it completes before w_{j+1}, and if it does, the expected work it
 // then has used and its expected travel. The observable is cheap: whether
 // the path is complete.
+//
+// The horizon is never absorbing: past the last point there is no further
+// point to stop at, so the last interval runs to completion (its chance 1,
+// the mean work and travel of the searches still incomplete there). A
+// monitor that goes on from the last point allots up to `final_work`, by
+// which every measured search that reached it was complete.
 #pragma once
 
 #include <vector>
@@ -17,9 +23,10 @@ namespace courier {
 struct SearchOutlook {
   std::vector<double> work;              // w_j, increasing from 0
   std::vector<double> stop_travel;       // S_j
-  std::vector<double> complete_by_next;  // q_j (the last: 0, monitoring ends there)
+  std::vector<double> complete_by_next;  // q_j (the last: 1, it runs to completion)
   std::vector<double> complete_work;     // E[work at completion | in (w_j, w_{j+1}]]
   std::vector<double> complete_travel;   // E[travel | complete in (w_j, w_{j+1}]]
+  double final_work = 0;                 // the most work a search from the last point took
 };
 
 }  // namespace courier

@@ -31,14 +31,28 @@ DecisionPoint waiting_for(double work) {
 
 // An outlook with monitoring points at 0, 10, 20 s of work: a search
 // incomplete at 0 never completes by 10, but one incomplete at 10 surely
-// completes by 20 (after 2 s more), with a far shorter path.
+// completes by 20 (after 2 s more), with a far shorter path. One still
+// incomplete at 20 runs on to completion (chance 1) at 45 s of work, as the
+// measured searches that got there did, and no faster for it.
 SearchOutlook two_step() {
   SearchOutlook o;
   o.work = {0, 10, 20};
   o.stop_travel = {60, 60, 60};
-  o.complete_by_next = {0, 1, 0};
-  o.complete_work = {0, 12, 20};
+  o.complete_by_next = {0, 1, 1};
+  o.complete_work = {0, 12, 45};
   o.complete_travel = {60, 20, 60};
+  o.final_work = 50;
+  return o;
+}
+
+// The horizon with legs still incomplete at the last point, planning cheap:
+// from 20 s of work they complete after 5 s more on average, with a path
+// taking 20 s instead of the 60 s of stopping.
+SearchOutlook cheap_last_interval() {
+  SearchOutlook o = two_step();
+  o.complete_work = {0, 12, 25};
+  o.complete_travel = {60, 20, 20};
+  o.final_work = 40;
   return o;
 }
 
@@ -77,8 +91,29 @@ TEST_CASE("the DP monitor plans through an increment that buys nothing; the myop
   // At work 10 both see the sure completion one step ahead and go on.
   CHECK(dp(waiting_for(10)).allotments[0] == 20);
   CHECK(myopic(waiting_for(10)).allotments[0] == 20);
-  // At the last point monitoring ends: stop where it stands.
+  // At the last point going on to completion buys nothing here (45 s more
+  // work for the same travel): stop where it stands.
   CHECK(dp(waiting_for(20)).allotments[0] == 20);
+  CHECK(myopic(waiting_for(20)).allotments[0] == 20);
+}
+
+TEST_CASE("the horizon is never absorbing: at the last point a search worth finishing goes on") {
+  for (const sch::Monitor m : {sch::Monitor::dp, sch::Monitor::myopic}) {
+    const Rescheduler monitor =
+        monitored_rescheduler(kProfile, 1.0, nullptr, fixed(cheap_last_interval()), m, 0);
+    // Stopping at 20 ends at 100 + 60 = 160; finishing ends at 100 + 5 + 20
+    // = 125: the monitor allots on, to where every measured search was done.
+    const Decision d = monitor(waiting_for(20));
+    CHECK(d.allotments[0] == 40);
+    CHECK(d.predicted_completion == doctest::Approx(125));
+    // A search past even that goes on by another stretch of the same length.
+    CHECK(monitor(waiting_for(41)).allotments[0] == doctest::Approx(61));
+  }
+  // From work 0 the DP values the chain with the last interval finished:
+  // going on is worth 132 (done by 20 surely after 10 more), as before.
+  const Rescheduler dp = monitored_rescheduler(kProfile, 1.0, nullptr, fixed(cheap_last_interval()),
+                                               sch::Monitor::dp, 0);
+  CHECK(dp(waiting_for(0)).predicted_completion == doctest::Approx(132));
 }
 
 TEST_CASE("a monitoring cost can make going on not worth it") {

@@ -174,22 +174,31 @@ SearchOutlook search_outlook(const LegSpread& spread, const scheduling::PathProf
     if (budgets.empty() || expansions > std::round(budgets.back() * d))
       budgets.push_back(expansions / d);
   }
-  for (std::size_t j = 0; j < budgets.size(); ++j) {
+  // The points where at least kMinIncomplete measured legs were still
+  // incomplete; from the last of them, a search runs to completion.
+  auto incomplete_at = [&sample](double e) {
+    return static_cast<std::size_t>(std::count_if(
+        sample.begin(), sample.end(), [e](const LegSpread::Leg& leg) { return leg.complete > e; }));
+  };
+  std::size_t points = 0;
+  while (points < budgets.size() && incomplete_at(budgets[points]) >= kMinIncomplete) ++points;
+  for (std::size_t j = 0; j < points; ++j) {
     const double e = budgets[j];
+    const bool last = j + 1 == points;
+    const double next = last ? std::numeric_limits<double>::infinity() : budgets[j + 1];
     std::size_t left = 0, completing = 0;
-    double stop = 0, work = 0, travel = 0;
-    const double next = j + 1 < budgets.size() ? budgets[j + 1] : e;
+    double stop = 0, work = 0, travel = 0, most = 0;
     for (const LegSpread::Leg& leg : sample) {
       if (!(leg.complete > e)) continue;
       ++left;
       stop += spread.travel_at(leg, e);
-      if (j + 1 < budgets.size() && leg.complete <= next) {
+      if (leg.complete <= next) {
         ++completing;
         work += leg.complete;
+        most = std::max(most, leg.complete);
         travel += spread.travel_at(leg, full);
       }
     }
-    if (left < kMinIncomplete) break;
     o.work.push_back(std::round(e * d) * expansion_cost);
     o.stop_travel.push_back(pooled.per_cell_travel(e * expansion_cost) * d * stop /
                             static_cast<double>(left));
@@ -199,8 +208,8 @@ SearchOutlook search_outlook(const LegSpread& spread, const scheduling::PathProf
     o.complete_travel.push_back(completing ? pooled.per_cell_travel(full * expansion_cost) * d *
                                                  travel / static_cast<double>(completing)
                                            : o.stop_travel.back());
+    if (last) o.final_work = most * d * expansion_cost;
   }
-  if (!o.complete_by_next.empty()) o.complete_by_next.back() = 0;  // monitoring ends there
   return o;
 }
 

@@ -76,7 +76,9 @@ inline constexpr std::size_t kMinIncomplete = 12;
 // The same legs as a monitor sees them (sim/search_outlook.hpp), for a leg
 // of d cells: monitoring points at the spread's budgets (whole expansions),
 // while at least kMinIncomplete measured legs of d's class were still
-// incomplete there. Empty when there are none.
+// incomplete there; from the last, a search runs to completion (too few legs
+// to say more: the coarser model, never a forced stop). Empty when there are
+// none.
 SearchOutlook search_outlook(const LegSpread& spread, const scheduling::PathProfile& pooled,
                              double expansion_cost, double d);
 std::optional<scheduling::PathProfile> incomplete_profile(const LegSpread& spread,

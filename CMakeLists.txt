@@ -40,6 +40,12 @@ if(COURIER_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The pinned outputs (scenarios/regression, docs/results) are byte-exact, so
+# the compiler may not fuse a * b + c into one fused multiply-add (rounded
+# once, not twice) where the target has one. x86-64's baseline has no FMA:
+# there this changes no instruction, elsewhere it keeps the same bytes.
+add_compile_options(-ffp-contract=off)
+
 # The binary tools/run builds (Release) can be debugged as tools/gdb/README.md
 # says: -g adds debug sections and leaves the generated code as it is.
 if(COURIER_DEBUG_INFO)

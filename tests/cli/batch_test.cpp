@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "../scratch_dir.hpp"
 #include "cli_support.hpp"
 #include "sim/input_error.hpp"
 #include "sim/rng.hpp"
@@ -42,8 +43,8 @@ std::string unit(std::size_t i) {
 }
 
 std::filesystem::path scratch(const std::string& name) {
-  return std::filesystem::temp_directory_path() /
-         ("courier_batch_test_" + std::to_string(::getpid()) + "_" + name);
+  static const courier::testing::ScratchDir dir("courier_batch_test");
+  return dir.file(name);
 }
 
 }  // namespace
@@ -85,7 +86,7 @@ TEST_CASE("N shard files merge into exactly the records of one run") {
     o.shard = {i, 4};
     const auto records = run_batch(count, unit, o);
     const auto path = scratch("shard" + std::to_string(i));
-    std::ofstream(path) << shard_file_text("job A", count, o.shard, records);
+    courier::testing::write_file(path, shard_file_text("job A", count, o.shard, records));
     files.push_back(path.string());
   }
   // Any order of the files.
@@ -99,7 +100,7 @@ TEST_CASE("N shard files merge into exactly the records of one run") {
   CHECK_THROWS_AS(merge_shards(files, "job A", count + 1), InputError);
   // A truncated shard file is refused, not read as whole.
   std::string text = read_file(files[1]);
-  std::ofstream(files[1], std::ios::trunc) << text.substr(0, text.size() - 3);
+  courier::testing::write_file(files[1], text.substr(0, text.size() - 3));
   CHECK_THROWS_WITH_AS(merge_shards(files, "job A", count), doctest::Contains("truncated"),
                        InputError);
   for (const auto& f : files) std::filesystem::remove(f);
@@ -123,7 +124,7 @@ TEST_CASE("an interrupted run resumes from its journal: nothing redone, nothing 
   CHECK_THROWS_AS(run_batch(count, failing, o), std::runtime_error);
   const int first_calls = calls;
   // An unfinished last line, as a kill mid-write leaves it, is dropped.
-  std::ofstream(journal, std::ios::app) << "39\tpartial reco";
+  courier::testing::append_file(journal, "39\tpartial reco");
   calls = 0;
   std::vector<std::size_t> redone;
   auto counting = [&](std::size_t i) {

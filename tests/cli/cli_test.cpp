@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "../scratch_dir.hpp"
 #include "cli_support.hpp"
 #include "tools/cli/app.hpp"
 #include "tools/scenario/tsplib.hpp"
@@ -26,17 +27,12 @@ using courier::testing::read_file;
 using courier::testing::Result;
 using courier::testing::run_courier;
 
-// A scratch file that removes itself.
+// A scratch file in a folder of its own, removed with it.
 struct TempFile {
+  courier::testing::ScratchDir dir{"courier_cli_test"};
   std::filesystem::path path;
-  explicit TempFile(const std::string& text, const std::string& name = "scenario.yaml") {
-    static int counter = 0;
-    path =
-        std::filesystem::temp_directory_path() / ("courier_cli_test_" + std::to_string(::getpid()) +
-                                                  "_" + std::to_string(counter++) + "_" + name);
-    std::ofstream(path) << text;
-  }
-  ~TempFile() { std::filesystem::remove(path); }
+  explicit TempFile(const std::string& text, const std::string& name = "scenario.yaml")
+      : path(dir.write(name, text)) {}
   std::string str() const { return path.string(); }
 };
 

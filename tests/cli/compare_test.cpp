@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "../scratch_dir.hpp"
 #include "cli_support.hpp"
 #include "tools/cli/app.hpp"
 #include "tools/scenario/default_profile.hpp"
@@ -27,14 +28,8 @@ using courier::testing::run_courier;
 
 // A scratch folder that removes itself.
 struct Scratch {
-  std::filesystem::path dir;
-  Scratch() {
-    static int n = 0;
-    dir = std::filesystem::temp_directory_path() /
-          ("courier_compare_test_" + std::to_string(::getpid()) + "_" + std::to_string(n++));
-    std::filesystem::create_directories(dir);
-  }
-  ~Scratch() { std::filesystem::remove_all(dir); }
+  courier::testing::ScratchDir scratch{"courier_compare_test"};
+  std::filesystem::path dir = scratch.path();
   std::string operator/(const std::string& name) const { return (dir / name).string(); }
 };
 
@@ -325,7 +320,7 @@ TEST_CASE("an interrupted compare resumes from its journal and recomputes nothin
   const std::size_t space = journal.find(' ', tab);
   const std::string first_value = journal.substr(tab, space - tab);
   journal.replace(tab, space - tab, "12345.5");
-  std::ofstream(s / "resumed.csv.partial") << journal << "4\tunfinished li";
+  courier::testing::write_file(s / "resumed.csv.partial", journal + "4\tunfinished li");
   const Result r = run_courier(with(kCompare, {"--csv", s / "resumed.csv"}));
   REQUIRE(r.status == 0);
   std::string expected = read_file(s / "full.csv");
@@ -376,7 +371,8 @@ TEST_CASE("the baselines' predictions use the mean cost of a complete plan") {
 
 TEST_CASE("compare refuses bad arguments with status 2 and one line") {
   Scratch s;
-  std::ofstream(s / "abstract.yaml") << "legs: [3, 4]\nprofile: {a: 1, b: 3, tau_pt: 0.5}\n";
+  courier::testing::write_file(s / "abstract.yaml",
+                               "legs: [3, 4]\nprofile: {a: 1, b: 3, tau_pt: 0.5}\n");
   const std::vector<std::vector<std::string>> bad{
       {"compare", "--schedulers", "pr1,fastest"},
       {"compare", "--schedulers", ""},

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "../scratch_dir.hpp"
 #include "cli_support.hpp"
 
 namespace {
@@ -33,14 +34,8 @@ const std::string kTourImprovement = kSource + "/scenarios/examples/tour-improve
 
 // A scratch folder that removes itself.
 struct TempDir {
-  std::filesystem::path path;
-  TempDir() {
-    static int counter = 0;
-    path = std::filesystem::temp_directory_path() /
-           ("courier_replay_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    std::filesystem::create_directories(path);
-  }
-  ~TempDir() { std::filesystem::remove_all(path); }
+  courier::testing::ScratchDir scratch{"courier_replay_test"};
+  std::filesystem::path path = scratch.path();
   std::string file(const std::string& name) const { return (path / name).string(); }
 };
 
@@ -179,7 +174,7 @@ TEST_CASE("view refuses what is not a trace, naming the file and line") {
   const std::string good = read_file(trace);
   const auto second_line = good.find('\n') + 1;
   const auto write = [&](const std::string& name, const std::string& text) {
-    std::ofstream(dir.file(name)) << text;
+    courier::testing::write_file(dir.file(name), text);
     return dir.file(name);
   };
   struct Case {

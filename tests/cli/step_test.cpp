@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "../scratch_dir.hpp"
 #include "cli_support.hpp"
 #include "tools/cli/app.hpp"
 
@@ -23,17 +24,12 @@ using courier::testing::run_courier;
 
 const std::string kDefault = std::string(COURIER_SOURCE_DIR) + "/scenarios/default.yaml";
 
-// A scratch file that removes itself.
+// A scratch file in a folder of its own, removed with it.
 struct TempFile {
+  courier::testing::ScratchDir dir{"courier_step_test"};
   std::filesystem::path path;
-  explicit TempFile(const std::string& text, const std::string& name = "commands.txt") {
-    static int counter = 0;
-    path = std::filesystem::temp_directory_path() /
-           ("courier_step_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) +
-            "_" + name);
-    std::ofstream(path) << text;
-  }
-  ~TempFile() { std::filesystem::remove(path); }
+  explicit TempFile(const std::string& text, const std::string& name = "commands.txt")
+      : path(dir.write(name, text)) {}
   std::string str() const { return path.string(); }
 };
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "../cli/cli_support.hpp"
+#include "../scratch_dir.hpp"
 #include "sim/bfs.hpp"
 #include "sim/path_planner.hpp"
 #include "sim/world_generator.hpp"
@@ -138,9 +139,8 @@ TEST_CASE("bad weights and registrations are refused") {
 std::filesystem::path corridor_with(const std::string& planner) {
   const std::string text =
       testing::read_file(COURIER_SOURCE_DIR "/scenarios/examples/corridor.yaml");
-  const auto path = std::filesystem::temp_directory_path() / ("planner_" + planner + ".yaml");
-  std::ofstream(path) << text << "\nplanner: " << planner << "\n";
-  return path;
+  static const testing::ScratchDir dir("courier_path_planner_test");
+  return dir.write("planner_" + planner + ".yaml", text + "\nplanner: " + planner + "\n");
 }
 
 TEST_CASE("the execution drives the scenario's planner: run, and compare beside A*") {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "../cli/cli_support.hpp"
+#include "../scratch_dir.hpp"
 #include "tools/examples/register_examples.hpp"
 #include "tools/examples/user_scheduler.hpp"
 #include "tools/io/json.hpp"
@@ -22,9 +23,8 @@ struct Registered {
 } registered;
 
 std::filesystem::path write(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / name;
-  std::ofstream(path) << text;
-  return path;
+  static const testing::ScratchDir dir("courier_user_scheduler_test");
+  return dir.write(name, text);
 }
 
 // A convex profile whose first segment ends at x_1 = 0.5 s per cell.

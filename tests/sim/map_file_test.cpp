@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "../scratch_dir.hpp"
 #include "sim/bfs.hpp"
 #include "sim/input_error.hpp"
 #include "sim/map_file.hpp"
@@ -90,16 +91,8 @@ std::string scen_error(const std::string& text) {
 }
 
 struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("courier_map_file_test_" + std::to_string(std::random_device{}()));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
+  courier::testing::ScratchDir scratch{"courier_map_file_test"};
+  fs::path path = scratch.path();
 };
 
 }  // namespace
@@ -261,7 +254,7 @@ TEST_CASE("load_map reports missing, empty and directory paths as InputErrors na
   const std::string missing = (dir.path / "missing.map").string();
   CHECK(error_of([&] { load_map(missing); }) == missing + ": no such map file");
   const std::string empty = (dir.path / "empty.map").string();
-  std::ofstream(empty).close();
+  courier::testing::write_file(empty, "");
   CHECK(error_of([&] { load_map(empty); }).find(empty + ":1: empty file") == 0);
   CHECK(error_of([&] { load_map(dir.path.string()); }).find("is a directory") != std::string::npos);
   CHECK(error_of([&] { load_scen(missing); }) == missing + ": no such scenario file");

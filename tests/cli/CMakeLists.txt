@@ -11,6 +11,7 @@ if(COURIER_GDB AND (CMAKE_BUILD_TYPE MATCHES "^(Debug|RelWithDebInfo)$" OR
   add_test(NAME gdb_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_test.sh ${COURIER_GDB}
     $<TARGET_FILE:courier> ${PROJECT_SOURCE_DIR})
   set_tests_properties(gdb_test PROPERTIES TIMEOUT 300)
+  courier_hermetic(gdb_test)
 endif()
 courier_test(batch_test courier::cli)
 courier_test(compare_test courier::cli)
@@ -22,12 +23,15 @@ courier_test(replay_test courier::cli)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME schema_test COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/schema_test.py
   $<TARGET_FILE:courier> ${PROJECT_SOURCE_DIR})
+courier_hermetic(schema_test)
 add_test(NAME viewer_test COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.py
   $<TARGET_FILE:courier> ${PROJECT_SOURCE_DIR})
 set_tests_properties(viewer_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+courier_hermetic(viewer_test)
 
 # The stepper on a terminal (a pseudo-terminal): prompt, history, Enter repeats.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME step_tty_test COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/step_tty_test.py
   $<TARGET_FILE:courier> ${PROJECT_SOURCE_DIR}/scenarios/default.yaml)
 set_tests_properties(step_tty_test PROPERTIES TIMEOUT 120)
+courier_hermetic(step_tty_test)

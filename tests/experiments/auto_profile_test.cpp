@@ -1,19 +1,19 @@
 // profile: auto and its cache: keys change when any input changes and not
-// otherwise; a corrupt or truncated entry is rebuilt, never trusted; an auto
-// run equals a run with the profile file calibrate --scenario writes.
+// otherwise, and with the calibration code's results (the canary's digest);
+// a corrupt or truncated entry is rebuilt, never trusted; an auto run equals
+// a run with the profile file calibrate --scenario writes.
 #include "tools/experiments/auto_profile.hpp"
 
 #include <doctest/doctest.h>
-
-#include <unistd.h>
+#include <fmt/format.h>
 
 #include <filesystem>
-#include <fstream>
-#include <random>
 #include <string>
 
+#include "../scratch_dir.hpp"
 #include "sim/input_error.hpp"
 #include "sim/world_generator.hpp"
+#include "tools/experiments/batch.hpp"
 #include "tools/experiments/calibration.hpp"
 #include "tools/io/file_cache.hpp"
 #include "tools/io/text_file.hpp"
@@ -24,15 +24,8 @@ namespace {
 using namespace courier;
 namespace fs = std::filesystem;
 
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("courier_auto_test_" + std::to_string(::getpid()) +
-                                               "_" + std::to_string(std::random_device{}()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
+using testing::ScratchDir;
+using testing::write_file;
 
 Scenario scenario(const std::string& yaml) { return parse_scenario(yaml, "test.yaml"); }
 
@@ -67,13 +60,13 @@ TEST_CASE("the cache key changes with every input the calibration depends on, an
     CHECK(key_of(other) != base);
   }
   // A map's bytes, not its name.
-  TempDir dir;
+  const ScratchDir dir("courier_auto_profile_test");
   const std::string map = "type octile\nheight 3\nwidth 4\nmap\n....\n.@..\n....\n";
-  for (const char* name : {"a.map", "b.map"}) std::ofstream(dir.path / name) << map;
-  std::ofstream(dir.path / "c.map") << "type octile\nheight 3\nwidth 4\nmap\n....\n..@.\n....\n";
+  for (const char* name : {"a.map", "b.map"}) dir.write(name, map);
+  dir.write("c.map", "type octile\nheight 3\nwidth 4\nmap\n....\n..@.\n....\n");
   auto map_key = [&](const char* name) {
-    const fs::path file = dir.path / "s.yaml";
-    std::ofstream(file) << "world: {map: " << name << "}\ndeliveries: 2\n";
+    const fs::path file =
+        dir.write("s.yaml", std::string("world: {map: ") + name + "}\ndeliveries: 2\n");
     return auto_profile_key(
         scenario_calibration_setup(load_scenario(file.string()), kAutoLegs, kAutoTourTrials));
   };
@@ -98,13 +91,12 @@ TEST_CASE(
 }
 
 TEST_CASE("tour trials draw from the largest component of the map, or of one random world") {
-  TempDir dir;
+  const ScratchDir dir("courier_auto_profile_test");
   // Two rooms: the left one (3 x 3) is the larger.
-  std::ofstream(dir.path / "two.map")
-      << "type octile\nheight 3\nwidth 6\nmap\n...@..\n...@..\n...@@@\n";
-  std::ofstream(dir.path / "s.yaml") << "world: {map: two.map}\ndeliveries: 3\n";
+  dir.write("two.map", "type octile\nheight 3\nwidth 6\nmap\n...@..\n...@..\n...@@@\n");
+  dir.write("s.yaml", "world: {map: two.map}\ndeliveries: 3\n");
   CalibrationSetup setup =
-      scenario_calibration_setup(load_scenario((dir.path / "s.yaml").string()), 40, 3);
+      scenario_calibration_setup(load_scenario(dir.file("s.yaml").string()), 40, 3);
   const std::vector<Cell> cells = tour_cells(setup.tour);
   REQUIRE(cells.size() == 9);
   for (const Cell c : cells) CHECK(c.x < 3);
@@ -127,8 +119,8 @@ TEST_CASE("tour trials draw from the largest component of the map, or of one ran
 }
 
 TEST_CASE("a cache entry is returned only whole and for its own key") {
-  TempDir dir;
-  const FileCache cache(dir.path / "cache");
+  const ScratchDir dir("courier_auto_profile_test");
+  const FileCache cache(dir.file("cache"));
   CHECK_FALSE(cache.get("k1"));
   cache.put("k1", "content one\n");
   REQUIRE(cache.get("k1"));
@@ -137,13 +129,13 @@ TEST_CASE("a cache entry is returned only whole and for its own key") {
   const fs::path entry = cache.entry_path("k1");
   const std::string whole = read_text_file(entry.string(), "entry", 1 << 20);
   SUBCASE("truncated") {
-    std::ofstream(entry, std::ios::trunc) << whole.substr(0, whole.size() - 3);
+    write_file(entry, whole.substr(0, whole.size() - 3));
     CHECK_FALSE(cache.get("k1"));
   }
   SUBCASE("corrupted content") {
     std::string bad = whole;
     bad[bad.size() - 3] = 'X';
-    std::ofstream(entry, std::ios::trunc) << bad;
+    write_file(entry, bad);
     CHECK_FALSE(cache.get("k1"));
   }
   SUBCASE("another key's entry under this name") {
@@ -151,14 +143,14 @@ TEST_CASE("a cache entry is returned only whole and for its own key") {
     CHECK_FALSE(cache.get("k2"));
   }
   SUBCASE("garbage") {
-    std::ofstream(entry, std::ios::trunc) << "not a cache entry";
+    write_file(entry, "not a cache entry");
     CHECK_FALSE(cache.get("k1"));
   }
 }
 
 TEST_CASE("profile: auto calibrates once, caches, rebuilds a corrupt entry, and equals calibrate") {
-  TempDir dir;
-  const FileCache cache(dir.path / "cache");
+  const ScratchDir dir("courier_auto_profile_test");
+  const FileCache cache(dir.file("cache"));
   Scenario s = scenario(kBase);
   CHECK(uses_auto_profile(s));  // 24 x 20 is not the built-in profile's world
   resolve_profile(s, cache);
@@ -176,7 +168,7 @@ TEST_CASE("profile: auto calibrates once, caches, rebuilds a corrupt entry, and 
   CHECK(*cache.get(auto_profile_key(setup)) == direct);
   // A truncated entry is rebuilt to the same bytes.
   const std::string whole = read_text_file(entry.string(), "entry", 1 << 24);
-  std::ofstream(entry, std::ios::trunc) << whole.substr(0, whole.size() / 2);
+  write_file(entry, whole.substr(0, whole.size() / 2));
   Scenario again = scenario(kBase);
   resolve_profile(again, cache);
   CHECK(read_text_file(entry.string(), "entry", 1 << 24) == whole);
@@ -186,4 +178,31 @@ TEST_CASE("profile: auto calibrates once, caches, rebuilds a corrupt entry, and 
   CHECK_FALSE(uses_auto_profile(standard));
   resolve_profile(standard, cache);
   CHECK_FALSE(standard.profile_file);
+}
+
+TEST_CASE("the key holds the calibration digest: the hash of a canary calibration like any other") {
+  const CalibrationSetup setup =
+      scenario_calibration_setup(scenario(kBase), kAutoLegs, kAutoTourTrials);
+  const std::string canary = calibration_canary_text();
+  CHECK(calibration_digest() == FileCache::hash(canary));
+  CHECK(calibration_canary_text() == canary);
+  CHECK(auto_profile_key(setup) == auto_profile_key(setup, calibration_digest()));
+  CHECK(auto_profile_key(setup, FileCache::hash(canary + " ")) != auto_profile_key(setup));
+  CHECK(auto_profile_key(setup).find(calibration_digest()) != std::string::npos);
+  // The canary is a calibration as `profile: auto` and `courier calibrate`
+  // run it (a batch on several threads), records and profile file, byte
+  // for byte: what changes calibration's results changes the digest.
+  const CalibrationSetup c = calibration_canary_setup();
+  REQUIRE(c.tour.seed == c.path.seed);
+  BatchOptions batch;
+  batch.threads = 3;
+  batch.fingerprint = calibration_fingerprint(c);
+  const std::vector<std::string> records = run_batch(
+      calibration_units(c), [&c](std::size_t u) { return measure_calibration_unit(c, u); }, batch);
+  std::string expected = calibration_fingerprint(c) + "\n";
+  for (const std::string& r : records) expected += r + "\n";
+  const std::string written = profile_file_text(c, reduce_calibration(c, records));
+  CHECK(canary == expected + written);
+  // Its class profiles are there too (the masking case changed a class's).
+  CHECK(written.find("\nprofile_classes:\n") != std::string::npos);
 }

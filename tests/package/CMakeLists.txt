@@ -6,3 +6,4 @@ add_test(NAME package_test COMMAND ${CMAKE_COMMAND}
   -DGENERATOR=${CMAKE_GENERATOR} -DSANITIZE=${COURIER_SANITIZE}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/package_test.cmake)
 set_tests_properties(package_test PROPERTIES TIMEOUT 600)
+courier_hermetic(package_test)

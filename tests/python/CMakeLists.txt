@@ -19,3 +19,4 @@ endif()
 add_test(NAME python_test COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
   ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(python_test PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 600)
+courier_hermetic(python_test)

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <memory>
 #include <stdexcept>
+#include <string_view>
+#include <vector>
 
 #include "tools/experiments/batch.hpp"
 #include "tools/io/log.hpp"
@@ -13,7 +15,8 @@
 namespace courier {
 namespace {
 
-// Bumped whenever calibration computes something different for the same inputs.
+// Bumped whenever calibration computes something different for the same
+// inputs where the canary (auto_profile.hpp) cannot see it.
 constexpr const char* kCalibrationVersion = "courier calibration 8";
 
 // One warning per mismatch between a profile file's domain and the scenario.
@@ -56,9 +59,44 @@ bool uses_auto_profile(const Scenario& s) {
   return !s.abstract() && !s.profile && !s.profile_file && !measured_by_default_profile(s);
 }
 
+CalibrationSetup calibration_canary_setup() {
+  CalibrationSetup setup;
+  setup.path.width = 12;
+  setup.path.height = 12;
+  setup.path.density = 0.2;
+  setup.path.legs = 300;  // the fewest with three classes of d (calibration.cpp)
+  setup.path.locations_per_world = 25;
+  setup.path.expansions_per_cell = {0, 0.5, 1, 2, 4, 8, 64};
+  setup.tour.trials = 3;
+  setup.tour.min_locations = 4;
+  setup.tour.max_locations = 6;
+  link_tour_options(setup);
+  return setup;
+}
+
+std::string calibration_canary_text() {
+  const CalibrationSetup setup = calibration_canary_setup();
+  std::string text = calibration_fingerprint(setup) + "\n";
+  std::vector<std::string> records;
+  for (std::size_t u = 0; u < calibration_units(setup); ++u) {
+    records.push_back(measure_calibration_unit(setup, u));
+    text += records.back() + "\n";
+  }
+  return text + profile_file_text(setup, reduce_calibration(setup, records));
+}
+
+const std::string& calibration_digest() {
+  static const std::string digest = FileCache::hash(calibration_canary_text());
+  return digest;
+}
+
 std::string auto_profile_key(const CalibrationSetup& setup) {
-  return fmt::format("{}\n{}\nexpansion_cost={}", kCalibrationVersion,
-                     calibration_fingerprint(setup), setup.expansion_cost);
+  return auto_profile_key(setup, calibration_digest());
+}
+
+std::string auto_profile_key(const CalibrationSetup& setup, std::string_view digest) {
+  return fmt::format("{}\n{}\nexpansion_cost={}\ncalibration_digest={}", kCalibrationVersion,
+                     calibration_fingerprint(setup), setup.expansion_cost, digest);
 }
 
 void resolve_profile(Scenario& s, const FileCache& cache) {

@@ -9,10 +9,27 @@
 // computed on first use with every core and kept in the cache
 // (tools/io/file_cache.hpp), keyed by everything it depends on: the map's
 // bytes or the world's size and density, motion, speed, expansion cost,
-// deliveries per world, legs, seed and the program's calibration version.
+// deliveries per world, legs, seed, the program's calibration version and
+// the calibration digest.
+//
+// The calibration digest stands for the calibration code itself: a hash of
+// every record and of the profile file that a tiny canary calibration gives
+// (calibration_canary_setup(): random 12 x 12 worlds, 300 legs, the fewest
+// that make classes of d, at 7 budgets in both leg orders, 3 tours each of
+// 4 to 6 locations, seed 1), measured and reduced by the very functions
+// `courier calibrate` and `profile: auto` use, on one thread. It is
+// computed once per process, on the first cache key asked for (a run that
+// uses no auto profile never computes it), and takes about 3 ms. When a
+// change to the code changes what calibration computes, the canary's bytes
+// change with it, and so does every key: a cache warmed by an earlier build
+// is not read, no version bump needed. A change the canary cannot see (one
+// that only shows on maps, on legs longer than a 12 x 12 world holds, at
+// other budgets, with another planner or motion model) still needs
+// kCalibrationVersion (auto_profile.cpp) bumped by hand.
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "tools/experiments/profile_calibration.hpp"
 #include "tools/io/file_cache.hpp"
@@ -33,8 +50,17 @@ int auto_legs(int width, int height);
 // Whether `s` plans with an auto calibration (see above).
 bool uses_auto_profile(const Scenario& s);
 
-// The cache key of its calibration.
+// The cache key of its calibration, with calibration_digest().
 std::string auto_profile_key(const CalibrationSetup& setup);
+// The same with another digest: the key a build whose calibration computed
+// differently would use.
+std::string auto_profile_key(const CalibrationSetup& setup, std::string_view digest);
+
+// The canary calibration (above): its setup, its bytes (records and profile
+// file) and their hash, computed once.
+CalibrationSetup calibration_canary_setup();
+std::string calibration_canary_text();
+const std::string& calibration_digest();
 
 // Fills s.profile_file when uses_auto_profile(s): from the cache, or
 // calibrated now and cached. For a profile file given explicitly, logs one

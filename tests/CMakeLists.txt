@@ -16,6 +16,13 @@ function(courier_hermetic name)
   set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED courier_test_caches
     ENVIRONMENT_MODIFICATION "COURIER_CACHE_DIR=set:${COURIER_TEST_CACHES}/${name}")
 endfunction()
+# An optional test whose tool this build lacks: registered all the same, it
+# says why and exits 77, skipped, or fails under COURIER_REQUIRE_ALL=1.
+function(courier_skipped_test name reason)
+  add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/skip_test.sh ${name} "${reason}")
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+  courier_hermetic(${name})
+endfunction()
 
 function(courier_test name)
   add_executable(${name} ${name}.cpp)

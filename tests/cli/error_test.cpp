@@ -10,6 +10,7 @@
 #include <doctest/doctest.h>
 
 #include <fcntl.h>
+#include <grp.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -21,6 +22,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "../scratch_dir.hpp"
 
 namespace {
 
@@ -57,16 +60,18 @@ struct ScratchDir {
     fs::remove_all(path, ec);
   }
   std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(path / name, std::ios::binary) << text;
+    courier::testing::write_file(path / name, text);
     return (path / name).string();
   }
   std::string str() const { return path.string(); }
 };
 
 // Runs the binary with `args`, stdin from /dev/null, stdout and stderr to
-// files. as_nobody: drop root to uid/gid 65534 first (so that a chmod 000
-// file is unreadable even when the tests run as root).
-Run run_courier(const std::vector<std::string>& args, bool as_nobody = false) {
+// files. unprivileged: when the tests run as root, drop to nobody (uid/gid
+// 65534) first, so that permissions hold (a chmod 000 file is unreadable);
+// any other user is unprivileged already and runs it as itself.
+Run run_courier(const std::vector<std::string>& args, bool unprivileged = false) {
+  const bool drop = unprivileged && ::geteuid() == 0;
   const ScratchDir io;
   const std::string out = (io.path / "stdout").string();
   const std::string err = (io.path / "stderr").string();
@@ -85,7 +90,8 @@ Run run_courier(const std::vector<std::string>& args, bool as_nobody = false) {
     ::dup2(in_fd, 0);
     ::dup2(out_fd, 1);
     ::dup2(err_fd, 2);
-    if (as_nobody && (::setgid(65534) != 0 || ::setuid(65534) != 0)) ::_exit(121);
+    if (drop && (::setgroups(0, nullptr) != 0 || ::setgid(65534) != 0 || ::setuid(65534) != 0))
+      ::_exit(121);
     ::alarm(120);  // an error path that runs on instead (a whole calibration, say) fails, not hangs
     ::execv(argv[0], argv.data());
     ::_exit(122);
@@ -103,11 +109,11 @@ Run run_courier(const std::vector<std::string>& args, bool as_nobody = false) {
 // The error contract: status 2, no signal, one line on stderr containing
 // `where` (file:line:, or the option) and `what`, nothing on stdout.
 void expect_error(const std::vector<std::string>& args, const std::string& where,
-                  const std::string& what = "", bool as_nobody = false) {
+                  const std::string& what = "", bool unprivileged = false) {
   std::string command = "courier";
   for (const auto& a : args) command += " " + a;
   CAPTURE(command);
-  const Run r = run_courier(args, as_nobody);
+  const Run r = run_courier(args, unprivileged);
   CAPTURE(r.err);
   CHECK_FALSE(r.signaled);
   CHECK(r.status == 2);
@@ -329,18 +335,18 @@ TEST_CASE("a file that cannot be read is one line naming it and status 2") {
     const std::string locked =
         dir.write("locked.yaml", "world: {width: 8, height: 8}\ndeliveries: 2\n");
     fs::permissions(locked, fs::perms::none);
-    // Root reads anything: drop to nobody for this run (skipped if that fails).
-    const bool root = ::geteuid() == 0;
-    const Run probe = run_courier({"--version"}, root);
-    if (probe.status != 0) {
-      MESSAGE("skipped: cannot run the binary as an unprivileged user");
-      return;
-    }
-    expect_error({"run", locked}, locked, "Permission denied", root);
+    // Root reads anything: as root this runs as nobody, who must be able to
+    // run the binary (a build tree that others can read and search).
+    const Run probe = run_courier({"--version"}, /*unprivileged=*/true);
+    const std::string why = "cannot run " COURIER_BINARY " as nobody (uid 65534): status " +
+                            std::to_string(probe.status) +
+                            "; make the build tree readable by others";
+    REQUIRE_MESSAGE(probe.status == 0, why);
+    expect_error({"run", locked}, locked, "Permission denied", /*unprivileged=*/true);
     const std::string locked_map = dir.write("locked.map", kWalledMap);
     fs::permissions(locked_map, fs::perms::none);
     expect_error({"path", locked_map, "--from", "0,0", "--to", "1,1"}, locked_map,
-                 "Permission denied", root);
+                 "Permission denied", /*unprivileged=*/true);
   }
 }
 
@@ -604,13 +610,19 @@ TEST_CASE("an output path that cannot be written is refused before any work, nam
   expect_error(compare({"--csv", folder}), "--csv", "is a folder");
   expect_error(compare({"--csv", missing + ".csv"}), "--csv", "does not exist");
   expect_error(compare({"--plots", file}), "--plots", "not a folder");
-  expect_error(compare({"--csv", folder + "/trials.csv"}), "--csv", "not writable",
-               /*as_nobody=*/true);
+  // A folder nobody may write to, its owner included.
+  const std::string read_only = dir.str() + "/read-only";
+  fs::create_directory(read_only);
+  fs::permissions(read_only, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                                 fs::perms::group_exec | fs::perms::others_read |
+                                 fs::perms::others_exec);
+  expect_error(compare({"--csv", read_only + "/trials.csv"}), "--csv", "not writable",
+               /*unprivileged=*/true);
   expect_error({"run", kDefault, "--trace", folder}, "--trace", "is a folder");
   expect_error({"world", kDefault, "--out", missing + ".map"}, "--out", "does not exist");
   expect_error({"calibrate", "--legs", "100", "--out", folder}, "--out", "is a folder");
   expect_error({"calibrate", "--legs", "100", "--plots", file}, "--plots", "not a folder");
-  CHECK(!fs::exists(folder + "/trials.csv.partial"));
+  CHECK(!fs::exists(read_only + "/trials.csv.partial"));
 }
 
 TEST_CASE("a bad COURIER_LOG_LEVEL or --log-level is one line and status 2") {

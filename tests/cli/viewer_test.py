@@ -13,8 +13,9 @@
 3. `courier compare --html C`: the page's script has filled the summary table
    (one row per scheduler) and merged identical schedulers into one series.
 
-Exit status 77 (CTest's SKIP) with a clear message when Chromium is absent;
-tools/setup installs it. With --screenshot OUT.png the screenshot is kept
+Exit status 77 (CTest's SKIP) with a clear message when Chromium is absent
+(tools/setup installs it); 1 then under COURIER_REQUIRE_ALL=1, as tools/test
+runs it, where no skip passes. With --screenshot OUT.png the screenshot is kept
 there (tools/reproduce-results writes docs/results/viewer.png so).
 
 Usage: viewer_test.py COURIER SOURCE_DIR [--screenshot OUT.png]
@@ -108,7 +109,11 @@ def main():
     keep = sys.argv[4] if len(sys.argv) == 5 and sys.argv[3] == "--screenshot" else None
     browser = chromium()
     if not browser:
-        print("SKIP: Chromium is not installed (apt-get install chromium; tools/setup installs it)")
+        why = "Chromium is not installed (apt-get install chromium; tools/setup installs it)"
+        if os.environ.get("COURIER_REQUIRE_ALL") == "1":
+            print("FAIL: " + why + "; COURIER_REQUIRE_ALL=1 (tools/test) counts no skip as a pass")
+            return 1
+        print("SKIP: " + why)
         return SKIP
     failures = []
     with tempfile.TemporaryDirectory() as work:

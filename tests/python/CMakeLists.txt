@@ -1,8 +1,16 @@
 # The Python module (tools/python) under pytest: results equal the CLI's,
 # byte for byte where it prints them; errors; NumPy arrays; a Python
 # scheduler in a compare beside pr1; the matplotlib example.
+if(COURIER_SANITIZE)
+  # An instrumented module needs the sanitizer runtimes preloaded into an
+  # uninstrumented interpreter; the Release pass runs the suite, and the
+  # sanitized build does not register it (tools/test counts one test fewer).
+  message(STATUS "courier: python_test runs in builds without COURIER_SANITIZE")
+  return()
+endif()
 if(NOT TARGET courier_python)
-  message(STATUS "courier: python_test not registered (no Python module built)")
+  courier_skipped_test(python_test
+    "the Python module was not built (needs pybind11: apt-get install pybind11-dev python3-pybind11, and COURIER_PYTHON=ON)")
   return()
 endif()
 set(python_env
@@ -10,12 +18,6 @@ set(python_env
   COURIER_BINARY=$<TARGET_FILE:courier>
   COURIER_SOURCE_DIR=${PROJECT_SOURCE_DIR}
   MPLBACKEND=Agg)
-if(COURIER_SANITIZE)
-  # An instrumented module needs the sanitizer runtimes preloaded into an
-  # uninstrumented interpreter; the Release pass runs the suite.
-  message(STATUS "courier: python_test runs in builds without COURIER_SANITIZE")
-  return()
-endif()
 add_test(NAME python_test COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
   ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(python_test PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 600)

@@ -7,14 +7,22 @@
 #   2. calibrate the same way;
 #   3. a compare shard requeued mid-run (scontrol requeue) resumes from its
 #      .partial journal, and the merged result is still identical.
-# Skips (exit 0, one line saying why) when not root or the daemons cannot
-# start here; fails (exit 1) when Slurm runs and a result differs.
+# Skips (exit 77, one line saying why) when not root or the daemons cannot
+# start here; fails (exit 1) when Slurm runs and a result differs, and also
+# on any skip under COURIER_REQUIRE_ALL=1 (tools/test, CI: no skip passes).
 #
 #   tests/slurm/slurm_test.sh COURIER_BINARY
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 courier=$(realpath "$1")
-skip() { echo "slurm_test: SKIPPED: $*"; exit 0; }
+skip() {
+  if [[ ${COURIER_REQUIRE_ALL:-} == 1 ]]; then
+    echo "slurm_test: FAILED: $* (COURIER_REQUIRE_ALL=1: a skip does not pass)" >&2
+    exit 1
+  fi
+  echo "slurm_test: SKIPPED: $*"
+  exit 77
+}
 fail() { echo "slurm_test: FAILED: $*" >&2; exit 1; }
 
 [[ $(id -u) -eq 0 ]] || skip "needs root to run slurmctld and slurmd"
@@ -109,7 +117,7 @@ for _ in $(seq 60); do
   [[ $state == idle* ]] && break
   sleep 0.5
 done
-[[ ${state:-} == idle* ]] || skip "the single-node Slurm did not come up here (node state '${state:-none}'; see $tmp/*.log)"
+[[ ${state:-} == idle* ]] || skip "the single-node Slurm did not come up here (node state '${state:-none}')"
 echo "slurm_test: single-node Slurm up ($host, $cpus CPUs, port $port)"
 
 # Waits until no job of ours is pending or running; fails on any that did not complete.

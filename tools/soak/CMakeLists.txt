@@ -1,4 +1,4 @@
-# courier_soak: the soak test (not in CI; tools/soak builds and runs it).
+# courier_soak: the soak test (tools/soak/run builds and runs it; tools/test, 200 scenarios).
 find_package(Threads REQUIRED)
 add_executable(courier_soak soak.cpp)
 target_link_libraries(courier_soak PRIVATE courier::runs Threads::Threads)

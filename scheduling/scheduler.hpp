@@ -84,6 +84,14 @@ struct SchedulerTraits {
   bool plans_everything_first = false;
   // Improves the tour first; needs a tour profile.
   bool needs_tour_profile = false;
+  // A leg departs at the later of two uncertain times, the robot's arrival
+  // and the end of its plan (made while the robot drives), so the
+  // prediction adds the waits the schedule's timeline leaves out
+  // (E[max] > max of expectations; tools/runs/planning.hpp). False for rows
+  // that wait for planning alone (greedy, plan-first) and for those whose
+  // up-front prediction is Sched-2's expected tour (pr2, pr3 and their
+  // closed loops).
+  bool departs_at_later_of_two = true;
   ProfileVariant profile = ProfileVariant::given_order;
   ScheduleFunction make = nullptr;
   // Plans the legs it keeps in the given order (Pr-III's prefix) with the
@@ -115,7 +123,8 @@ const SchedulerTraits* find_scheduler(std::string_view name);
 // Throws std::invalid_argument for a taken name, a name that is empty or
 // holds anything but letters, digits, '-', '_' and '.' (compare's
 // --schedulers splits at ',' and reads ":paper"), a help of more than one
-// line, or no `make`.
+// line, or no `make`. departs_at_later_of_two is cleared for a row that
+// departs after arrival, plans everything first or needs a tour profile.
 SchedulerId register_scheduler(const SchedulerTraits& traits);
 const SchedulerTraits& traits(SchedulerId id);
 // "none, plan-first, ..." for messages and help.

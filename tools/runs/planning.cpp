@@ -107,8 +107,7 @@ namespace {
 // robot drives (pr1 and its closed loops). Greedy and plan-first wait for
 // planning alone; pr2's and pr3's up-front prediction is Sched-2's.
 bool departs_at_later_of_two(const scheduling::SchedulerTraits* t) {
-  return t != nullptr && !t->departs_after_arrival && !t->plans_everything_first &&
-         !t->needs_tour_profile;
+  return t != nullptr && t->departs_at_later_of_two;
 }
 
 // The spread of the tour model's D* for an expected improved tour of

@@ -14,6 +14,7 @@ if(COURIER_GDB AND (CMAKE_BUILD_TYPE MATCHES "^(Debug|RelWithDebInfo)$" OR
 endif()
 courier_test(batch_test courier::cli)
 courier_test(compare_test courier::cli)
+courier_test(fingerprint_test courier::cli)
 courier_test(replay_test courier::cli)
 # The JSON Schemas in docs/schemas against what run --json and --trace print
 # (Python's jsonschema: Debian's python3-jsonschema), and the replay and

@@ -266,6 +266,33 @@ TEST_CASE("an exception in the caller's thread joins the workers and leaves a re
   remove_journal(o.journal);
 }
 
+TEST_CASE("a fingerprint splits back into its fields, and a mismatch names those that differ") {
+  const std::vector<ScenarioInput> inputs{{"scenario", "my runs/a=b.yaml", "0a"},
+                                          {"map", "maps/100%.map", "0b"}};
+  const std::string written =
+      "job v1 " + fingerprint_field("trials", "10") + input_fields(inputs) + " courier=1";
+  CHECK(written ==
+        "job v1 trials=10 scenario:my%20runs/a%3Db.yaml=0a map:maps/100%25.map=0b "
+        "courier=1");
+  CHECK(fingerprint_field("line", "a\nb\tc") == "line=a%0Ab%09c");
+  // Another map, another trial count, the scenario gone.
+  const std::string current = "job v1 " + fingerprint_field("trials", "20") +
+                              input_fields({{"map", "maps/100%.map", "0c"}}) + " courier=1";
+  CHECK(fingerprint_difference(written, current) ==
+        "trials 10 in the file, 20 now; the map file maps/100%.map has changed; the scenario "
+        "file my runs/a=b.yaml was an input in the file, not now");
+  CHECK(fingerprint_difference(current, written) ==
+        "trials 20 in the file, 10 now; the scenario file my runs/a=b.yaml is an input now, not "
+        "in the file; the map file maps/100%.map has changed");
+  CHECK(fingerprint_difference("job v1 trials=10 courier=0", "job v1 trials=10 courier=1") ==
+        "courier 0 in the file, 1 now");
+  // An older format, or one that names no inputs or version.
+  CHECK(fingerprint_difference("job v0 trials=10", written) ==
+        "its job is `job v0`, this one `job v1` (another command, or an older format)");
+  CHECK(fingerprint_difference("job v1 trials=10", written).find("older courier") !=
+        std::string::npos);
+}
+
 TEST_CASE("--shard accepts i/N with 1 <= i <= N only") {
   CHECK(parse_shard("1/1").index == 0);
   CHECK(parse_shard("3/8").index == 2);

@@ -13,6 +13,7 @@
 
 #include "sim/input_error.hpp"
 #include "tools/cli/commands.hpp"
+#include "tools/cli/version.hpp"
 #include "tools/io/log.hpp"
 
 namespace courier {
@@ -166,7 +167,7 @@ int courier_main(const std::vector<std::string>& args, std::ostream& out, std::o
       "improvement under deliberation scheduling, replayed in a discrete-event kernel.",
       "courier"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "courier 0.1");
+  app.set_version_flag("--version", std::string("courier ") + kCourierVersion);
   // Every option's help shows its default; app options (--log-level) may
   // also follow the subcommand.
   app.option_defaults()->always_capture_default();

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "sim/input_error.hpp"
+#include "tools/cli/version.hpp"
 #include "tools/io/json.hpp"
 
 namespace courier {
@@ -28,6 +29,10 @@ void add_batch_flags(CLI::App& cmd, BatchFlags& f, const std::string& output_fla
   cmd.add_flag("--progress", f.progress,
                "Progress bar on stderr (default: when stderr is a terminal)");
   cmd.add_flag("--no-progress", f.no_progress, "No progress bar");
+}
+
+std::string job_fingerprint(const std::string& options, const std::vector<ScenarioInput>& inputs) {
+  return options + input_fields(inputs) + " " + fingerprint_field("courier", kCourierVersion);
 }
 
 BatchOptions batch_options(const BatchFlags& f, const std::string& fingerprint,

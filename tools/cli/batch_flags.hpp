@@ -23,6 +23,11 @@ struct BatchFlags {
 
 void add_batch_flags(CLI::App& command, BatchFlags& flags, const std::string& output_flag);
 
+// A job's fingerprint (tools/experiments/batch.hpp): `options` (its kind,
+// format and option fields), then a digest of each input file, then
+// `courier=VERSION`.
+std::string job_fingerprint(const std::string& options, const std::vector<ScenarioInput>& inputs);
+
 // The batch options for a job; `journal` is the output file's ".partial"
 // sibling (empty: no output file, so no resume). Throws InputError for a bad
 // --shard, for --shard without an output file, and for --shard with --merge.

@@ -192,10 +192,11 @@ void run_calibrate(CalibrateOptions o, Streams io) {
                      "unknown path planner '" + o.setup.path.planner +
                          "' (expected one of: " + path_planner_list() + ")",
                      InputError::Kind::usage);
+  std::vector<ScenarioInput> inputs;  // the scenario's files, for the fingerprint
   if (!o.scenario.empty()) {
     const CalibrationSetup given = o.setup;
-    o.setup =
-        scenario_calibration_setup(load_scenario(o.scenario), given.path.legs, given.tour.trials);
+    o.setup = scenario_calibration_setup(load_scenario(o.scenario, inputs), given.path.legs,
+                                         given.tour.trials);
     o.setup.path.seed = given.path.seed;
     o.setup.tour.min_locations = std::min(given.tour.min_locations, o.setup.tour.max_locations);
   }
@@ -204,8 +205,8 @@ void run_calibrate(CalibrateOptions o, Streams io) {
     throw InputError("--min-locations", 0, 0, "must not exceed --max-locations");
   o.setup.tour.cells = std::make_shared<const std::vector<Cell>>(tour_cells(o.setup.tour));
   const std::size_t count = calibration_units(o.setup);
-  const BatchOptions batch =
-      batch_options(o.batch, calibration_fingerprint(o.setup), o.out, io.err, "units");
+  const BatchOptions batch = batch_options(
+      o.batch, job_fingerprint(calibration_fingerprint(o.setup), inputs), o.out, io.err, "units");
   const CalibrationSetup& setup = o.setup;
   const auto records = batch_records(
       o.batch, batch, count, [&](std::size_t u) { return measure_calibration_unit(setup, u); },

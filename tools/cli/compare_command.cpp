@@ -44,10 +44,11 @@ struct CompareOptions {
   BatchFlags batch;
 };
 
-ComparisonSetup setup_of(const CompareOptions& o) {
+// The setup, and in `inputs` the files its templates are made of.
+ComparisonSetup setup_of(const CompareOptions& o, std::vector<ScenarioInput>& inputs) {
   ComparisonSetup setup;
   for (const std::string& file : o.scenarios) {
-    setup.templates.push_back(load_scenario(file));
+    setup.templates.push_back(load_scenario(file, inputs));
     resolve_profile(setup.templates.back());  // `profile: auto`: once per template
   }
   if (setup.templates.empty()) setup.templates.push_back(standard_scenario());
@@ -72,17 +73,21 @@ ComparisonSetup setup_of(const CompareOptions& o) {
   return setup;
 }
 
-// What determines the records: the templates' content, seeds, costs, schedulers.
-std::string fingerprint(const CompareOptions& o, const ComparisonSetup& setup) {
+// What determines the records: the templates (in order) and every file they
+// are made of, seeds, costs, schedulers, the program's version.
+std::string fingerprint(const CompareOptions& o, const ComparisonSetup& setup,
+                        const std::vector<ScenarioInput>& inputs) {
   std::string files;
-  for (const std::string& f : o.scenarios) {
-    const std::string text = read_text_file(f, "YAML file", kMaxYamlBytes);
-    files += fmt::format("{}#{:016x},", f, std::hash<std::string>{}(text));
-  }
-  return fmt::format("compare v3 scenarios={} trials={} seed={} cost={} schedulers={}",
-                     files.empty() ? "standard" : files, setup.trials,
-                     o.seed ? std::to_string(*o.seed) : "own",
-                     o.expansion_cost ? fmt::format("{}", *o.expansion_cost) : "own", o.schedulers);
+  for (const std::string& f : o.scenarios) files += (files.empty() ? "" : ",") + f;
+  return job_fingerprint(
+      fmt::format("compare v4 {} {} {} {} {}",
+                  fingerprint_field("scenarios", files.empty() ? "standard" : files),
+                  fingerprint_field("trials", std::to_string(setup.trials)),
+                  fingerprint_field("seed", o.seed ? std::to_string(*o.seed) : "own"),
+                  fingerprint_field(
+                      "cost", o.expansion_cost ? fmt::format("{}", *o.expansion_cost) : "own"),
+                  fingerprint_field("schedulers", o.schedulers)),
+      inputs);
 }
 
 // How good the predictions are, per scheduler: the 90% interval's coverage,
@@ -333,8 +338,9 @@ void run_compare(const CompareOptions& o, Streams io) {
   if (!o.csv.empty()) check_output_path(o.csv, "--csv");
   if (!o.plots.empty()) check_output_path(o.plots, "--plots", /*folder=*/true);
   if (!o.html.empty()) check_output_path(o.html, "--html");
-  const ComparisonSetup setup = setup_of(o);
-  const std::string job = fingerprint(o, setup);
+  std::vector<ScenarioInput> inputs;
+  const ComparisonSetup setup = setup_of(o, inputs);
+  const std::string job = fingerprint(o, setup, inputs);
   const std::size_t count = trial_count(setup);
   const BatchOptions batch = batch_options(o.batch, job, o.csv, io.err, "trials");
   const auto records = batch_records(

@@ -32,6 +32,57 @@ namespace {
 
 constexpr const char* kMagic = "# courier batch v1";
 
+// A fingerprint split back: the words before the first field (kind and
+// format), then the fields in order, keys and values unescaped.
+struct Fingerprint {
+  std::string head;
+  std::vector<std::pair<std::string, std::string>> fields;
+  const std::string* find(const std::string& key) const {
+    for (const auto& [k, v] : fields)
+      if (k == key) return &v;
+    return nullptr;
+  }
+};
+
+std::string unescape(std::string_view text) {
+  std::string s;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    unsigned value = 0;
+    if (text[i] == '%' && i + 2 < text.size() &&
+        std::from_chars(text.data() + i + 1, text.data() + i + 3, value, 16).ptr ==
+            text.data() + i + 3) {
+      s += static_cast<char>(value);
+      i += 2;
+    } else {
+      s += text[i];
+    }
+  }
+  return s;
+}
+
+Fingerprint split_fingerprint(const std::string& line) {
+  Fingerprint f;
+  std::istringstream words(line);
+  for (std::string word; words >> word;) {
+    const std::size_t equals = word.find('=');
+    if (equals == std::string::npos && f.fields.empty())
+      f.head += (f.head.empty() ? "" : " ") + word;
+    else if (equals == std::string::npos)
+      f.fields.emplace_back(unescape(word), "");
+    else
+      f.fields.emplace_back(unescape(word.substr(0, equals)), unescape(word.substr(equals + 1)));
+  }
+  return f;
+}
+
+// "the map file maps/room.map" for an input's key (role:path), else the key.
+std::string input_name(const std::string& key) {
+  const std::size_t colon = key.find(':');
+  return colon == std::string::npos
+             ? std::string()
+             : "the " + key.substr(0, colon) + " file " + key.substr(colon + 1);
+}
+
 std::string header(const std::string& fingerprint, std::size_t count, Shard s) {
   return fmt::format("{}\njob: {}\nunits: {}\nshard: {}/{}\n", kMagic, fingerprint, count,
                      s.index + 1, s.count);
@@ -64,7 +115,9 @@ BatchFile read_batch_file(const std::string& path, const std::string& fingerprin
   const std::string job = expect("job: ");
   if (job != fingerprint)
     throw InputError(path, number, 6,
-                     "written by another job:\n  file: " + job + "\n  this: " + fingerprint);
+                     "written by another job: " + fingerprint_difference(job, fingerprint) +
+                         (complete ? "; compute the shard again for this job"
+                                   : "; remove the journal to start afresh"));
   if (expect("units: ") != std::to_string(count))
     throw InputError(path, number, 8, "written for another number of units");
   BatchFile file;
@@ -244,6 +297,63 @@ class Workers {
 };
 
 }  // namespace
+
+std::string fingerprint_field(std::string_view key, std::string_view value) {
+  auto escape = [](std::string_view text) {
+    std::string s;
+    for (const char c : text) {
+      const auto u = static_cast<unsigned char>(c);
+      if (c == ' ' || c == '=' || c == '%' || u < 0x20 || u == 0x7f)
+        s += fmt::format("%{:02X}", u);
+      else
+        s += c;
+    }
+    return s;
+  };
+  return escape(key) + "=" + escape(value);
+}
+
+std::string input_fields(const std::vector<ScenarioInput>& inputs) {
+  std::string s;
+  for (const ScenarioInput& i : inputs)
+    s += " " + fingerprint_field(i.role + ":" + i.path, i.digest);
+  return s;
+}
+
+std::string fingerprint_difference(const std::string& written, const std::string& current) {
+  const Fingerprint was = split_fingerprint(written);
+  const Fingerprint now = split_fingerprint(current);
+  if (was.head != now.head)
+    return fmt::format("its job is `{}`, this one `{}` (another command, or an older format)",
+                       was.head, now.head);
+  if (now.find("courier") != nullptr && was.find("courier") == nullptr)
+    return "it was written by an older courier, whose fingerprint names neither the input files "
+           "nor the version";
+  std::vector<std::string> why;
+  for (const auto& [key, value] : now.fields) {
+    const std::string* old = was.find(key);
+    const std::string input = input_name(key);
+    if (old != nullptr && *old == value) continue;
+    if (!input.empty())
+      why.push_back(input +
+                    (old != nullptr ? " has changed" : " is an input now, not in the file"));
+    else
+      why.push_back(
+          fmt::format("{} {} in the file, {} now", key, old != nullptr ? *old : "absent", value));
+  }
+  for (const auto& [key, value] : was.fields) {
+    if (now.find(key) != nullptr) continue;
+    const std::string input = input_name(key);
+    why.push_back(!input.empty() ? input + " was an input in the file, not now"
+                                 : fmt::format("{} {} in the file, absent now", key, value));
+  }
+  if (why.empty())
+    return fmt::format("the same fields in another order: `{}` in the file, `{}` now", written,
+                       current);
+  std::string s;
+  for (const std::string& w : why) s += (s.empty() ? "" : "; ") + w;
+  return s;
+}
 
 Shard parse_shard(const std::string& text) {
   const std::size_t slash = text.find('/');

@@ -11,7 +11,9 @@
 //   flushed) as it completes; a rerun with the same job reads them back and
 //   computes only the rest, so an interrupted run loses nothing and redoes
 //   nothing. A journal or shard file names its job (the fingerprint: the
-//   options that determine the records), and is refused for any other job.
+//   options that determine the records, a digest of every input file and the
+//   program's version), and is refused for any other job with the fields
+//   that differ named (the map file that changed, the trials, ...).
 // - Progress: a bar on stderr, redrawn as units finish.
 //
 // Records must be deterministic text without newlines or tabs; numbers should
@@ -22,9 +24,26 @@
 #include <functional>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "tools/scenario/scenario.hpp"
+
 namespace courier {
+
+// A fingerprint is one line: the job's kind and format ("compare v4"), then
+// space-separated `key=value` fields: the options its records depend on, one
+// `role:path=digest` per input file (ScenarioInput) and `courier=VERSION`.
+// Keys and values are escaped (a space, '=', '%' and control characters as
+// %XX) so that the line splits back into its fields.
+std::string fingerprint_field(std::string_view key, std::string_view value);
+// " role:path=digest" for each input, in order.
+std::string input_fields(const std::vector<ScenarioInput>& inputs);
+// Why a file's fingerprint `written` is not `current`, for a message: the
+// fields that differ ("the map file maps/room.map has changed; trials 10 in
+// the file, 20 now"), or that the file was written in another format or by
+// an older courier (a fingerprint without `courier=`, when `current` has one).
+std::string fingerprint_difference(const std::string& written, const std::string& current);
 
 struct Shard {
   std::size_t index = 0;  // 0-based
@@ -58,7 +77,8 @@ struct BatchOptions {
 // rethrown here, in the caller's thread, as thrown (an InputError stays one:
 // the CLI's status 2; anything else is an internal failure, status 1; a
 // non-std::exception becomes a std::runtime_error naming the unit).
-// Throws InputError for a journal of another job or one that cannot be written.
+// Throws InputError for a journal of another job (naming what differs,
+// fingerprint_difference) or one that cannot be written.
 std::vector<std::string> run_batch(std::size_t count,
                                    const std::function<std::string(std::size_t)>& unit,
                                    const BatchOptions& options);
@@ -68,7 +88,8 @@ std::string shard_file_text(const std::string& fingerprint, std::size_t count, S
                             const std::vector<std::string>& records);
 
 // Reads shard files and returns all `count` records in index order. Throws
-// InputError naming the file and line for a shard of another job, an overlap,
+// InputError naming the file and line for a shard of another job (and what
+// differs, fingerprint_difference), an overlap,
 // a gap, or a malformed line.
 std::vector<std::string> merge_shards(const std::vector<std::string>& files,
                                       const std::string& fingerprint, std::size_t count);

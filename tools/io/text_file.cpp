@@ -9,8 +9,25 @@
 #include <fstream>
 
 #include "sim/input_error.hpp"
+#include "tools/io/file_cache.hpp"
 
 namespace courier {
+namespace {
+
+thread_local FileReadLog* innermost_log = nullptr;
+
+}  // namespace
+
+FileReadLog::FileReadLog() : outer_(innermost_log) { innermost_log = this; }
+
+FileReadLog::~FileReadLog() { innermost_log = outer_; }
+
+void FileReadLog::record(const std::string& path, std::string_view what, std::string_view bytes) {
+  if (innermost_log == nullptr) return;
+  const std::string digest = FileCache::hash(bytes);
+  for (FileReadLog* log = innermost_log; log != nullptr; log = log->outer_)
+    log->reads_.push_back({path, std::string(what), digest});
+}
 
 std::string read_text_file(const std::string& path, std::string_view what, std::size_t max_bytes) {
   namespace fs = std::filesystem;
@@ -47,6 +64,7 @@ std::string read_text_file(const std::string& path, std::string_view what, std::
                        InputError::Kind::file);
   }
   if (in.bad()) throw InputError(path, 0, 0, "cannot read " + kind, InputError::Kind::file);
+  FileReadLog::record(path, what, text);
   return text;
 }
 

@@ -5,11 +5,14 @@
 // /dev/zero or a huge file can never read forever or exhaust memory.
 // write_file_atomically: a temporary file beside the target, then a rename,
 // so an interrupted run never leaves a half-written file that looks whole.
+// FileReadLog: the files read while it is alive, each with a digest of its
+// bytes (what a batch job's fingerprint names, tools/experiments/batch.hpp).
 #pragma once
 
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace courier {
 
@@ -23,6 +26,32 @@ inline constexpr std::size_t kMaxJournalBytes = std::size_t{1} << 32;  // batch 
 // InputError (kind file) when the file is missing, a directory or a device,
 // cannot be read, or has more than `max_bytes` bytes.
 std::string read_text_file(const std::string& path, std::string_view what, std::size_t max_bytes);
+
+// While one is alive, every file read_text_file reads on this thread is
+// listed in it, in the order read, with FileCache::hash of its bytes (only
+// then are the bytes hashed). Logs nest: every live log of the thread lists
+// the read.
+class FileReadLog {
+ public:
+  struct Read {
+    std::string path;  // as read_text_file was given it
+    std::string what;  // its `what`: "YAML file", "map file", ...
+    std::string digest;
+  };
+  FileReadLog();
+  ~FileReadLog();
+  FileReadLog(const FileReadLog&) = delete;
+  FileReadLog& operator=(const FileReadLog&) = delete;
+
+  const std::vector<Read>& reads() const { return reads_; }
+
+  // Lists a read in every live log of this thread (read_text_file does).
+  static void record(const std::string& path, std::string_view what, std::string_view bytes);
+
+ private:
+  FileReadLog* outer_;
+  std::vector<Read> reads_;
+};
 
 // Throws InputError naming `path` when it cannot be written.
 void write_file_atomically(const std::string& path, const std::string& content);

@@ -1,5 +1,6 @@
 #include "tools/scenario/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -8,6 +9,7 @@
 #include "sim/path_planner.hpp"
 #include "sim/rng.hpp"
 #include "sim/world_generator.hpp"
+#include "tools/io/text_file.hpp"
 #include "tools/scenario/map_files.hpp"
 #include "tools/scenario/profile_yaml.hpp"
 #include "tools/scenario/yaml_reader.hpp"
@@ -194,6 +196,21 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
 
 Scenario load_scenario(const std::string& path) {
   return parse_scenario(YamlReader::read_file(path), path);
+}
+
+Scenario load_scenario(const std::string& path, std::vector<ScenarioInput>& inputs) {
+  const FileReadLog log;
+  Scenario s = load_scenario(path);
+  if (s.world && !s.world->map_file.empty())
+    read_text_file(s.world->map_file, "map file", kMaxMapBytes);
+  std::vector<ScenarioInput> read;
+  for (const FileReadLog::Read& r : log.reads()) {
+    const std::string role = read.empty() ? "scenario" : r.what == "map file" ? "map" : "profile";
+    const auto same = [&](const ScenarioInput& i) { return i.role == role && i.path == r.path; };
+    if (std::none_of(read.begin(), read.end(), same)) read.push_back({role, r.path, r.digest});
+  }
+  inputs.insert(inputs.end(), read.begin(), read.end());
+  return s;
 }
 
 World build_world(const Scenario& s) {

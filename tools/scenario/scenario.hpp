@@ -86,6 +86,20 @@ struct Scenario {
 Scenario load_scenario(const std::string& path);
 Scenario parse_scenario(const std::string& text, const std::string& file);
 
+// A file a scenario is made of, with a digest of its bytes (FileCache::hash).
+struct ScenarioInput {
+  std::string role;  // "scenario", "profile" (any profile file) or "map"
+  std::string path;  // as read: the scenario's as given, the others resolved against it
+  std::string digest;
+};
+
+// load_scenario that also lists what the scenario is made of: the scenario
+// file, every profile file it names (`profile: {file: F}`, `tour_profile:
+// {file: F}`, and the files those name), and its map (read once more here to
+// hash it). Each file once, in the order read. The inputs of a job's
+// fingerprint (tools/experiments/batch.hpp).
+Scenario load_scenario(const std::string& path, std::vector<ScenarioInput>& inputs);
+
 // Builds the world a grid scenario describes: the grid (generated from the
 // seed or loaded), the start and the deliveries, all free and mutually
 // reachable. Throws InputError when that cannot hold (blocked or unreachable

@@ -35,7 +35,10 @@ CalibrationSetup scenario_calibration_setup(const Scenario& s, int legs, int tou
 // Fills in the tour options from the path options (same worlds and seed).
 void link_tour_options(CalibrationSetup& setup);
 
-// The job's identity (everything the records depend on), one line.
+// The job's identity (everything the records depend on), one line; the
+// `profile: auto` cache key. Calibrate's journals and shards add a digest of
+// the --scenario's files and the program's version (job_fingerprint,
+// tools/cli/batch_flags.hpp).
 std::string calibration_fingerprint(const CalibrationSetup& setup);
 
 // Units: the path worlds in the random order, the same worlds in 2-opt's

@@ -12,6 +12,7 @@
 #include "sim/input_error.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/experiments/auto_profile.hpp"
+#include "tools/experiments/opened_scenario.hpp"
 #include "tools/io/json.hpp"
 #include "tools/runs/planning.hpp"
 #include "tools/scenario/scenario.hpp"
@@ -97,11 +98,9 @@ void add_plan_command(CLI::App& app, Streams io) {
       ->type_name("NAME")
       ->check(scheduler_name());
   cmd->callback([o, io] {
-    Scenario s = load_scenario(o->scenario);
-    resolve_profile(s);  // `profile: auto` (auto_profile.hpp)
-    if (o->seed) s.seed = *o->seed;
-    if (!o->scheduler.empty()) s.scheduler = o->scheduler;
-    const Prediction predicted = scenario_prediction(s, plan_scenario(s));
+    OpenedScenario opened = open_scenario(o->scenario, command_overrides(o->seed, o->scheduler));
+    const Scenario& s = opened.scenario;
+    const Prediction predicted = scenario_prediction(s, plan_scenario(s, opened.world_or_null()));
     if (o->json)
       io.out << dump_checked(schedule_json(predicted.schedule, predicted.interval), o->scenario)
              << '\n';

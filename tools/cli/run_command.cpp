@@ -6,6 +6,7 @@
 #include "sim/input_error.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/experiments/auto_profile.hpp"
+#include "tools/experiments/opened_scenario.hpp"
 #include "tools/io/json.hpp"
 #include "tools/io/log.hpp"
 #include "tools/io/text_file.hpp"
@@ -61,11 +62,8 @@ void add_run_command(CLI::App& app, Streams io) {
     if (!o->trace.empty()) check_output_path(o->trace, "--trace");
     if (!o->html.empty()) check_output_path(o->html, "--html");
     if (!o->csv.empty()) check_output_path(o->csv, "--csv");
-    Scenario s = load_scenario(o->scenario);
-    resolve_profile(s);  // `profile: auto` (auto_profile.hpp)
-    if (o->seed) s.seed = *o->seed;
-    if (!o->scheduler.empty()) s.scheduler = o->scheduler;
-    const auto prepared = prepare_run(std::move(s));
+    OpenedScenario opened = open_scenario(o->scenario, command_overrides(o->seed, o->scheduler));
+    const auto prepared = prepare_run(std::move(opened.scenario), opened.world_or_null());
     log_info(
         "scenario {} (seed {}): scheduler {} predicts completion at {:.2f} s; simulating {} "
         "legs",

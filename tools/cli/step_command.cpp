@@ -43,6 +43,7 @@
 #include "sim/input_error.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/experiments/auto_profile.hpp"
+#include "tools/experiments/opened_scenario.hpp"
 #include "tools/io/text_file.hpp"
 #include "tools/runs/prepared_run.hpp"
 #include "tools/scenario/scenario.hpp"
@@ -552,16 +553,13 @@ void add_step_command(CLI::App& app, Streams io) {
       ->type_name("FILE");
   cmd->footer(kHelp);
   cmd->callback([o, io] {
-    Scenario s = load_scenario(o->scenario);
-    resolve_profile(s);  // `profile: auto` (auto_profile.hpp)
-    if (o->seed) s.seed = *o->seed;
-    if (!o->scheduler.empty()) s.scheduler = o->scheduler;
+    OpenedScenario opened = open_scenario(o->scenario, command_overrides(o->seed, o->scheduler));
     std::istringstream file;
     if (!o->commands.empty()) file.str(read_text_file(o->commands, "command file", kMaxYamlBytes));
     const bool terminal = o->commands.empty() && ::isatty(STDIN_FILENO);
     LineSource in(o->commands.empty() ? std::cin : file, terminal);
     const std::string source = o->commands.empty() ? "stdin" : o->commands;
-    Stepper stepper(prepare_run(std::move(s)), io);
+    Stepper stepper(prepare_run(std::move(opened.scenario), opened.world_or_null()), io);
     stepper.set_report_errors(terminal);
     stepper.banner();
     std::string last;  // the last command, which Enter alone repeats on a terminal

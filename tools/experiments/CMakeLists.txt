@@ -12,6 +12,7 @@ add_library(courier_experiments
   calibration.cpp
   profile_calibration.cpp
   auto_profile.cpp
+  opened_scenario.cpp
   comparison.cpp
   comparison_page.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/comparison_page_text.cpp)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 #include <vector>
@@ -99,7 +100,7 @@ std::string auto_profile_key(const CalibrationSetup& setup, std::string_view dig
                      calibration_fingerprint(setup), setup.expansion_cost, digest);
 }
 
-void resolve_profile(Scenario& s, const FileCache& cache) {
+void resolve_profile(Scenario& s, const FileCache& cache, const World* world) {
   if (s.profile_file && !s.auto_profile) {
     if (!s.abstract()) warn_outside_domain(s);
     return;
@@ -110,9 +111,11 @@ void resolve_profile(Scenario& s, const FileCache& cache) {
                      "`profile: auto` needs a grid scenario (a world to calibrate on)");
   // The scenario's own world first: its errors (blocked or unreachable
   // cells, too few free cells) are the scenario's, not the calibration's.
-  const World world = build_world(s);
-  CalibrationSetup setup = scenario_calibration_setup(
-      s, auto_legs(world.grid.width(), world.grid.height()), kAutoTourTrials);
+  std::optional<World> built;
+  if (world == nullptr) world = &built.emplace(build_world(s));
+  const Grid& grid = world->grid;
+  CalibrationSetup setup =
+      scenario_calibration_setup(s, auto_legs(grid.width(), grid.height()), kAutoTourTrials, &grid);
   const std::string key = auto_profile_key(setup);
   std::optional<std::string> text = cache.get(key);
   // An entry that does not parse (written by another version) is rebuilt;
@@ -150,6 +153,8 @@ void resolve_profile(Scenario& s, const FileCache& cache) {
   s.auto_profile = true;
 }
 
-void resolve_profile(Scenario& s) { resolve_profile(s, FileCache::from_environment()); }
+void resolve_profile(Scenario& s, const World* world) {
+  resolve_profile(s, FileCache::from_environment(), world);
+}
 
 }  // namespace courier

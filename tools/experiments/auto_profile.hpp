@@ -66,8 +66,10 @@ const std::string& calibration_digest();
 // calibrated now and cached. For a profile file given explicitly, logs one
 // warning when the scenario lies outside what it was measured on (world,
 // map, motion, leg lengths). Throws InputError as calibration does.
-void resolve_profile(Scenario& s, const FileCache& cache);
+// `world`: the scenario's world, build_world(s), when the caller has built
+// it (opened_scenario.hpp); else it is built here.
+void resolve_profile(Scenario& s, const FileCache& cache, const World* world = nullptr);
 // The same with FileCache::from_environment().
-void resolve_profile(Scenario& s);
+void resolve_profile(Scenario& s, const World* world = nullptr);
 
 }  // namespace courier

@@ -31,7 +31,8 @@ std::string list(const std::vector<double>& v) {
 
 }  // namespace
 
-CalibrationSetup scenario_calibration_setup(const Scenario& s, int legs, int tour_trials) {
+CalibrationSetup scenario_calibration_setup(const Scenario& s, int legs, int tour_trials,
+                                            const Grid* map) {
   if (s.abstract())
     throw InputError(s.file, 0, 0, "an abstract scenario has no world to calibrate on");
   CalibrationSetup setup;
@@ -39,7 +40,7 @@ CalibrationSetup scenario_calibration_setup(const Scenario& s, int legs, int tou
   const WorldSpec& w = *s.world;
   if (!w.map_file.empty()) {
     const std::string bytes = read_text_file(w.map_file, "map file", kMaxMapBytes);
-    auto grid = std::make_shared<const Grid>(parse_map(bytes, w.map_file));
+    auto grid = std::make_shared<const Grid>(map != nullptr ? *map : parse_map(bytes, w.map_file));
     setup.path.width = grid->width();
     setup.path.height = grid->height();
     setup.path.map = std::move(grid);

@@ -29,8 +29,11 @@ struct CalibrationSetup {
 // per world) or random worlds of its size and density; its motion model,
 // speed, expansion cost and number of deliveries per world; the tour model
 // for 4 up to min(its locations, 30) locations. `legs` and `tour_trials` as
-// in `courier calibrate`. Throws InputError for an abstract scenario.
-CalibrationSetup scenario_calibration_setup(const Scenario& s, int legs, int tour_trials);
+// in `courier calibrate`. `map`: the scenario's map when the caller has read
+// it already (its world's grid), so that it is not parsed again. Throws
+// InputError for an abstract scenario.
+CalibrationSetup scenario_calibration_setup(const Scenario& s, int legs, int tour_trials,
+                                            const Grid* map = nullptr);
 
 // Fills in the tour options from the path options (same worlds and seed).
 void link_tour_options(CalibrationSetup& setup);

@@ -270,10 +270,11 @@ scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& leg
   return schedule;
 }
 
-scheduling::Schedule plan_scenario(const Scenario& s) {
+scheduling::Schedule plan_scenario(const Scenario& s, const World* world) {
   if (s.abstract()) return plan_legs(s, s.legs, nullptr);
-  const World w = build_world(s);
-  return plan_legs(s, leg_distances(w.start, w.deliveries), &w);
+  std::optional<World> built;
+  if (world == nullptr) world = &built.emplace(build_world(s));
+  return plan_legs(s, leg_distances(world->start, world->deliveries), world);
 }
 
 namespace {

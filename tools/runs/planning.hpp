@@ -76,7 +76,8 @@ std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour);
 // The schedule for an abstract scenario (its legs) or a grid scenario (the
 // legs of its world's initial tour). Throws InputError for a missing
 // tour_profile where pr2/pr3 need one, and for lambda outside its table.
-scheduling::Schedule plan_scenario(const Scenario& s);
+// `world`: the scenario's built world (build_world(s)), or null to build it.
+scheduling::Schedule plan_scenario(const Scenario& s, const World* world = nullptr);
 scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& legs,
                                const World* world);
 

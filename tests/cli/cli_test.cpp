@@ -582,3 +582,166 @@ TEST_CASE("tour shows the gap to TSPLIB's published optimum, and only for TSPLIB
   REQUIRE(impostor.status == 0);
   CHECK(!nlohmann::json::parse(impostor.out).contains("optimum"));
 }
+
+// ---- The interval in the text, and the small points of issue 24 ----
+
+namespace {
+
+// "%.2f" of x, as run's and plan's text print times.
+std::string two_decimals(double x) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.2f", x);
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("run's and plan's text give the prediction's 90% interval as --json has it") {
+  const Result run_json = run_courier({"run", kDefault, "--json"});
+  REQUIRE(run_json.status == 0);
+  const auto j = nlohmann::json::parse(run_json.out);
+  REQUIRE(j.contains("prediction_interval"));
+  const std::string interval = "(90%: " + two_decimals(j["prediction_interval"][0]) + "-" +
+                               two_decimals(j["prediction_interval"][1]) + ")";
+  const Result run = run_courier({"run", kDefault});
+  REQUIRE(run.status == 0);
+  CHECK(run.out.find("completion: predicted " + two_decimals(j["predicted_completion"]) + " s " +
+                     interval + ", simulated ") != std::string::npos);
+  const double simulated = j["simulated_completion"];
+  const bool inside =
+      simulated >= j["prediction_interval"][0] && simulated <= j["prediction_interval"][1];
+  CHECK(run.out.find(inside ? "(inside the 90% interval)" : "(outside the 90% interval)") !=
+        std::string::npos);
+
+  const Result plan_json = run_courier({"plan", kDefault, "--json"});
+  const auto p = nlohmann::json::parse(plan_json.out);
+  CHECK(p["prediction_interval"] == j["prediction_interval"]);
+  const Result plan = run_courier({"plan", kDefault});
+  REQUIRE(plan.status == 0);
+  CHECK(plan.out.rfind("scheduler pr1: predicted completion " +
+                           two_decimals(p["predicted_completion"]) + " s " + interval + "\n",
+                       0) == 0);
+  // An inline profile measured no spread: no interval.
+  const Result abstract =
+      run_courier({"plan", std::string(COURIER_SOURCE_DIR) + "/scenarios/examples/abstract.yaml"});
+  CHECK(abstract.out.rfind("scheduler pr1: predicted completion 26.00 s\n", 0) == 0);
+}
+
+TEST_CASE("plan's table prints times in fixed decimals, distances of grid legs whole") {
+  const Result plan = run_courier({"plan", kDefault});
+  REQUIRE(plan.status == 0);
+  std::istringstream lines(plan.out);
+  std::string line;
+  std::getline(lines, line);  // scheduler ...
+  std::getline(lines, line);  // the header
+  CHECK(line.find("distance") != std::string::npos);
+  int rows = 0;
+  while (std::getline(lines, line) && line.rfind("(", 0) != 0) {
+    std::istringstream words(line);
+    std::string leg, distance, deliberation, begin, end;
+    REQUIRE(static_cast<bool>(words >> leg >> distance >> deliberation >> begin >> end));
+    CAPTURE(line);
+    CHECK(distance.find('.') == std::string::npos);
+    for (const std::string& x : {deliberation, begin, end}) {
+      REQUIRE(x.find('.') != std::string::npos);
+      CHECK(x.size() - x.find('.') == 3);  // two decimals, as run prints them
+    }
+    ++rows;
+  }
+  CHECK(rows == 12);
+  CHECK(plan.out.find("t = 0 .. ") != std::string::npos);
+}
+
+TEST_CASE("path's text calls a path complete when it reaches the goal") {
+  // On an open row, A* reaches the goal by its 4th expansion and would take
+  // it off the open list (proving the path shortest) at its 5th.
+  const std::string map = std::string(COURIER_DATA_DIR) + "/movingai/mapf/random-32-32-20.map";
+  const std::vector<std::string> args{"path", map, "--from", "0,0", "--to", "4,0"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> all = args;
+    all.insert(all.end(), extra.begin(), extra.end());
+    return run_courier(all);
+  };
+  const Result reached = with({"--expansions", "4"});
+  REQUIRE(reached.status == 0);
+  CHECK(reached.out.rfind("complete path from 0,0 to 4,0: 4 moves", 0) == 0);
+  CHECK(reached.out.find("interrupted before proving it shortest") != std::string::npos);
+  const auto j = nlohmann::json::parse(with({"--expansions", "4", "--json"}).out);
+  CHECK(j["path"].back() == nlohmann::json::array({4, 0}));
+  CHECK(j["complete"] == false);  // the search's outcome, as before
+  const Result proved = with({"--expansions", "5"});
+  CHECK(proved.out.rfind("complete path from 0,0 to 4,0: 4 moves", 0) == 0);
+  CHECK(proved.out.find("interrupted") == std::string::npos);
+  const Result short_of = with({"--expansions", "2"});
+  CHECK(short_of.out.rfind("partial path from 0,0 to 4,0", 0) == 0);
+}
+
+TEST_CASE("an abbreviated option is suggested by the option it begins") {
+  const Result sched = run_courier({"run", kDefault, "--sched", "pr2"});
+  CHECK(sched.status == 2);
+  CHECK(sched.err.find("unknown option '--sched' for 'run' (did you mean '--scheduler'?)") !=
+        std::string::npos);
+  const Result two = run_courier({"calibrate", "--max", "5"});
+  CHECK(two.status == 2);
+  CHECK(two.err.find("did you mean '--max-locations'?") != std::string::npos);
+  const Result several = run_courier({"calibrate", "--pl", "5"});
+  CHECK(several.status == 2);
+  CHECK(several.err.find("did you mean one of '--planner', '--plots'") != std::string::npos);
+  const Result sub = run_courier({"comp"});
+  CHECK(sub.err.find("unknown subcommand 'comp' (did you mean 'compare'?)") != std::string::npos);
+}
+
+TEST_CASE("help names values with words, never CLI11's type names") {
+  for (const char* sub :
+       {"run", "plan", "step", "path", "tour", "calibrate", "compare", "world", "view"}) {
+    CAPTURE(sub);
+    const Result r = run_courier({sub, "--help"});
+    REQUIRE(r.status == 0);
+    for (const char* token : {"UINT", "INT", "FLOAT", "TEXT", "POSITIVE", "=[]", "FILE:FILE"})
+      CHECK_MESSAGE(r.out.find(token) == std::string::npos, token);
+  }
+  const Result run = run_courier({"run", "--help"});
+  for (const char* token :
+       {"--seed N ", "--break-at-event N ", "--break-at-time T ", "--csv FILE "})
+    CHECK_MESSAGE(run.out.find(token) != std::string::npos, token);
+  const Result calibrate = run_courier({"calibrate", "--help"});
+  for (const char* token : {"--merge FILE ...", "--threads N ", "--shard I/N ", "--legs N=2400"})
+    CHECK_MESSAGE(calibrate.out.find(token) != std::string::npos, token);
+  CHECK(run_courier({"path", "--help"}).out.find("--ties {larger-g,smaller-g}=larger-g") !=
+        std::string::npos);
+  // "N" options still refuse a sign, as CLI11's unsigned ones did.
+  CHECK(run_courier({"calibrate", "--threads", "-1"}).status == 2);
+  CHECK(run_courier({"path", kDefault, "--from", "0,0", "--to", "1,1", "--problems", "-2"})
+            .err.find("non-negative") != std::string::npos);
+}
+
+TEST_CASE("compare --csv's help lists every column the CSV has") {
+  const std::string dir = [] {
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "courier_cli_csv_XXXXXX").string();
+    REQUIRE(::mkdtemp(pattern.data()) != nullptr);
+    return pattern;
+  }();
+  const std::string csv = dir + "/trials.csv";
+  REQUIRE(run_courier({"compare", kDefault, "--trials", "1", "--schedulers", "pr1", "--threads",
+                       "1", "--no-progress", "--csv", csv})
+              .status == 0);
+  std::string header = read_file(csv);
+  header = header.substr(0, header.find('\n'));
+  std::filesystem::remove_all(dir);
+  CHECK(std::count(header.begin(), header.end(), ',') == 7);
+  const Result help = run_courier({"compare", "--help"});
+  CHECK(help.out.find(header) != std::string::npos);
+}
+
+TEST_CASE("courier alone lists the subcommands, one line each, and exits 2") {
+  const Result bare = run_courier({});
+  CHECK(bare.status == 2);
+  CHECK(bare.out.empty());
+  CHECK(bare.err.rfind("courier: a subcommand is required, one of:\n", 0) == 0);
+  for (const char* sub :
+       {"run", "path", "plan", "tour", "calibrate", "compare", "step", "view", "world"})
+    CHECK_MESSAGE(bare.err.find(std::string("\n  ") + sub + " ") != std::string::npos, sub);
+  CHECK(bare.err.find("  run         Schedule deliberation for a scenario") != std::string::npos);
+  CHECK(run_courier({"--log-level", "info"}).err == bare.err);
+}

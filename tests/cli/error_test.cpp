@@ -370,7 +370,11 @@ TEST_CASE("a bad abstract scenario is one located line and status 2 from plan") 
 TEST_CASE("a bad command line is one line naming the option or argument and status 2") {
   const ScratchDir dir;
   SUBCASE("no subcommand, an unknown one, an unknown option") {
-    expect_error({}, "subcommand");
+    // No subcommand: the list of them, one a line (cli_test), status 2.
+    const Run bare = run_courier({});
+    CHECK(bare.status == 2);
+    CHECK(bare.err.rfind("courier: a subcommand is required, one of:\n  run ", 0) == 0);
+    CHECK(bare.out.empty());
     expect_error({"frobnicate"}, "unknown subcommand 'frobnicate'");
     expect_error({"--frobnicate"}, "--frobnicate");
     for (const char* sub : {"run", "step", "plan"})

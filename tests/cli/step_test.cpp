@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -484,4 +485,26 @@ TEST_CASE("the binary exits 2 on a bad scenario") {
   const int status = std::system(command.c_str());
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 2);
+}
+
+TEST_CASE("state prints times to 3 decimals, as event lines do, never 17 digits") {
+  // After 28 events the clock is 51.8 as a sum of 0.3 s steps: 51.800000000000004.
+  std::string commands;
+  for (int i = 0; i < 12; ++i) commands += "step 7\nstate\n";
+  const Result r = step(commands);
+  REQUIRE(r.status == 0);
+  int states = 0;
+  for (const std::string& line : lines_of(r.out)) {
+    if (line.rfind("time ", 0) != 0 && line.rfind("pending events", 0) != 0) continue;
+    CAPTURE(line);
+    ++states;
+    for (std::size_t dot = line.find('.'); dot != std::string::npos;
+         dot = line.find('.', dot + 1)) {
+      std::size_t digits = 0;
+      while (dot + 1 + digits < line.size() && std::isdigit(line[dot + 1 + digits])) ++digits;
+      CHECK(digits <= 3);
+    }
+  }
+  CHECK(states == 24);
+  CHECK(r.out.find("\ntime 51.800, 28 events executed") != std::string::npos);
 }

@@ -6,7 +6,8 @@
    its time scrubber there (an `input` event, as a drag would); the robot cell
    the page then shows (#robot-cell in the dumped DOM) must be the trace's at
    that time (the cell of the last record at or before it), at a time between
-   two events and at the very time of a move.
+   two events and at the very time of a move; the current event's box
+   (#current-event) shows its numbers to 3 decimals at most.
 2. A screenshot of P at that time is not blank: it has the picture's colours,
    the robot's red, the blocked cells' grey and the planned moves' blue among
    them (the PNG is decoded here with zlib).
@@ -129,13 +130,24 @@ def main():
         middle = moves[len(moves) // 2]
         after = next(r for r in records if r["time"] > middle["time"])
         between = (middle["time"] + after["time"]) / 2
-        for t in (between, moves[len(moves) // 3]["time"]):
+        # A record with a number of many digits in the trace (52.31000000000001, say),
+        # the last at its time, so that the event box shows it.
+        def many_digits(r):
+            return any(isinstance(v, float) and len(repr(v).split(".")[-1]) > 3 for v in r.values())
+        last_at_time = [r for i, r in enumerate(records)
+                        if i + 1 == len(records) or records[i + 1]["time"] > r["time"]]
+        digits = next(r for r in last_at_time if many_digits(r))
+        for t in (between, moves[len(moves) // 3]["time"], digits["time"]):
             dom = browse(browser, work, "file://%s#scrub=%r" % (page, t), "--dump-dom")
             got, want = shown_cell(dom), trace_cell(t)
             if got != want:
                 failures.append("at t=%r the page shows the robot at %s, the trace has %s" % (t, got, want))
             if 'data-ready="1"' not in dom:
                 failures.append("the page's script did not finish (no data-ready)")
+            box = re.search(r'id="current-event"[^>]*>([^<]*)<', dom)
+            long_numbers = re.findall(r"\d+\.\d{4,}", box.group(1)) if box else []
+            if not box or "time: " not in box.group(1) or long_numbers:
+                failures.append("the event box at t=%r prints %s" % (t, long_numbers or box and box.group(1)))
 
         shot = os.path.join(work, "shot.png")
         browse(browser, work, "file://%s#t=%r" % (page, between), "--screenshot=" + shot,

@@ -40,7 +40,8 @@ namespace {
 
 // CLI11 2.1 reads unsigned options with strtoull, which turns "-1" into
 // 2^64 - 1 and 2^70 into 2^64 - 1 silently: every unsigned option of every
-// subcommand refuses a sign and an overflow.
+// subcommand refuses a sign and an overflow. Those are the options whose
+// help token is "N" (commands.hpp), or CLI11's own UINT where none was set.
 void refuse_negative_unsigned(CLI::App& app) {
   const CLI::Validator unsigned_only(
       [](std::string& value) {
@@ -55,7 +56,8 @@ void refuse_negative_unsigned(CLI::App& app) {
       "");
   for (CLI::App* sub : app.get_subcommands({}))
     for (CLI::Option* option : sub->get_options())
-      if (option->get_type_name() == "UINT") option->check(unsigned_only);
+      if (option->get_type_name() == "N" || option->get_type_name() == "UINT")
+        option->check(unsigned_only);
 }
 
 // Levenshtein distance: insertions, deletions and substitutions.
@@ -74,9 +76,23 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
-// " (did you mean 'NAME'?)" for the known name nearest to `word`, when it is
-// near enough to be a typo (a third of its letters, at least 2); else "".
+// " (did you mean 'NAME'?)" for the known name `word` was meant to be: the
+// one it begins (an abbreviation: --sched for --scheduler), else the nearest
+// when it is near enough to be a typo (a third of its letters, at least 2);
+// "" when none is.
 std::string suggestion(std::string_view word, const std::vector<std::string>& names) {
+  std::vector<const std::string*> extended;
+  const std::size_t letters = word.size() - std::min(word.find_first_not_of('-'), word.size());
+  if (letters >= 2)
+    for (const std::string& name : names)
+      if (name.size() > word.size() && name.compare(0, word.size(), word) == 0)
+        extended.push_back(&name);
+  if (extended.size() == 1) return " (did you mean '" + *extended.front() + "'?)";
+  if (extended.size() > 1) {
+    std::string list;
+    for (const std::string* name : extended) list += (list.empty() ? "'" : ", '") + *name + "'";
+    return " (did you mean one of " + list + "?)";
+  }
   const std::string* best = nullptr;
   std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
   for (const std::string& name : names)
@@ -137,6 +153,20 @@ std::string usage_message(const CLI::App& app, const CLI::ParseError& e) {
     if (!message.empty()) return one_line(message);
   }
   return one_line(e.what());
+}
+
+// What `courier` alone prints on stderr: every subcommand with the first
+// clause of its description (up to a ':' or ';').
+std::string subcommand_list(const CLI::App& app) {
+  std::string out = "courier: a subcommand is required, one of:\n";
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    std::string summary = sub->get_description();
+    summary = summary.substr(0, std::min(summary.find(": "), summary.find("; ")));
+    out += "  " + sub->get_name() +
+           std::string(12 - std::min<std::size_t>(sub->get_name().size(), 11), ' ') +
+           one_line(summary) + '\n';
+  }
+  return out + "(courier SUBCOMMAND --help shows its options; courier --help the common ones)\n";
 }
 
 // --log-level, or else COURIER_LOG_LEVEL: one of the log's level names.
@@ -204,6 +234,11 @@ int courier_main(const std::vector<std::string>& args, std::ostream& out, std::o
     // --help and --version are "errors" with exit code 0; everything else is usage: 2,
     // one line (not CLI11's two: the message, then "Run with --help ...").
     if (e.get_exit_code() == 0) return app.exit(e, out, err);
+    if (dynamic_cast<const CLI::RequiredError*>(&e) != nullptr && app.get_subcommands().empty() &&
+        app.remaining().empty()) {
+      err << subcommand_list(app);
+      return 2;
+    }
     err << "courier: " << usage_message(app, e) << " (see --help)\n";
     return 2;
   } catch (const InputError& e) {

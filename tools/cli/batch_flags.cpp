@@ -8,23 +8,27 @@
 #include <stdexcept>
 
 #include "sim/input_error.hpp"
+#include "tools/cli/commands.hpp"
 #include "tools/io/json.hpp"
 
 namespace courier {
 
 void add_batch_flags(CLI::App& cmd, BatchFlags& f, const std::string& output_flag) {
   cmd.add_option("--threads", f.threads,
-                 "Worker threads (default: every core); results do not depend on it")
-      ->check(CLI::Range(1u, 1024u))
+                 "Worker threads, 1 to 1024 (default: every core); results do not depend on it")
+      ->check(range_check(1u, 1024u))
+      ->type_name("N")
       ->default_str("");
   cmd.add_option("--shard", f.shard,
                  "Compute only part i of N (i/N, 1 <= i <= N) and write it as a shard file to " +
-                     output_flag + "; combine the N files with --merge");
+                     output_flag + "; combine the N files with --merge")
+      ->type_name("I/N");
   cmd.add_option("--merge", f.merge,
                  "Combine these shard files (same options, every shard) instead of computing: "
                  "the result equals a single-machine run")
-      ->check(CLI::ExistingFile)
-      ->type_name("FILE");
+      ->check(CLI::Validator(CLI::ExistingFile).description(""))
+      ->type_name("FILE")
+      ->default_str("");
   cmd.add_flag("--progress", f.progress,
                "Progress bar on stderr (default: when stderr is a terminal)");
   cmd.add_flag("--no-progress", f.no_progress, "No progress bar");

@@ -230,33 +230,47 @@ void add_calibrate_command(CLI::App& app, Streams io) {
                       "`profile: auto` computes)")
           ->type_name("FILE");
   const std::vector<CLI::Option*> world_options{
-      cmd->add_option("--width", o->setup.path.width, "World width")->check(CLI::Range(2, 4096)),
-      cmd->add_option("--height", o->setup.path.height, "World height")->check(CLI::Range(2, 4096)),
-      cmd->add_option("--density", o->setup.path.density, "Obstacle density")
-          ->check(CLI::Range(0.0, 0.9)),
-      cmd->add_option("--expansion-cost", o->setup.expansion_cost, "Seconds per A* expansion")
-          ->check(positive_number()),
-      cmd->add_option("--speed", o->setup.path.speed, "Robot speed v, cells per second")
-          ->check(positive_number())};
+      cmd->add_option("--width", o->setup.path.width, "World width in cells, 2 to 4096")
+          ->check(range_check(2, 4096))
+          ->type_name("N"),
+      cmd->add_option("--height", o->setup.path.height, "World height in cells, 2 to 4096")
+          ->check(range_check(2, 4096))
+          ->type_name("N"),
+      cmd->add_option("--density", o->setup.path.density, "Obstacle density P, 0 to 0.9")
+          ->check(range_check(0.0, 0.9))
+          ->type_name("P"),
+      cmd->add_option("--expansion-cost", o->setup.expansion_cost, "Seconds per A* expansion (> 0)")
+          ->check(positive_number())
+          ->type_name("S"),
+      cmd->add_option("--speed", o->setup.path.speed, "Robot speed V, cells per second (> 0)")
+          ->check(positive_number())
+          ->type_name("V")};
   for (CLI::Option* w : world_options) scenario->excludes(w);
-  cmd->add_option("--legs", o->setup.path.legs,
-                  fmt::format("Legs to measure (at least {} advised: fewer warn)", kAdvisedLegs))
-      ->check(CLI::Range(1, 100000000));
+  cmd->add_option(
+         "--legs", o->setup.path.legs,
+         fmt::format("Legs to measure, 1 to 10^8 (at least {} advised: fewer warn)", kAdvisedLegs))
+      ->check(range_check(1, 100000000))
+      ->type_name("N");
   CLI::Option* planner =
       cmd->add_option("--planner", o->setup.path.planner,
                       "The anytime path planner to measure: astar, or one registered "
                       "(sim/path_planner.hpp); with --scenario, the scenario's")
+          ->type_name("NAME")
           ->capture_default_str();
   planner->excludes(scenario);
-  cmd->add_option("--seed", o->setup.path.seed, "Seed of the first world");
-  cmd->add_option("--tour-trials", o->setup.tour.trials, "Random tours per number of locations")
-      ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--seed", o->setup.path.seed, "Seed of the first world")->type_name("N");
+  cmd->add_option("--tour-trials", o->setup.tour.trials,
+                  "Random tours per number of locations, 1 to 10^6")
+      ->check(range_check(1, 1000000))
+      ->type_name("N");
   cmd->add_option("--min-locations", o->setup.tour.min_locations,
-                  "Fewest locations (start included) of the tour calibration")
-      ->check(CLI::Range(3, 200));
+                  "Fewest locations (start included) of the tour calibration, 3 to 200")
+      ->check(range_check(3, 200))
+      ->type_name("N");
   cmd->add_option("--max-locations", o->setup.tour.max_locations,
-                  "Most locations of the tour calibration (exact optimum up to 16)")
-      ->check(CLI::Range(3, 200));
+                  "Most locations of the tour calibration, 3 to 200 (exact optimum up to 16)")
+      ->check(range_check(3, 200))
+      ->type_name("N");
   cmd->add_option("--out", o->out,
                   "Write the profile YAML here (atomically; with --shard, the shard file). An "
                   "interrupted run resumes from OUT.partial")

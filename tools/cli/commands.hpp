@@ -6,6 +6,7 @@
 #include <iosfwd>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "scheduling/scheduler.hpp"
 
@@ -29,7 +30,31 @@ inline CLI::Validator positive_number() {
         }
         return "expected a positive number, got '" + text + "'";
       },
-      "POSITIVE");
+      "");
+}
+
+// Value tokens in --help are words set with type_name ("--seed N", "--time
+// T", "--csv FILE"), never CLI11's type names (UINT, FLOAT, TEXT); "N" is a
+// whole number >= 0, which app.cpp checks (CLI11 would wrap "-1" around).
+// Validators carry no description, which CLI11 would append to the token
+// ("N:INT in [1 - 100]"): the help text gives the range.
+template <class T>
+CLI::Validator range_check(T low, T high) {
+  CLI::Validator range = CLI::Range(low, high);
+  range.description("");
+  return range;
+}
+
+// One of `names`, its help token "{a,b,c}".
+inline CLI::Validator one_of(const std::vector<std::string>& names) {
+  CLI::Validator member = CLI::IsMember(names);
+  member.description("");
+  return member;
+}
+inline std::string choices(const std::vector<std::string>& names) {
+  std::string out = "{";
+  for (const std::string& n : names) out += (out.size() > 1 ? "," : "") + n;
+  return out + "}";
 }
 
 // A name in the scheduler table (scheduling/scheduler.hpp).

@@ -371,21 +371,27 @@ void add_compare_command(CLI::App& app, Streams io) {
                   fmt::format("Trials per template, seeds seed, seed + 1, ... (default {} for the "
                               "standard scenario, {} per file; intervals and verdicts need 2)",
                               kStandardTrials, kFileTrials))
-      ->check(CLI::Range(1, 100000000))
+      ->check(range_check(1, 100000000))
+      ->type_name("N")
       ->default_str("");
-  cmd->add_option("--seed", o->seed, "Seed of the first trial (default: the template's own)");
+  cmd->add_option("--seed", o->seed, "Seed of the first trial (default: the template's own)")
+      ->type_name("N");
   cmd->add_option("--schedulers", o->schedulers,
                   "Comma-separated, from: " + scheduling::scheduler_list() +
                       "; NAME:paper plans with the paper's one-slope fit to the calibrated "
                       "profile; a closed-loop NAME-cl is paired with NAME")
+      ->type_name("LIST")
       ->capture_default_str();
   cmd->add_option("--expansion-cost", o->expansion_cost,
-                  "Seconds per A* expansion for every trial (the planning-cost regime)")
-      ->check(positive_number());
+                  "Seconds per A* expansion for every trial (> 0; the planning-cost regime)")
+      ->check(positive_number())
+      ->type_name("S");
   cmd->add_option("--csv", o->csv,
-                  "Write every trial here: trial,scenario,seed,scheduler,predicted,simulated "
-                  "(atomically; with --shard, the shard file). An interrupted run resumes from "
-                  "CSV.partial")
+                  "Write every trial here, one row per trial and scheduler: " +
+                      std::string(kComparisonCsvColumns) +
+                      " (predicted_low, predicted_high: the prediction's 90% interval, both the "
+                      "prediction where it was not measured; atomically; with --shard, the shard "
+                      "file). An interrupted run resumes from CSV.partial")
       ->type_name("FILE");
   cmd->add_option("--plots", o->plots,
                   "Write predicted-vs-simulated.svg and schedule.svg (trial 0) here")

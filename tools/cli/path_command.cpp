@@ -199,9 +199,14 @@ void run_path(const PathOptions& o, Streams io) {
            << '\n';
     return;
   }
-  io.out << fmt::format("{} path from {},{} to {},{}: {} moves (Manhattan {}), {} expansions\n",
-                        complete ? "complete" : "partial", from.x, from.y, to.x, to.y, length,
-                        manhattan(from, to), search.work_done());
+  // The text calls a path complete when it reaches the goal, as the search
+  // may stop after reaching it and before taking the goal off its open list
+  // (which proves it shortest); --json's `complete` is the search's outcome.
+  const bool reaches = !path.empty() && path.back() == to;
+  io.out << fmt::format("{} path from {},{} to {},{}: {} moves (Manhattan {}), {} expansions{}\n",
+                        reaches ? "complete" : "partial", from.x, from.y, to.x, to.y, length,
+                        manhattan(from, to), search.work_done(),
+                        reaches && !complete ? " (interrupted before proving it shortest)" : "");
   Overlay overlay;
   overlay.path = path;
   overlay.robot = from;
@@ -241,12 +246,16 @@ void add_path_command(CLI::App& app, Streams io) {
                   "octile optimum (ours must lie in [octile, sqrt(2) octile])")
       ->type_name("FILE");
   cmd->add_option("--problems", o->problems,
-                  "With --scen: only the first N problems (default: all)");
+                  "With --scen: only the first N problems (default: all)")
+      ->type_name("N");
   cmd->add_option("--expansions", o->expansions,
                   "Stop after N node expansions and print the partial path (default: run to "
-                  "completion)");
+                  "completion)")
+      ->type_name("N");
+  const std::vector<std::string> ties{"larger-g", "smaller-g"};
   cmd->add_option("--ties", o->ties, "Ties among equal f: toward larger g (default) or smaller g")
-      ->check(CLI::IsMember({"larger-g", "smaller-g"}));
+      ->check(one_of(ties))
+      ->type_name(choices(ties));
   cmd->add_flag("--json", o->json,
                 "Print {complete, length, expansions, manhattan, path} as one JSON object");
   cmd->callback([o, io] { run_path(*o, io); });

@@ -34,7 +34,8 @@ std::string gantt(const scheduling::Schedule& s, int width) {
   auto column = [&](double t) {
     return std::clamp(static_cast<int>(std::lround(t / horizon * width)), 0, width);
   };
-  std::string out = fmt::format("{:>8} |{}| t = 0 .. {:g}\n", "", std::string(width, ' '), horizon);
+  std::string out =
+      fmt::format("{:>8} |{}| t = 0 .. {:.2f}\n", "", std::string(width, ' '), horizon);
   if (s.tour_improvement > 0) {
     std::string row(width, ' ');
     for (const auto& slice : s.processor)
@@ -60,20 +61,31 @@ std::string gantt(const scheduling::Schedule& s, int width) {
   return out;
 }
 
-void print_plan(std::ostream& out, const scheduling::Schedule& s, int width) {
-  out << fmt::format("scheduler {}: predicted completion {:g}\n", s.scheduler,
-                     s.predicted_completion);
+// Times and deliberation in fixed decimals as `run` prints them; distances
+// too, or as integers when every leg's is one (grid legs).
+void print_plan(std::ostream& out, const Prediction& p, int width) {
+  const scheduling::Schedule& s = p.schedule;
+  out << fmt::format(
+      "scheduler {}: predicted completion {:.2f} s{}\n", s.scheduler, s.predicted_completion,
+      p.interval ? fmt::format(" (90%: {:.2f}-{:.2f})", (*p.interval)[0], (*p.interval)[1])
+                 : std::string());
   if (s.tour_improvement > 0)
-    out << fmt::format("tour improvement {:g} s before path planning\n", s.tour_improvement);
+    out << fmt::format("tour improvement {:.2f} s before path planning\n", s.tour_improvement);
   if (s.prefix > 0)
     out << fmt::format("prefix of {} legs planned before tour improvement\n", s.prefix);
-  out << fmt::format("{:>5} {:>10} {:>12} {:>10} {:>10}{}\n", "leg", "distance", "deliberation",
-                     "begin", "end", "");
+  const bool whole = std::all_of(s.legs.begin(), s.legs.end(), [](const auto& leg) {
+    return leg.distance == std::floor(leg.distance) && std::abs(leg.distance) < 1e15;
+  });
+  out << fmt::format("{:>5} {:>10} {:>12} {:>10} {:>10}\n", "leg", "distance", "deliberation",
+                     "begin", "end");
   for (std::size_t i = 0; i < s.legs.size(); ++i) {
     const auto& leg = s.legs[i];
-    out << fmt::format("{:>5} {:>10.4g} {:>12.4g} {:>10.4g} {:>10.4g}{}\n", i + 1, leg.distance,
-                       leg.deliberation, leg.begin, leg.end, leg.expected ? "  (expected)" : "");
+    out << fmt::format(
+        "{:>5} {:>10} {:>12.2f} {:>10.2f} {:>10.2f}{}\n", i + 1,
+        whole ? fmt::format("{:.0f}", leg.distance) : fmt::format("{:.2f}", leg.distance),
+        leg.deliberation, leg.begin, leg.end, leg.expected ? "  (expected)" : "");
   }
+  out << "(deliberation, begin and end in seconds)\n";
   out << '\n' << gantt(s, width);
 }
 
@@ -89,10 +101,12 @@ void add_plan_command(CLI::App& app, Streams io) {
   cmd->add_flag(
       "--json", o->json,
       "Print {scheduler, predicted_completion, tour_improvement, legs, processor} as JSON");
-  cmd->add_option("--width", o->width, "Columns of the text Gantt chart")
-      ->check(CLI::Range(10, 1000));
+  cmd->add_option("--width", o->width, "Columns of the text Gantt chart, 10 to 1000")
+      ->check(range_check(10, 1000))
+      ->type_name("N");
   cmd->add_option("--seed", o->seed,
-                  "Override the scenario's seed (grid scenarios: the world and its deliveries)");
+                  "Override the scenario's seed (grid scenarios: the world and its deliveries)")
+      ->type_name("N");
   cmd->add_option("--scheduler", o->scheduler, "Override the scenario's scheduler")
       ->type_name("NAME")
       ->check(scheduler_name());
@@ -106,7 +120,7 @@ void add_plan_command(CLI::App& app, Streams io) {
       io.out << dump_checked(schedule_json(predicted.schedule, predicted.interval), o->scenario)
              << '\n';
     else
-      print_plan(io.out, predicted.schedule, o->width);
+      print_plan(io.out, predicted, o->width);
   });
 }
 

@@ -52,7 +52,7 @@ void add_run_command(CLI::App& app, Streams io) {
   run->add_option("--csv", o->csv,
                   "Write the per-leg table here as CSV (the columns of --json's simulation.legs)")
       ->type_name("FILE");
-  run->add_option("--seed", o->seed, "Override the scenario's seed");
+  run->add_option("--seed", o->seed, "Override the scenario's seed")->type_name("N");
   run->add_option("--scheduler", o->scheduler, "Override the scenario's scheduler")
       ->type_name("NAME")
       ->check(scheduler_name());

@@ -408,7 +408,7 @@ class Stepper {
     const auto& legs = e.legs();
     const std::size_t i = focus_leg();
     std::string out =
-        fmt::format("time {}, {} executed, {} of {} legs done\n", e.now(),
+        fmt::format("time {:.3f}, {} executed, {} of {} legs done\n", e.now(),
                     events_text(e.simulation().executed()), legs_finished(), legs.size());
     out += fmt::format("robot {}\n", cell_text(e.robot()));
     if (i >= legs.size()) {
@@ -452,7 +452,7 @@ class Stepper {
     }
     out += fmt::format("pending events {}", e.simulation().pending_count());
     if (const auto key = e.simulation().peek())
-      out += fmt::format(", next at t = {} ({})", key->time,
+      out += fmt::format(", next at t = {:.3f} ({})", key->time,
                          to_string(static_cast<EventKind>(key->kind)));
     io_.out << out << '\n';
   }
@@ -542,7 +542,7 @@ void add_step_command(CLI::App& app, Streams io) {
   cmd->add_option("scenario", o->scenario, "Grid scenario YAML file")
       ->required()
       ->type_name("FILE");
-  cmd->add_option("--seed", o->seed, "Override the scenario's seed");
+  cmd->add_option("--seed", o->seed, "Override the scenario's seed")->type_name("N");
   cmd->add_option("--scheduler", o->scheduler, "Override the scenario's scheduler")
       ->type_name("NAME")
       ->check(scheduler_name());

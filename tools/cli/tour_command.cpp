@@ -98,12 +98,14 @@ void add_tour_command(CLI::App& app, Streams io) {
   cmd->add_option("file", o->file, "TSPLIB .tsp file (EUC_2D, CEIL_2D, ATT, GEO, EXPLICIT, ...)")
       ->required()
       ->type_name("FILE");
+  const std::vector<std::string> methods{"two-opt", "or-opt", "exact"};
   cmd->add_option("--method", o->method,
                   "two-opt: the paper's best-improvement 2-opt from a random tour; or-opt: "
                   "neighbour lists with Or-opt and 3-opt moves from a greedy tour; exact: "
                   "Held-Karp (at most 16 cities)")
-      ->check(CLI::IsMember({"two-opt", "or-opt", "exact"}));
-  cmd->add_option("--seed", o->seed, "Seed of the random initial tour (two-opt)");
+      ->check(one_of(methods))
+      ->type_name(choices(methods));
+  cmd->add_option("--seed", o->seed, "Seed of the random initial tour (two-opt)")->type_name("N");
   cmd->add_flag("--json", o->json,
                 "Print {name, cities, method, length, moves, tour} as JSON, with optimum and gap "
                 "(length / optimum - 1) when TSPLIB publishes the instance's optimum");

@@ -55,7 +55,7 @@ void add_world_command(CLI::App& app, Streams io) {
   cmd->add_option("--out", o->out, "Write the .map here ('.' free, '@' blocked; atomically)")
       ->required()
       ->type_name("FILE");
-  cmd->add_option("--seed", o->seed, "Override the scenario's seed");
+  cmd->add_option("--seed", o->seed, "Override the scenario's seed")->type_name("N");
   cmd->callback([o, io] { run_world(*o, io); });
 }
 

@@ -292,8 +292,7 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
 }
 
 std::string comparison_csv(const ComparisonSetup& setup, const ComparisonResult& result) {
-  std::string csv =
-      "trial,scenario,seed,scheduler,predicted,simulated,predicted_low,predicted_high\n";
+  std::string csv = std::string(kComparisonCsvColumns) + '\n';
   const std::size_t trials = result.simulated.empty() ? 0 : result.simulated.front().size();
   for (std::size_t t = 0; t < trials; ++t) {
     const Scenario& s = setup.templates[t / static_cast<std::size_t>(setup.trials)];

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "scheduling/scheduler.hpp"
@@ -116,8 +117,12 @@ struct ComparisonResult {
 // pr2 and pr3 against pr1, and every X:paper against X.
 ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::string>& records);
 
-// `trial,scenario,seed,scheduler,predicted,simulated,predicted_low,predicted_high`, one
-// row per trial and scheduler (without a measured spread, low = high = predicted).
+// The CSV's columns (its header line, without the newline).
+inline constexpr std::string_view kComparisonCsvColumns =
+    "trial,scenario,seed,scheduler,predicted,simulated,predicted_low,predicted_high";
+
+// kComparisonCsvColumns, then one row per trial and scheduler (without a
+// measured spread, low = high = predicted).
 std::string comparison_csv(const ComparisonSetup& setup, const ComparisonResult& result);
 
 }  // namespace courier

@@ -43,12 +43,14 @@ void add_debug_break_options(CLI::App& command, DebugBreakAt& at) {
       .add_option("--break-at-event", at.event,
                   "Call courier_debug_break right after event N (numbered from 1, as in --trace); "
                   "stop here in gdb: break courier_debug_break (tools/gdb/README.md)")
-      ->check(CLI::Validator(check_event, "N"));
+      ->check(CLI::Validator(check_event, ""))
+      ->type_name("N");
   command
       .add_option("--break-at-time", at.time,
                   "Call courier_debug_break right after the first event at simulated time >= T; "
                   "stop here in gdb: break courier_debug_break (tools/gdb/README.md)")
-      ->check(CLI::Validator(check_time, "T"));
+      ->check(CLI::Validator(check_time, ""))
+      ->type_name("T");
 }
 
 DebugBreak::DebugBreak(DebugBreakAt at, const Execution& execution,

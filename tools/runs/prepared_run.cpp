@@ -148,19 +148,28 @@ std::string run_summary(const PreparedRun& run, const RunProgress& progress) {
       over ? "" : " so far", deliberation, planned, fallback, e.simulation().executed(),
       e.simulation().executed() == 1 ? "" : "s");
   const double predicted = run.schedule.predicted_completion;
+  // The central 90% interval of the completion, where the spread of legs was measured.
+  const std::string interval =
+      run.interval ? fmt::format(" (90%: {:.2f}-{:.2f})", (*run.interval)[0], (*run.interval)[1])
+                   : std::string();
   if (!over) {
     const auto done = std::count_if(e.legs().begin(), e.legs().end(),
                                     [](const LegRecord& l) { return l.finished; });
     out += fmt::format(
-        "completion: predicted {:.2f} s; simulated not known yet (t = {:.2f} s, {} of {} legs "
+        "completion: predicted {:.2f} s{}; simulated not known yet (t = {:.2f} s, {} of {} legs "
         "done)\n",
-        predicted, e.now(), done, e.legs().size());
+        predicted, interval, e.now(), done, e.legs().size());
   } else {
     const double simulated = e.simulated_completion();
+    const std::string inside =
+        run.interval ? (simulated >= (*run.interval)[0] && simulated <= (*run.interval)[1]
+                            ? " (inside the 90% interval)"
+                            : " (outside the 90% interval)")
+                     : "";
     out += fmt::format(
-        "completion: predicted {:.2f} s, simulated {:.2f} s; prediction error {:+.1f}% "
+        "completion: predicted {:.2f} s{}, simulated {:.2f} s{}; prediction error {:+.1f}% "
         "(predicted - simulated) / simulated\n",
-        predicted, simulated, 100 * relative_error(predicted, simulated));
+        predicted, interval, simulated, inside, 100 * relative_error(predicted, simulated));
   }
   for (const std::string& v : e.violations()) out += "INVARIANT VIOLATED: " + v + "\n";
   return out;

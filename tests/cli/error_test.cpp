@@ -294,6 +294,21 @@ TEST_CASE("a bad grid scenario is one located line and status 2 from run, step, 
   }
 }
 
+TEST_CASE("a map that cannot be read names the scenario's line of `map` and the map") {
+  const ScratchDir dir;
+  const std::string file =
+      dir.write("lost.yaml", "name: lost\nworld:\n  map: maps/gone.map\ndeliveries: 2\n");
+  const std::string map = dir.str() + "/maps/gone.map";
+  // One loader for every command that builds the world or calibrates on it.
+  expect_error({"run", file}, file + ":3:8: world.map: " + map, "no such map file");
+  expect_error({"path", file, "--from", "0,0", "--to", "1,0"}, file + ":3:8: world.map: " + map,
+               "no such map file");
+  expect_error({"calibrate", "--scenario", file}, file + ":3:8: world.map: " + map,
+               "no such map file");
+  const std::string folder = dir.write("folder.yaml", "world: {map: .}\ndeliveries: 2\n");
+  expect_error({"run", folder}, folder + ":1:14: world.map: ", "is a directory");
+}
+
 TEST_CASE("a file that cannot be read is one line naming it and status 2") {
   const ScratchDir dir;
   SUBCASE("missing") {

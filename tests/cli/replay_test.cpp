@@ -187,6 +187,11 @@ TEST_CASE("view refuses what is not a trace, naming the file and line") {
   };
   const std::vector<Case> cases{
       {"empty.jsonl", "", "the trace is empty"},
+      // A scenario, say: what view expects, not a JSON parser's message.
+      {"scenario.yaml", read_file(kDefault),
+       ":1: expected a trace written by `courier run SCENARIO --trace FILE.jsonl`, but its first "
+       "line is not JSON; for a scenario's page run `courier run "},
+      {"numbers.jsonl", "[1, 2]\n", ":1: expected a trace written by `courier run"},
       {"events-only.jsonl", good.substr(second_line),
        ":1: the first line must be the trace's header"},
       {"broken.jsonl", good.substr(0, second_line) + "{\"event\": 1, \"time\":\n", ":2:"},

@@ -198,3 +198,19 @@ def test_the_matplotlib_example_draws(tmp_path):
     finally:
         sys.argv = argv
     assert png.stat().st_size > 1000
+
+
+def test_a_dict_scenarios_errors_name_the_key_path_not_lines_of_generated_yaml():
+    # The dict is read as YAML the user never wrote: no line or column of it.
+    with pytest.raises(courier.InputError) as caught:
+        courier.run({"world": {"width": 8, "height": "eight"}, "deliveries": 2})
+    assert str(caught.value).startswith("<dict>: world.height: expected an integer")
+    assert (caught.value.file, caught.value.line, caught.value.column) == ("<dict>", 0, 0)
+    with pytest.raises(courier.InputError) as caught:
+        courier.plan({"world": {"width": 8, "height": 8}, "deliveries": 2,
+                      "planning": {"expansion_cost": -1}})
+    assert str(caught.value).startswith("<dict>: planning.expansion_cost: ")
+    with pytest.raises(courier.InputError) as caught:
+        courier.run({"world": {"map": "no-such.map"}, "deliveries": 2})
+    assert str(caught.value).startswith("<dict>: world.map: no-such.map: no such map file")
+    assert caught.value.line == 0

@@ -23,6 +23,14 @@ struct ViewOptions {
   std::string out;
 };
 
+// The message for a file that is no trace: what view expects, and where a
+// scenario's page comes from.
+std::string not_a_trace(const std::string& path, const std::string& why) {
+  const bool yaml = path.ends_with(".yaml") || path.ends_with(".yml");
+  return "expected a trace written by `courier run SCENARIO --trace FILE.jsonl`, but " + why +
+         (yaml ? "; for a scenario's page run `courier run " + path + " --html PAGE.html`" : "");
+}
+
 // The page of a trace file: each line a record, the first the header. Bad
 // lines are InputErrors naming the file and line.
 std::string page_of(const std::string& path) {
@@ -40,6 +48,11 @@ std::string page_of(const std::string& path) {
     try {
       record = Json::parse(content);
     } catch (const Json::parse_error& e) {
+      // The first line not JSON: not a trace at all (a scenario, say), which
+      // a JSON parser's message would not say.
+      if (!page)
+        throw InputError(path, line, 0, not_a_trace(path, "its first line is not JSON"),
+                         InputError::Kind::syntax);
       const std::string what = e.what();  // "[json...] parse error at line 1, column 5: why"
       const std::size_t why = what.find(": ");
       throw InputError(
@@ -53,6 +66,8 @@ std::string page_of(const std::string& path) {
       else
         page->add(record);
     } catch (const std::invalid_argument& e) {
+      if (!page && !record.is_object())
+        throw InputError(path, line, 0, not_a_trace(path, "its first line is not a JSON object"));
       throw InputError(path, line, 0, e.what());
     }
   }

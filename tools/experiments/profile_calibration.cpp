@@ -38,7 +38,7 @@ CalibrationSetup scenario_calibration_setup(const Scenario& s, int legs, int tou
   setup.path.planner = s.planner;
   const WorldSpec& w = *s.world;
   if (!w.map_file.empty()) {
-    const std::string bytes = read_text_file(w.map_file, "map file", kMaxMapBytes);
+    const std::string bytes = read_scenario_map(s);
     auto grid = std::make_shared<const Grid>(parse_map(bytes, w.map_file));
     setup.path.width = grid->width();
     setup.path.height = grid->height();

@@ -70,6 +70,11 @@ const char* kind_name(InputError::Kind kind) {
   return "value";
 }
 
+// The file name of a dict scenario. Its YAML is json.dumps of the dict,
+// text the user never wrote: its errors name the key path (YamlReader puts
+// it in the message), never a line or column of that text.
+constexpr const char* kDictSource = "<dict>";
+
 // Sets courier.InputError(message) with its kind, file, line and column.
 void set_input_error(const std::string& message, const char* kind, const std::string& file,
                      int line, int column) {
@@ -96,12 +101,12 @@ py::object to_python(const Json& j) { return py::module_::import("json").attr("l
 Scenario scenario_of(const py::handle& source) {
   if (py::isinstance<Scenario>(source)) return source.cast<Scenario>();
   if (py::isinstance<py::dict>(source)) {
-    // JSON is YAML: the dict goes through the same strict reader as files,
-    // one key a line so that messages point somewhere useful.
+    // JSON is YAML: the dict goes through the same strict reader as files;
+    // its messages name the key path, not this text's lines (kDictSource).
     const std::string text = py::module_::import("json")
                                  .attr("dumps")(source, py::arg("indent") = 1)
                                  .cast<std::string>();
-    Scenario s = parse_scenario(text, "<dict>");
+    Scenario s = parse_scenario(text, kDictSource);
     resolve_profile(s);  // `profile: auto`, as the CLI does
     return s;
   }
@@ -382,7 +387,18 @@ PYBIND11_MODULE(courier, m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const InputError& e) {
-      set_input_error(one_line(e.what()), kind_name(e.kind()), e.file(), e.line(), e.column());
+      if (e.file() != kDictSource) {
+        set_input_error(one_line(e.what()), kind_name(e.kind()), e.file(), e.line(), e.column());
+        return;
+      }
+      // "<dict>:L:C: what" -> "<dict>: what"
+      std::string message = e.what();
+      std::string located = e.file();
+      if (e.line() > 0) located += ":" + std::to_string(e.line());
+      if (e.line() > 0 && e.column() > 0) located += ":" + std::to_string(e.column());
+      if (message.rfind(located + ": ", 0) == 0)
+        message = e.file() + ": " + message.substr(located.size() + 2);
+      set_input_error(one_line(message), kind_name(e.kind()), e.file(), 0, 0);
     }
   });
 

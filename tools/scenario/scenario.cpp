@@ -8,6 +8,7 @@
 #include "sim/path_planner.hpp"
 #include "sim/rng.hpp"
 #include "sim/world_generator.hpp"
+#include "tools/io/text_file.hpp"
 #include "tools/scenario/map_files.hpp"
 #include "tools/scenario/profile_yaml.hpp"
 #include "tools/scenario/yaml_reader.hpp"
@@ -39,9 +40,12 @@ WorldSpec read_world(const YamlReader& node, const std::string& scenario_file) {
   if (node.has("map")) {
     if (node.has("width") || node.has("height") || node.has("obstacle_density"))
       node.fail("give either a map file or width/height/obstacle_density, not both");
-    std::filesystem::path map = node["map"].as_string();
+    const YamlReader map_node = node["map"];
+    std::filesystem::path map = map_node.as_string();
     if (map.is_relative()) map = std::filesystem::path(scenario_file).parent_path() / map;
     world.map_file = map.lexically_normal().string();
+    world.map_line = map_node.node().Mark().line + 1;
+    world.map_column = map_node.node().Mark().column + 1;
     return world;
   }
   world.width = static_cast<int>(node["width"].as_int(1, kMaxSide));
@@ -196,11 +200,21 @@ Scenario load_scenario(const std::string& path) {
   return parse_scenario(YamlReader::read_file(path), path);
 }
 
+std::string read_scenario_map(const Scenario& s) {
+  const WorldSpec& spec = *s.world;
+  try {
+    return read_text_file(spec.map_file, "map file", kMaxMapBytes);
+  } catch (const InputError& e) {  // "MAP: no such map file", located at the scenario's `map`
+    throw InputError(s.file, spec.map_line, spec.map_column, "world.map: " + std::string(e.what()),
+                     e.kind());
+  }
+}
+
 World build_world(const Scenario& s) {
   const WorldSpec& spec = *s.world;
   Grid grid = spec.map_file.empty()
                   ? random_grid(spec.width, spec.height, spec.obstacle_density, s.seed)
-                  : load_map(spec.map_file);
+                  : parse_map(read_scenario_map(s), spec.map_file);
   Rng rng(s.seed ^ 0x9e3779b97f4a7c15ULL);  // locations: a stream apart from the grid's
   if (s.delivery_cells.empty() && !s.start) {
     try {

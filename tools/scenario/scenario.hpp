@@ -26,6 +26,8 @@ struct WorldSpec {
   int height = 64;
   double obstacle_density = 0.2;
   std::string map_file;  // a Moving AI .map (resolved against the scenario's folder); empty: random
+  int map_line = 0;      // where `map` was written in the scenario, for messages
+  int map_column = 0;
 };
 
 struct Scenario {
@@ -85,6 +87,11 @@ struct Scenario {
 // kMaxGridSide, so a huge size is an InputError, never a bad_alloc or an OOM.
 Scenario load_scenario(const std::string& path);
 Scenario parse_scenario(const std::string& text, const std::string& file);
+
+// The bytes of a grid scenario's map file (WorldSpec::map_file). A file
+// that cannot be read (missing, a directory, a device) is an InputError
+// naming the scenario, the line of its `world: {map: ...}` and the map.
+std::string read_scenario_map(const Scenario& scenario);
 
 // Builds the world a grid scenario describes: the grid (generated from the
 // seed or loaded), the start and the deliveries, all free and mutually

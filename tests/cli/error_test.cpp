@@ -300,6 +300,21 @@ TEST_CASE("a bad grid scenario is one located line and status 2 from run, step, 
   }
 }
 
+TEST_CASE("a map that cannot be read names the scenario's line of `map` and the map") {
+  const ScratchDir dir;
+  const std::string file =
+      dir.write("lost.yaml", "name: lost\nworld:\n  map: maps/gone.map\ndeliveries: 2\n");
+  const std::string map = dir.str() + "/maps/gone.map";
+  // One loader for every command that builds the world or calibrates on it.
+  expect_error({"run", file}, file + ":3:8: world.map: " + map, "no such map file");
+  expect_error({"path", file, "--from", "0,0", "--to", "1,0"}, file + ":3:8: world.map: " + map,
+               "no such map file");
+  expect_error({"calibrate", "--scenario", file}, file + ":3:8: world.map: " + map,
+               "no such map file");
+  const std::string folder = dir.write("folder.yaml", "world: {map: .}\ndeliveries: 2\n");
+  expect_error({"run", folder}, folder + ":1:14: world.map: ", "is a directory");
+}
+
 TEST_CASE("a file that cannot be read is one line naming it and status 2") {
   const ScratchDir dir;
   SUBCASE("missing") {
@@ -376,7 +391,11 @@ TEST_CASE("a bad abstract scenario is one located line and status 2 from plan") 
 TEST_CASE("a bad command line is one line naming the option or argument and status 2") {
   const ScratchDir dir;
   SUBCASE("no subcommand, an unknown one, an unknown option") {
-    expect_error({}, "subcommand");
+    // No subcommand: the list of them, one a line (cli_test), status 2.
+    const Run bare = run_courier({});
+    CHECK(bare.status == 2);
+    CHECK(bare.err.rfind("courier: a subcommand is required, one of:\n  run ", 0) == 0);
+    CHECK(bare.out.empty());
     expect_error({"frobnicate"}, "unknown subcommand 'frobnicate'");
     expect_error({"--frobnicate"}, "--frobnicate");
     for (const char* sub : {"run", "step", "plan"})

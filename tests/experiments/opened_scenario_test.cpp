@@ -54,10 +54,10 @@ TEST_CASE("an abstract scenario opens without a world") {
 
 TEST_CASE("a bad override is the scenario's error, found when it opens") {
   // Too many deliveries for the world: the error names the scenario.
-  CHECK_THROWS_AS(open_scenario(parse_scenario(
-                      "world: {width: 4, height: 4, obstacle_density: 0}\ndeliveries: 40\n",
-                      "tiny.yaml")),
-                  InputError);
+  CHECK_THROWS_AS(
+      open_scenario(parse_scenario(
+          "world: {width: 4, height: 4, obstacle_density: 0}\ndeliveries: 40\n", "tiny.yaml")),
+      InputError);
 }
 
 }  // namespace courier

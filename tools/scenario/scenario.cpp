@@ -41,9 +41,12 @@ WorldSpec read_world(const YamlReader& node, const std::string& scenario_file) {
   if (node.has("map")) {
     if (node.has("width") || node.has("height") || node.has("obstacle_density"))
       node.fail("give either a map file or width/height/obstacle_density, not both");
-    std::filesystem::path map = node["map"].as_string();
+    const YamlReader map_node = node["map"];
+    std::filesystem::path map = map_node.as_string();
     if (map.is_relative()) map = std::filesystem::path(scenario_file).parent_path() / map;
     world.map_file = map.lexically_normal().string();
+    world.map_line = map_node.node().Mark().line + 1;
+    world.map_column = map_node.node().Mark().column + 1;
     return world;
   }
   world.width = static_cast<int>(node["width"].as_int(1, kMaxSide));
@@ -201,8 +204,7 @@ Scenario load_scenario(const std::string& path) {
 Scenario load_scenario(const std::string& path, std::vector<ScenarioInput>& inputs) {
   const FileReadLog log;
   Scenario s = load_scenario(path);
-  if (s.world && !s.world->map_file.empty())
-    read_text_file(s.world->map_file, "map file", kMaxMapBytes);
+  if (s.world && !s.world->map_file.empty()) read_scenario_map(s);
   std::vector<ScenarioInput> read;
   for (const FileReadLog::Read& r : log.reads()) {
     const std::string role = read.empty() ? "scenario" : r.what == "map file" ? "map" : "profile";
@@ -213,11 +215,21 @@ Scenario load_scenario(const std::string& path, std::vector<ScenarioInput>& inpu
   return s;
 }
 
+std::string read_scenario_map(const Scenario& s) {
+  const WorldSpec& spec = *s.world;
+  try {
+    return read_text_file(spec.map_file, "map file", kMaxMapBytes);
+  } catch (const InputError& e) {  // "MAP: no such map file", located at the scenario's `map`
+    throw InputError(s.file, spec.map_line, spec.map_column, "world.map: " + std::string(e.what()),
+                     e.kind());
+  }
+}
+
 World build_world(const Scenario& s) {
   const WorldSpec& spec = *s.world;
   Grid grid = spec.map_file.empty()
                   ? random_grid(spec.width, spec.height, spec.obstacle_density, s.seed)
-                  : load_map(spec.map_file);
+                  : parse_map(read_scenario_map(s), spec.map_file);
   Rng rng(s.seed ^ 0x9e3779b97f4a7c15ULL);  // locations: a stream apart from the grid's
   if (s.delivery_cells.empty() && !s.start) {
     try {

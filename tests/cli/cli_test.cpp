@@ -741,3 +741,24 @@ TEST_CASE("courier alone lists the subcommands, one line each, and exits 2") {
   CHECK(bare.err.find("  run         Schedule deliberation for a scenario") != std::string::npos);
   CHECK(run_courier({"--log-level", "info"}).err == bare.err);
 }
+
+TEST_CASE("calibrate --scenario keeps an explicit --max-locations, else the scenario's locations") {
+  const TempFile scenario("world: {width: 24, height: 20, obstacle_density: 0.2}\ndeliveries: 5\n");
+  auto last_kappa = [&](std::vector<std::string> extra) {
+    const std::string out = (scenario.dir.path() / "profile.yaml").string();
+    std::vector<std::string> args{
+        "calibrate", "--scenario", scenario.str(), "--legs", "300", "--tour-trials", "2",
+        "--out",     out,          "--log-level",  "error"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Result r = run_courier(args);
+    REQUIRE(r.status == 0);
+    const std::string text = read_file(out);
+    const std::size_t table = text.find("  kappa:\n");
+    REQUIRE(table != std::string::npos);
+    const std::size_t end = text.find("  lambda:", table);
+    const std::size_t row = text.rfind("    - [", end);
+    return std::stoi(text.substr(row + 7));
+  };
+  CHECK(last_kappa({}) == 6);  // 5 deliveries and the start
+  CHECK(last_kappa({"--max-locations", "9"}) == 9);
+}

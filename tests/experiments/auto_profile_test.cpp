@@ -17,6 +17,7 @@
 #include "tools/experiments/calibration.hpp"
 #include "tools/io/file_cache.hpp"
 #include "tools/io/text_file.hpp"
+#include "tools/runs/planning.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace {
@@ -205,4 +206,45 @@ TEST_CASE("the key holds the calibration digest: the hash of a canary calibratio
   CHECK(canary == expected + written);
   // Its class profiles are there too (the masking case changed a class's).
   CHECK(written.find("\nprofile_classes:\n") != std::string::npos);
+}
+
+TEST_CASE("a scenario's tour calibration covers its locations, up to kMaxScenarioTourLocations") {
+  auto max_locations = [](int deliveries) {
+    const Scenario s = scenario("world: {width: 24, height: 20, obstacle_density: 0.2}\n" +
+                                fmt::format("deliveries: {}\n", deliveries));
+    return scenario_calibration_setup(s, kAutoLegs, kAutoTourTrials).tour.max_locations;
+  };
+  CHECK(max_locations(2) == 4);    // the fewest the tour model has
+  CHECK(max_locations(12) == 13);  // as before
+  CHECK(max_locations(29) == 30);
+  CHECK(max_locations(40) == 41);  // was 30: pr2 on 40 deliveries failed after calibrating
+  CHECK(max_locations(200) == kMaxScenarioTourLocations);
+}
+
+TEST_CASE("a tour longer than profile: auto's model says so without naming its cache entry") {
+  const ScratchDir dir("courier_auto_profile_test");
+  const FileCache cache(dir.file("cache"));
+  // A tiny calibration stands in for auto's: its tour model covers 4..6.
+  Scenario s = scenario(
+      "world: {width: 24, height: 20, obstacle_density: 0.2}\ndeliveries: 9\n"
+      "scheduler: pr2\n");
+  CalibrationSetup setup = calibration_canary_setup();
+  setup.tour.cells = std::make_shared<const std::vector<Cell>>(tour_cells(setup.tour));
+  std::vector<std::string> records;
+  for (std::size_t u = 0; u < calibration_units(setup); ++u)
+    records.push_back(measure_calibration_unit(setup, u));
+  const fs::path entry = dir.file("0123456789abcdef0123456789abcdef.yaml");
+  s.profile_file = std::make_shared<const ProfileFile>(parse_profile_file(
+      profile_file_text(setup, reduce_calibration(setup, records)), entry.string()));
+  s.auto_profile = true;
+  try {
+    plan_scenario(s);
+    FAIL("expected an InputError");
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    CHECK(e.kind() == InputError::Kind::uncalibrated);
+    CHECK(m.find("0123456789abcdef") == std::string::npos);
+    CHECK(m.find("covers 4..6 locations, not 10") != std::string::npos);
+    CHECK(m.find("--max-locations 10") != std::string::npos);
+  }
 }

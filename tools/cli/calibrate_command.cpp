@@ -27,6 +27,7 @@ struct CalibrateOptions {
   std::string out;
   std::string plots;
   BatchFlags batch;
+  bool max_locations_given = false;  // --max-locations: kept with --scenario too
   const PathCalibrationOptions& path() const { return setup.path; }
   const TourCalibrationOptions& tour() const { return setup.tour; }
 };
@@ -198,6 +199,7 @@ void run_calibrate(CalibrateOptions o, Streams io) {
     o.setup = scenario_calibration_setup(load_scenario(o.scenario, inputs), given.path.legs,
                                          given.tour.trials);
     o.setup.path.seed = given.path.seed;
+    if (o.max_locations_given) o.setup.tour.max_locations = given.tour.max_locations;
     o.setup.tour.min_locations = std::min(given.tour.min_locations, o.setup.tour.max_locations);
   }
   link_tour_options(o.setup);
@@ -268,10 +270,12 @@ void add_calibrate_command(CLI::App& app, Streams io) {
                   "Fewest locations (start included) of the tour calibration, 3 to 200")
       ->check(range_check(3, 200))
       ->type_name("N");
-  cmd->add_option("--max-locations", o->setup.tour.max_locations,
-                  "Most locations of the tour calibration, 3 to 200 (exact optimum up to 16)")
-      ->check(range_check(3, 200))
-      ->type_name("N");
+  CLI::Option* max_locations =
+      cmd->add_option("--max-locations", o->setup.tour.max_locations,
+                      "Most locations of the tour calibration, 3 to 200 (exact optimum up to "
+                      "16); with --scenario, default its locations (at most 60)")
+          ->check(range_check(3, 200))
+          ->type_name("N");
   cmd->add_option("--out", o->out,
                   "Write the profile YAML here (atomically; with --shard, the shard file). An "
                   "interrupted run resumes from OUT.partial")
@@ -280,7 +284,10 @@ void add_calibrate_command(CLI::App& app, Streams io) {
                   "Write path-profile.svg and tour-profile.svg (the paper's Figures 1 and 2) here")
       ->type_name("DIR");
   add_batch_flags(*cmd, o->batch, "--out");
-  cmd->callback([o, io] { run_calibrate(*o, io); });
+  cmd->callback([o, io, max_locations] {
+    o->max_locations_given = max_locations->count() > 0;
+    run_calibrate(*o, io);
+  });
 }
 
 }  // namespace courier

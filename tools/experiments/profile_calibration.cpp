@@ -70,7 +70,9 @@ CalibrationSetup scenario_calibration_setup(const Scenario& s, int legs, int tou
   setup.path.motion = s.motion;
   setup.expansion_cost = s.expansion_cost;
   setup.tour.trials = tour_trials;
-  setup.tour.max_locations = std::clamp(deliveries + 1, setup.tour.min_locations, 30);
+  // (Up to 30 locations the same as earlier versions, so their cache keys stand.)
+  setup.tour.max_locations =
+      std::clamp(deliveries + 1, setup.tour.min_locations, kMaxScenarioTourLocations);
   link_tour_options(setup);
   return setup;
 }

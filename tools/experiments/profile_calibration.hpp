@@ -25,10 +25,17 @@ struct CalibrationSetup {
   std::string map_hash;
 };
 
+// The most locations (start included) a scenario's tour calibration
+// covers: tours of more need a tour_profile, or `courier calibrate --scenario
+// F --max-locations N` (limits: a 1,000-delivery world calibrates no
+// 1,001-location tours on first use).
+inline constexpr int kMaxScenarioTourLocations = 60;
+
 // The setup for a scenario's kind of world: its map (locations drawn afresh
 // per world) or random worlds of its size and density; its motion model,
 // speed, expansion cost and number of deliveries per world; the tour model
-// for 4 up to min(its locations, 30) locations. `legs` and `tour_trials` as
+// for 4 up to its locations (start included; at most
+// kMaxScenarioTourLocations). `legs` and `tour_trials` as
 // in `courier calibrate`. `map`: the scenario's map when the caller has read
 // it already (its world's grid), so that it is not parsed again. Throws
 // InputError for an abstract scenario.

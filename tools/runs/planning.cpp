@@ -197,10 +197,19 @@ std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, 
   for (const auto& file : {s.tour_file, s.profile_file}) {
     if (!file || file->kappa.empty()) continue;
     if (auto tour = file->tour_for(locations, s.exchange_cost, known)) return tour;
-    throw InputError(s.file, 0, 0,
-                     "the tour model of " + file->name + " does not cover " +
-                         std::to_string(locations) + " locations; give a tour_profile",
-                     InputError::Kind::uncalibrated);
+    // An auto profile is named by what it was calibrated for, never by its
+    // cache entry.
+    const bool automatic = s.auto_profile && file == s.profile_file;
+    const std::string which =
+        automatic ? "`profile: auto`'s calibration for this world" : "the profile " + file->name;
+    throw InputError(
+        s.file, 0, 0,
+        "the tour model of " + which + " covers " + std::to_string(file->kappa.front().first) +
+            ".." + std::to_string(file->kappa.back().first) + " locations, not " +
+            std::to_string(locations) +
+            "; give a tour_profile, or calibrate one: courier calibrate --scenario " + s.file +
+            " --max-locations " + std::to_string(locations) + " --out PROFILE.yaml",
+        InputError::Kind::uncalibrated);
   }
   // Grid scenarios: the calibrated model for the world's size.
   if (!default_tour_calibrated(locations))

@@ -20,14 +20,13 @@ struct LegOutcome {
 // A budget of e expansions per cell, looked up once for many draws: the
 // pooled expected travel per cell there and where e falls among the spread's.
 struct AtBudget {
-  double e = 0;
   double pooled = 0;
   LegSpread::Budget where;
 };
 
 AtBudget at_budget(const LegSpread& spread, const scheduling::PathProfile& pooled, double e,
                    double expansion_cost) {
-  return {e, pooled.per_cell_travel(e * expansion_cost), spread.at(e)};
+  return {pooled.per_cell_travel(e * expansion_cost), spread.at(e)};
 }
 
 // A leg as every draw plans it: its budget when its plan is cut at its
@@ -39,7 +38,7 @@ AtBudget at_budget(const LegSpread& spread, const scheduling::PathProfile& poole
 struct PlannedLeg {
   AtBudget cut, complete;
   double at_allotment = 0;
-  std::size_t cls = 0;  // its class of d in the spread (own tour only)
+  std::size_t cls = 0;  // its class of d in the spread
 };
 
 PlannedLeg planned_leg(const scheduling::LegPlan& leg, const LegSpread& spread, double allotted,
@@ -49,8 +48,8 @@ PlannedLeg planned_leg(const scheduling::LegPlan& leg, const LegSpread& spread, 
   const double per_cell = d > 0 ? allotted / expansion_cost / d : 0;
   const AtBudget cut = at_budget(spread, pooled, per_cell, expansion_cost);
   const AtBudget complete = at_budget(spread, pooled, spread.budgets.back(), expansion_cost);
-  if (leg.expected) return {cut, complete, 0, 0};
-  return {cut, complete, own.per_cell_travel(leg.deliberation / d), spread.class_of(d)};
+  const double at_allotment = leg.expected ? 0.0 : own.per_cell_travel(leg.deliberation / d);
+  return {cut, complete, at_allotment, spread.class_of(d)};
 }
 
 // One drawn leg: `measured` at d cells, planned under `allotted` seconds. A
@@ -137,10 +136,7 @@ std::optional<CompletionDraws> completion_draws(
     for (std::size_t i = 0; i < k; ++i) {
       const scheduling::LegPlan& leg = legs[i];
       const LegSpread::Leg& measured =
-          picked[i] != nullptr
-              ? *picked[i]
-              : spread->draw_in(leg.expected ? spread->class_of(leg.distance) : planned[i].cls,
-                                rng.uniform());
+          picked[i] != nullptr ? *picked[i] : spread->draw_in(planned[i].cls, rng.uniform());
       double d =
           picked[i] != nullptr ? measured.distance * expected_total / drawn_total : leg.distance;
       if (leg.expected) d *= residual;

@@ -106,8 +106,23 @@ Run run_courier(const std::vector<std::string>& args, bool unprivileged = false)
   return r;
 }
 
-// The error contract: status 2, no signal, one line on stderr containing
-// `where` (file:line:, or the option) and `what`, nothing on stdout.
+// stderr without its "courier: note: " lines (a first-use calibration says
+// it is calibrating before the scenario's error can show).
+std::string without_notes(const std::string& err) {
+  std::string kept;
+  std::size_t begin = 0;
+  while (begin < err.size()) {
+    const std::size_t end = std::min(err.find('\n', begin), err.size() - 1) + 1;
+    const std::string line = err.substr(begin, end - begin);
+    if (line.rfind("courier: note: ", 0) != 0) kept += line;
+    begin = end;
+  }
+  return kept;
+}
+
+// The error contract: status 2, no signal, one line on stderr (besides
+// notes) containing `where` (file:line:, or the option) and `what`, nothing
+// on stdout.
 void expect_error(const std::vector<std::string>& args, const std::string& where,
                   const std::string& what = "", bool unprivileged = false) {
   std::string command = "courier";
@@ -117,11 +132,12 @@ void expect_error(const std::vector<std::string>& args, const std::string& where
   CAPTURE(r.err);
   CHECK_FALSE(r.signaled);
   CHECK(r.status == 2);
-  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
-  CHECK((!r.err.empty() && r.err.back() == '\n'));
-  CHECK(r.err.rfind("courier: ", 0) == 0);
-  CHECK(r.err.find(where) != std::string::npos);
-  CHECK(r.err.find(what) != std::string::npos);
+  const std::string err = without_notes(r.err);
+  CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+  CHECK((!err.empty() && err.back() == '\n'));
+  CHECK(err.rfind("courier: ", 0) == 0);
+  CHECK(err.find(where) != std::string::npos);
+  CHECK(err.find(what) != std::string::npos);
   CHECK(r.out.empty());
 }
 
@@ -525,7 +541,7 @@ TEST_CASE("a second YAML document is one line naming its line and status 2") {
   const Run ok = run_courier({"plan", framed});
   CAPTURE(ok.err);
   CHECK(ok.status == 0);
-  CHECK(ok.err.empty());
+  CHECK(without_notes(ok.err).empty());
 }
 
 TEST_CASE("a figure that overflows is one line naming the scenario and status 2, never printed") {

@@ -7,7 +7,9 @@
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include "../scratch_dir.hpp"
@@ -16,6 +18,7 @@
 #include "tools/experiments/batch.hpp"
 #include "tools/experiments/calibration.hpp"
 #include "tools/io/file_cache.hpp"
+#include "tools/io/log.hpp"
 #include "tools/io/text_file.hpp"
 #include "tools/runs/planning.hpp"
 #include "tools/scenario/scenario.hpp"
@@ -154,8 +157,19 @@ TEST_CASE("profile: auto calibrates once, caches, rebuilds a corrupt entry, and 
   const FileCache cache(dir.file("cache"));
   Scenario s = scenario(kBase);
   CHECK(uses_auto_profile(s));  // 24 x 20 is not the built-in profile's world
+  // First use says so, in one line at the default level; a cached use is silent.
+  std::ostringstream log;
+  configure_log(LogLevel::warn, log);
   resolve_profile(s, cache);
   REQUIRE(s.profile_file);
+  const std::string note = log.str();
+  CHECK(note.rfind("courier: note: test.yaml: calibrating profiles", 0) == 0);
+  CHECK(std::count(note.begin(), note.end(), '\n') == 1);
+  log.str("");
+  Scenario cached = scenario(kBase);
+  resolve_profile(cached, cache);
+  CHECK(log.str().empty());
+  reset_log();
   const CalibrationSetup setup = scenario_calibration_setup(s, kAutoLegs, kAutoTourTrials);
   const fs::path entry = cache.entry_path(auto_profile_key(setup));
   REQUIRE(fs::exists(entry));

@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -129,11 +132,19 @@ void resolve_profile(Scenario& s, const FileCache& cache, const World* world) {
     }
   }
   if (!text) {
-    log_info("{}: calibrating profiles for this kind of world ({} legs; cached in {})", s.file,
-             setup.path.legs, cache.folder().string());
+    // First use of this kind of world: minutes on a large map, so say so
+    // (one line; a progress bar too when stderr is a terminal).
+    log_note(
+        fmt::format("{}: calibrating profiles for this kind of world, once ({} legs; "
+                    "cached in {} for later runs)",
+                    s.file, setup.path.legs, cache.folder().string()));
     setup.tour.cells = std::make_shared<const std::vector<Cell>>(tour_cells(setup.tour));
     BatchOptions batch;
     batch.fingerprint = calibration_fingerprint(setup);
+    if (log_enabled(LogLevel::warn) && ::isatty(STDERR_FILENO) != 0) {
+      batch.progress = &std::cerr;
+      batch.unit_name = "calibration units";
+    }
     const std::vector<std::string> records = run_batch(
         calibration_units(setup),
         [&setup](std::size_t u) { return measure_calibration_unit(setup, u); }, batch);

@@ -15,6 +15,8 @@ namespace {
 
 constexpr std::array<std::string_view, 6> kNames = {"trace", "debug", "info",
                                                     "warn",  "error", "off"};
+// How a line names its level (spdlog's names: "warning", not "warn").
+constexpr std::array<std::string_view, 5> kLabels = {"trace", "debug", "info", "warning", "error"};
 
 spdlog::level::level_enum spdlog_level(LogLevel level) {
   switch (level) {
@@ -50,7 +52,7 @@ Log& the_log() {
 std::shared_ptr<spdlog::logger> make_logger(LogLevel level, std::ostream& sink) {
   auto out = std::make_shared<spdlog::sinks::ostream_sink_mt>(sink, /*force_flush=*/true);
   auto logger = std::make_shared<spdlog::logger>("courier", std::move(out));
-  logger->set_pattern("courier: %l: %v");
+  logger->set_pattern("courier: %v");
   logger->set_level(spdlog_level(level));
   return logger;
 }
@@ -97,8 +99,8 @@ bool log_enabled(LogLevel level) {
   return level != LogLevel::off && static_cast<int>(level) >= the_log().level.load();
 }
 
-void log_message(LogLevel level, std::string_view message) {
-  if (!log_enabled(level)) return;
+namespace {
+void write_line(LogLevel level, std::string_view label, std::string_view message) {
   Log& log = the_log();
   std::shared_ptr<spdlog::logger> logger;
   {
@@ -106,7 +108,17 @@ void log_message(LogLevel level, std::string_view message) {
     if (!log.logger) log.logger = make_logger(static_cast<LogLevel>(log.level.load()), std::cerr);
     logger = log.logger;
   }
-  logger->log(spdlog_level(level), "{}", one_line(message));
+  logger->log(spdlog_level(level), "{}: {}", label, one_line(message));
+}
+}  // namespace
+
+void log_message(LogLevel level, std::string_view message) {
+  if (!log_enabled(level)) return;
+  write_line(level, kLabels[static_cast<std::size_t>(level)], message);
+}
+
+void log_note(std::string_view message) {
+  if (log_enabled(LogLevel::warn)) write_line(LogLevel::warn, "note", message);
 }
 
 }  // namespace courier

@@ -38,6 +38,10 @@ void reset_log();
 bool log_enabled(LogLevel level);
 
 void log_message(LogLevel level, std::string_view message);
+// "courier: note: ...": something a person should know that is not doubtful
+// input (the first use of a world's calibration, minutes long), written at
+// the default level and hidden from `--log-level error` up.
+void log_note(std::string_view message);
 
 template <typename... Args>
 void log_at(LogLevel level, fmt::format_string<Args...> format, Args&&... args) {

@@ -615,12 +615,63 @@ TEST_CASE("run's and plan's text give the prediction's 90% interval as --json ha
   const Result plan = run_courier({"plan", kDefault});
   REQUIRE(plan.status == 0);
   CHECK(plan.out.rfind("scheduler pr1: predicted completion " +
-                           two_decimals(p["predicted_completion"]) + " s " + interval + "\n",
+                           two_decimals(p["predicted_completion"]) + " s " + interval +
+                           ", profile built-in\n",
                        0) == 0);
   // An inline profile measured no spread: no interval.
   const Result abstract =
       run_courier({"plan", std::string(COURIER_SOURCE_DIR) + "/scenarios/examples/abstract.yaml"});
-  CHECK(abstract.out.rfind("scheduler pr1: predicted completion 26.00 s\n", 0) == 0);
+  CHECK(abstract.out.rfind("scheduler pr1: predicted completion 26.00 s, profile scenario\n", 0) ==
+        0);
+}
+
+TEST_CASE("run, plan and the trace record the profile used: built-in, scenario, file or auto") {
+  const courier::testing::ScratchDir dir{"courier_cli_test"};
+  const std::string standard =
+      std::string(COURIER_SOURCE_DIR) + "/scenarios/profiles/standard.yaml";
+  const std::string file =
+      dir.write("file.yaml", "world: {width: 64, height: 64}\ndeliveries: 4\nprofile: {file: " +
+                                 standard + "}\n")
+          .string();
+  // A world the built-in profile was not measured on: auto (calibrated here, a second).
+  const std::string small =
+      dir.write("small.yaml",
+                "world: {width: 24, height: 20, obstacle_density: 0.2}\ndeliveries: 4\n")
+          .string();
+  struct Case {
+    std::string scenario, source, detail;
+  };
+  const Result auto_plan = run_courier({"plan", small, "--json"});
+  REQUIRE(auto_plan.status == 0);
+  const std::string key = nlohmann::json::parse(auto_plan.out)["profile"].value("key", "");
+  CHECK(key.size() == 32);
+  const std::vector<Case> cases = {
+      {kDefault, "built-in", ""},
+      {std::string(COURIER_SOURCE_DIR) + "/scenarios/examples/paper-profile.yaml", "scenario", ""},
+      {file, "file", standard},
+      {small, "auto", key}};
+  for (const Case& c : cases) {
+    CAPTURE(c.scenario);
+    const std::string text = c.detail.empty() ? c.source : c.source + " " + c.detail;
+    const Result plan = run_courier({"plan", c.scenario, "--json"});
+    REQUIRE(plan.status == 0);
+    const auto p = nlohmann::json::parse(plan.out)["profile"];
+    CHECK(p["source"] == c.source);
+    if (c.source == "file") CHECK(p["file"] == c.detail);
+    if (c.source == "auto") CHECK(p["key"] == c.detail);
+    CHECK(p.size() == (c.detail.empty() ? 1U : 2U));
+    const Result run = run_courier({"run", c.scenario, "--json"});
+    REQUIRE(run.status == 0);
+    CHECK(nlohmann::json::parse(run.out)["profile"] == p);
+    const Result plan_text = run_courier({"plan", c.scenario});
+    CHECK(plan_text.out.substr(0, plan_text.out.find('\n')).ends_with(", profile " + text));
+    const Result run_text = run_courier({"run", c.scenario});
+    CHECK(run_text.out.substr(0, run_text.out.find('\n')).ends_with(", profile " + text));
+    const std::string trace = dir.file("trace.jsonl").string();
+    REQUIRE(run_courier({"run", c.scenario, "--trace", trace}).status == 0);
+    const std::string header = read_file(trace).substr(0, read_file(trace).find('\n'));
+    CHECK(nlohmann::json::parse(header)["profile"] == p);
+  }
 }
 
 TEST_CASE("plan's table prints times in fixed decimals, distances of grid legs whole") {

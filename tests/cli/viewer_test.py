@@ -149,6 +149,9 @@ def main():
                 failures.append("at t=%r the page shows the robot at %s, the trace has %s" % (t, got, want))
             if 'data-ready="1"' not in dom:
                 failures.append("the page's script did not finish (no data-ready)")
+            subtitle = re.search(r'id="subtitle"[^>]*>([^<]*)<', dom)
+            if not subtitle or "scheduler pr1, profile built-in," not in subtitle.group(1):
+                failures.append("the header does not name the profile: %s" % (subtitle and subtitle.group(1)))
             box = re.search(r'id="current-event"[^>]*>([^<]*)<', dom)
             long_numbers = re.findall(r"\d+\.\d{4,}", box.group(1)) if box else []
             if not box or "time: " not in box.group(1) or long_numbers:

@@ -15,6 +15,8 @@
 #include "tools/experiments/opened_scenario.hpp"
 #include "tools/io/json.hpp"
 #include "tools/runs/planning.hpp"
+#include "tools/runs/prepared_run.hpp"
+#include "tools/scenario/profile_used.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace courier {
@@ -64,12 +66,14 @@ std::string gantt(const scheduling::Schedule& s, int width) {
 
 // Times and deliberation in fixed decimals as `run` prints them; distances
 // too, or as integers when every leg's is one (grid legs).
-void print_plan(std::ostream& out, const Prediction& p, int width) {
+void print_plan(std::ostream& out, const Prediction& p, const std::string& profile, int width) {
   const scheduling::Schedule& s = p.schedule;
-  out << fmt::format(
-      "scheduler {}: predicted completion {:.2f} s{}\n", s.scheduler, s.predicted_completion,
-      p.interval ? fmt::format(" (90%: {:.2f}-{:.2f})", (*p.interval)[0], (*p.interval)[1])
-                 : std::string());
+  out << fmt::format("scheduler {}: predicted completion {:.2f} s{}, profile {}\n", s.scheduler,
+                     s.predicted_completion,
+                     p.interval
+                         ? fmt::format(" (90%: {:.2f}-{:.2f})", (*p.interval)[0], (*p.interval)[1])
+                         : std::string(),
+                     profile);
   if (s.tour_improvement > 0)
     out << fmt::format("tour improvement {:.2f} s before path planning\n", s.tour_improvement);
   if (s.prefix > 0)
@@ -116,10 +120,9 @@ void add_plan_command(CLI::App& app, Streams io) {
     const Scenario& s = opened.scenario;
     const Prediction predicted = scenario_prediction(s, plan_scenario(s, opened.world_or_null()));
     if (o->json)
-      io.out << dump_checked(schedule_json(predicted.schedule, predicted.interval), o->scenario)
-             << '\n';
+      io.out << dump_checked(plan_json(s, predicted), o->scenario) << '\n';
     else
-      print_plan(io.out, predicted, o->width);
+      print_plan(io.out, predicted, to_string(profile_used(s)), o->width);
   });
 }
 

@@ -241,7 +241,7 @@ Run simulate(const Scenario& scenario) {
 
 std::string plan_text(const Scenario& s) {
   const py::gil_scoped_release unlocked;
-  return dump_checked(schedule_json(plan_scenario(s)), s.file);
+  return dump_checked(plan_json(s, scenario_prediction(s, plan_scenario(s))), s.file);
 }
 
 // ---------------------------------------------------------------- the CLI

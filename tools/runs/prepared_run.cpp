@@ -11,6 +11,7 @@
 #include "tools/io/json.hpp"
 #include "tools/runs/planning.hpp"
 #include "tools/runs/prediction_interval.hpp"
+#include "tools/scenario/profile_used.hpp"
 
 namespace courier {
 
@@ -61,6 +62,12 @@ std::optional<double> predicted_after_improvement(const PreparedRun& run) {
   return e.legs().back().predicted_end;
 }
 
+Json plan_json(const Scenario& s, const Prediction& p) {
+  Json j = schedule_json(p.schedule, p.interval);
+  j["profile"] = to_json(profile_used(s));
+  return j;
+}
+
 Json run_json(const PreparedRun& run) {
   const Execution& e = *run.execution;
   Json j = schedule_json(run.schedule, run.interval);
@@ -82,6 +89,7 @@ Json run_json(const PreparedRun& run) {
                     {"begin", leg.begin},
                     {"end", leg.end}});
   }
+  j["profile"] = to_json(profile_used(run.scenario));
   j["simulation"] = {{"scenario", run.scenario.name},        {"seed", run.scenario.seed},
                      {"tour_exchanges", e.tour_exchanges()}, {"events", e.simulation().executed()},
                      {"violations", e.violations()},         {"legs", legs}};
@@ -104,11 +112,11 @@ std::string run_summary(const PreparedRun& run, const RunProgress& progress) {
   const std::size_t slices_ended = over ? e.legs().size() : progress.slices_ended;
   const bool tour_improved = over || progress.tour_improved;
   std::string out = fmt::format(
-      "scenario {} (seed {}): {} x {} world{}, {} deliveries, scheduler {}\n", s.name, s.seed,
-      w.grid.width(), w.grid.height(),
+      "scenario {} (seed {}): {} x {} world{}, {} deliveries, scheduler {}, profile {}\n", s.name,
+      s.seed, w.grid.width(), w.grid.height(),
       s.world->map_file.empty() ? fmt::format(", obstacle density {}", s.world->obstacle_density)
                                 : " from " + s.world->map_file,
-      w.deliveries.size(), run.schedule.scheduler);
+      w.deliveries.size(), run.schedule.scheduler, to_string(profile_used(s)));
   if (run.schedule.tour_improvement > 0)
     out += fmt::format("tour improvement: {:.4g} s scheduled, {}\n", run.schedule.tour_improvement,
                        tour_improved ? fmt::format("{} exchanges", e.tour_exchanges())

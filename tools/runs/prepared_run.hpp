@@ -13,6 +13,7 @@
 #include "sim/execution.hpp"
 #include "sim/world.hpp"
 #include "tools/io/json.hpp"
+#include "tools/runs/planning.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace courier {
@@ -38,6 +39,10 @@ std::unique_ptr<PreparedRun> prepare_run(Scenario scenario, const World* world =
 // completion Sched-1 predicts on the improved tour's actual legs (the leg
 // table's last predicted end). predicted_completion stays the up-front one.
 std::optional<double> predicted_after_improvement(const PreparedRun& run);
+
+// What `plan --json` prints (docs/contracts.md): the prediction's schedule
+// and interval, and the profile the scenario planned with.
+Json plan_json(const Scenario& s, const Prediction& p);
 
 // The simulated figures as JSON: the schedule's object (docs/contracts.md) plus
 // `simulated_completion`, the error, and per leg the simulated record.

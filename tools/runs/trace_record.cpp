@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "tools/runs/planning.hpp"
+#include "tools/scenario/profile_used.hpp"
 
 namespace courier {
 namespace {
@@ -41,6 +42,7 @@ Json trace_header(const PreparedRun& run) {
           {"scenario", s.name},
           {"seed", s.seed},
           {"scheduler", run.schedule.scheduler},
+          {"profile", to_json(profile_used(s))},
           {"width", w.grid.width()},
           {"height", w.grid.height()},
           {"start", to_json(w.start)},

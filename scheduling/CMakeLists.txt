@@ -12,7 +12,12 @@ add_library(courier_scheduling
   feasibility.cpp
   scheduler.cpp
   allotment.cpp
-  sampled_profile.cpp)
+  sampled_profile.cpp
+  lower_hull.cpp
+  leg_spread.cpp
+  search_outlook.cpp
+  incomplete_profile.cpp
+  expected_use.cpp)
 add_library(courier::scheduling ALIAS courier_scheduling)
 target_include_directories(courier_scheduling PUBLIC ${PROJECT_SOURCE_DIR})
 courier_warnings(courier_scheduling)

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "scheduling/lower_hull.hpp"
+
 namespace courier::scheduling {
 
 PathProfile sampled_profile(const std::function<double(double)>& travel_per_cell,
@@ -22,21 +24,9 @@ PathProfile sampled_profile(const std::function<double(double)>& travel_per_cell
                                   ") must be a finite number > 0");
     points.push_back({x[i], y});
   }
-  // Lower convex hull (Andrew's monotone chain), then its falling part.
-  std::vector<Breakpoint> hull;
-  for (const Breakpoint& p : points) {
-    while (hull.size() >= 2) {
-      const Breakpoint& a = hull[hull.size() - 2];
-      const Breakpoint& b = hull.back();
-      if ((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x) > 0) break;
-      hull.pop_back();
-    }
-    hull.push_back(p);
-  }
-  std::vector<Breakpoint> falling{hull.front()};
-  for (std::size_t i = 1; i < hull.size(); ++i)
-    if (hull[i].y < falling.back().y) falling.push_back(hull[i]);
-  PathProfile profile = PathProfile::piecewise(std::move(falling));
+  // The lower convex hull's falling part, exactly (a user's function: no
+  // rounding of ours to allow for).
+  PathProfile profile = PathProfile::piecewise(falling_hull(points, {}));
   return complete_at ? profile.with_complete_at(*complete_at) : profile;
 }
 

@@ -76,7 +76,7 @@ Rescheduler monitored_rescheduler(const scheduling::PathProfile& profile, double
     const scheduling::RunState state = run_state(profile, speed, point, incomplete, leg_profile);
     Decision decision = decision_from(scheduling::sched1_from(profile, state), point);
     if (point.open_distances.empty() || !(point.open_distances.front() > 0)) return decision;
-    const std::optional<SearchOutlook> o = outlook(point.open_distances.front());
+    const std::optional<scheduling::SearchOutlook> o = outlook(point.open_distances.front());
     if (!o || o->work.empty()) return decision;
     // The monitoring point the search stands at (the last one its work reached).
     std::size_t j = 0;

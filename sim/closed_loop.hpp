@@ -20,9 +20,9 @@
 #include "scheduling/run_state.hpp"
 #include "scheduling/schedule.hpp"
 #include "scheduling/scheduler.hpp"
+#include "scheduling/search_outlook.hpp"
 #include "sim/deliberation_plan.hpp"
 #include "sim/execution.hpp"
-#include "sim/search_outlook.hpp"
 
 namespace courier {
 
@@ -49,10 +49,10 @@ Rescheduler sched1_rescheduler(const scheduling::PathProfile& profile, double sp
                                IncompleteProfile incomplete = nullptr,
                                LegProfile leg_profile = nullptr);
 
-// Monitoring the search under way: its SearchOutlook (sim/search_outlook.hpp).
+// Monitoring the search under way: its SearchOutlook (scheduling/search_outlook.hpp).
 // The outlook of a leg of `distance` cells; nothing when too few legs of its
 // kind were measured (the leg is then planned as pr1-cl would).
-using Outlook = std::function<std::optional<SearchOutlook>(double distance)>;
+using Outlook = std::function<std::optional<scheduling::SearchOutlook>(double distance)>;
 
 // pr1-cl whose search under way is monitored: at each monitoring point the
 // search goes on to the next one or stops, comparing the completion the

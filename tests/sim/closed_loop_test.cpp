@@ -34,8 +34,8 @@ DecisionPoint waiting_for(double work) {
 // completes by 20 (after 2 s more), with a far shorter path. One still
 // incomplete at 20 runs on to completion (chance 1) at 45 s of work, as the
 // measured searches that got there did, and no faster for it.
-SearchOutlook two_step() {
-  SearchOutlook o;
+sch::SearchOutlook two_step() {
+  sch::SearchOutlook o;
   o.work = {0, 10, 20};
   o.stop_travel = {60, 60, 60};
   o.complete_by_next = {0, 1, 1};
@@ -48,16 +48,16 @@ SearchOutlook two_step() {
 // The horizon with legs still incomplete at the last point, planning cheap:
 // from 20 s of work they complete after 5 s more on average, with a path
 // taking 20 s instead of the 60 s of stopping.
-SearchOutlook cheap_last_interval() {
-  SearchOutlook o = two_step();
+sch::SearchOutlook cheap_last_interval() {
+  sch::SearchOutlook o = two_step();
   o.complete_work = {0, 12, 25};
   o.complete_travel = {60, 20, 20};
   o.final_work = 40;
   return o;
 }
 
-Outlook fixed(SearchOutlook o) {
-  return [o](double) { return std::optional<SearchOutlook>(o); };
+Outlook fixed(sch::SearchOutlook o) {
+  return [o](double) { return std::optional<sch::SearchOutlook>(o); };
 }
 
 }  // namespace
@@ -125,7 +125,7 @@ TEST_CASE("a monitoring cost can make going on not worth it") {
 }
 
 TEST_CASE("without an outlook the monitored rescheduler is the closed loop's") {
-  const Outlook none = [](double) { return std::optional<SearchOutlook>(); };
+  const Outlook none = [](double) { return std::optional<sch::SearchOutlook>(); };
   const Rescheduler monitored =
       monitored_rescheduler(kProfile, 1.0, nullptr, none, sch::Monitor::dp, 0);
   const Rescheduler closed = sched1_rescheduler(kProfile, 1.0);

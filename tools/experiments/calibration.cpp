@@ -11,6 +11,7 @@
 #include "planners/or_opt.hpp"
 #include "planners/spanning_tree.hpp"
 #include "planners/two_opt.hpp"
+#include "scheduling/lower_hull.hpp"
 #include "sim/grid_environment.hpp"
 #include "sim/input_error.hpp"
 #include "sim/path_planner.hpp"
@@ -233,27 +234,12 @@ std::vector<double> class_bounds(const PathCalibration& c, const std::vector<std
   return bounds;
 }
 
-// The lower convex hull of the points (Andrew's monotone chain, lower part),
-// only its strictly falling part, with the mean cost of a complete plan.
+// The lower convex hull of the points, only its part falling by more than
+// 1e-12 s a cell at each vertex, with the mean cost of a complete plan.
 scheduling::PathProfile hull_profile(const std::vector<scheduling::Breakpoint>& points,
                                      double complete_at) {
-  std::vector<scheduling::Breakpoint> hull;
-  for (const auto& p : points) {
-    while (hull.size() >= 2) {
-      const auto& a = hull[hull.size() - 2];
-      const auto& b = hull.back();
-      const double cross = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
-      if (cross <= 0)
-        hull.pop_back();
-      else
-        break;
-    }
-    hull.push_back(p);
-  }
-  std::vector<scheduling::Breakpoint> falling{hull.front()};
-  for (std::size_t i = 1; i < hull.size(); ++i)
-    if (hull[i].y < falling.back().y - 1e-12) falling.push_back(hull[i]);
-  return scheduling::PathProfile::piecewise(falling).with_complete_at(complete_at);
+  return scheduling::PathProfile::piecewise(scheduling::falling_hull(points, {.absolute = 1e-12}))
+      .with_complete_at(complete_at);
 }
 
 }  // namespace

@@ -84,8 +84,9 @@ std::vector<scheduling::PathProfile> scenario_leg_profiles(const Scenario& s,
   std::vector<scheduling::PathProfile> profiles;
   for (const double d : legs) {
     const scheduling::PathProfile& own = classes ? classes->of(d) : pooled;
-    profiles.push_back(spread != nullptr ? expected_use_profile(*spread, own, s.expansion_cost, d)
-                                         : own);
+    profiles.push_back(spread != nullptr
+                           ? scheduling::expected_use_profile(*spread, own, s.expansion_cost, d)
+                           : own);
   }
   return profiles;
 }
@@ -322,7 +323,8 @@ Rescheduler in_allotments(Rescheduler solve, std::shared_ptr<const LegSpread> sp
   // every decision.
   auto sorted = std::make_shared<std::vector<std::vector<double>>>();
   for (std::size_t k = 0; k < spread->legs.size(); ++k) {
-    sorted->push_back(complete_costs(*spread, expansion_cost, distance_in_class(*spread, k)));
+    sorted->push_back(
+        scheduling::complete_costs(*spread, expansion_cost, distance_in_class(*spread, k)));
     std::sort(sorted->back().begin(), sorted->back().end());
   }
   return [solve = std::move(solve), spread, sorted, first](const DecisionPoint& point) {
@@ -331,7 +333,7 @@ Rescheduler in_allotments(Rescheduler solve, std::shared_ptr<const LegSpread> sp
       if (i == 0 && !(first && point.work_done == 0)) continue;
       const double d = point.open_distances[i];
       decision.allotments[i] =
-          allotment_for_use((*sorted)[spread->class_of(d)], d, decision.allotments[i]);
+          scheduling::allotment_for_use((*sorted)[spread->class_of(d)], d, decision.allotments[i]);
     }
     return decision;
   };
@@ -355,7 +357,7 @@ Rescheduler closed_loop(const Scenario& s, const scheduling::SchedulerTraits& t,
   IncompleteProfile incomplete;
   if (spread)
     incomplete = [spread, profile, leg_profile, cost = s.expansion_cost](double d, double work) {
-      if (auto p = incomplete_profile(*spread, profile, cost, d, work)) return *p;
+      if (auto p = scheduling::incomplete_profile(*spread, profile, cost, d, work)) return *p;
       return (leg_profile ? leg_profile(d) : profile).after(work / d);
     };
   // The legs not begun yet: priced by the planning they will use.
@@ -371,8 +373,8 @@ Rescheduler closed_loop(const Scenario& s, const scheduling::SchedulerTraits& t,
       table->emplace_back();
       for (std::size_t k = 0; k < spread->legs.size(); ++k)
         table->back().push_back(
-            expected_use_profile(*spread, classes ? classes->profiles[c] : profile,
-                                 s.expansion_cost, distance_in_class(*spread, k)));
+            scheduling::expected_use_profile(*spread, classes ? classes->profiles[c] : profile,
+                                             s.expansion_cost, distance_in_class(*spread, k)));
     }
     open_profile = [table, spread, classes](double d) {
       return (*table)[classes ? classes->class_of(d) : 0][spread->class_of(d)];
@@ -384,10 +386,10 @@ Rescheduler closed_loop(const Scenario& s, const scheduling::SchedulerTraits& t,
     return in_allotments(std::move(solve), spread, s.expansion_cost, /*first=*/true);
   }
   Outlook outlook = [spread, profile, cost = s.expansion_cost](double d) {
-    if (!spread) return std::optional<SearchOutlook>();
-    SearchOutlook o = search_outlook(*spread, profile, cost, d);
-    if (o.work.empty()) return std::optional<SearchOutlook>();
-    return std::optional<SearchOutlook>(std::move(o));
+    if (!spread) return std::optional<scheduling::SearchOutlook>();
+    scheduling::SearchOutlook o = scheduling::search_outlook(*spread, profile, cost, d);
+    if (o.work.empty()) return std::optional<scheduling::SearchOutlook>();
+    return std::optional<scheduling::SearchOutlook>(std::move(o));
   };
   Rescheduler monitored =
       monitored_rescheduler(profile, s.speed, std::move(incomplete), std::move(outlook), t.monitor,

@@ -2,7 +2,7 @@
 // the schedule's timeline leaves out.
 //
 // The schedule predicts each leg's expected travel; single legs spread
-// around it as calibration measured (tools/scenario/leg_spread.hpp). The
+// around it as calibration measured (scheduling/leg_spread.hpp). The
 // interval resamples that spread: each of kDraws draws gives every leg a
 // travel of (predicted travel) x (a multiplier drawn for its length and its
 // deliberation per cell), replays the schedule's timeline (a leg starts when

@@ -12,7 +12,6 @@ add_library(courier_scenario
   default_profile.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_profile_text.cpp
   map_files.cpp
-  leg_spread.cpp
   number_table.cpp
   tsplib.cpp
   world_source.cpp)

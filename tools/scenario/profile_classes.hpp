@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "scheduling/length_class.hpp"
 #include "scheduling/path_profile.hpp"
 
 namespace courier {
@@ -22,11 +23,7 @@ struct ProfileClasses {
   std::vector<double> bounds;  // increasing: class c holds bounds[c-1] < d <= bounds[c]
   std::vector<scheduling::PathProfile> profiles;  // bounds.size() + 1 of them
 
-  std::size_t class_of(double d) const {
-    std::size_t c = 0;
-    while (c < bounds.size() && d > bounds[c]) ++c;
-    return c;
-  }
+  std::size_t class_of(double d) const { return scheduling::length_class(bounds, d); }
   const scheduling::PathProfile& of(double d) const { return profiles[class_of(d)]; }
 };
 

@@ -1,0 +1,26 @@
+// What more planning buys a leg whose search is still incomplete after some
+// work: a dynamic profile (Hansen and Zilberstein), conditioned on the work
+// done and on the search not being complete yet. A search still incomplete
+// after w seconds is not an average leg: the legs whose plans come cheap have
+// finished by then, and what is left needs more. The closed loop prices the
+// search under way with it (run_state.hpp's first_profile).
+#pragma once
+
+#include <optional>
+
+#include "scheduling/leg_spread.hpp"
+#include "scheduling/path_profile.hpp"
+
+namespace courier::scheduling {
+
+// For a leg of d cells still incomplete after `work` seconds: over the
+// measured legs of d's class that needed more than that, their mean travel
+// at each budget beyond it (each leg's multiplier times `pooled`, the
+// profile the spread was measured against), as a convex profile from now
+// (the lower hull, strictly falling: lower_hull.hpp). Nothing when fewer
+// than kMinIncomplete such legs were measured, or when rounding leaves the
+// hull a hair non-convex.
+std::optional<PathProfile> incomplete_profile(const LegSpread& spread, const PathProfile& pooled,
+                                              double expansion_cost, double d, double work);
+
+}  // namespace courier::scheduling

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "scheduling/departure.hpp"
+
 namespace courier::scheduling::detail {
 
 std::vector<double> split_by_segment(const PathProfile& profile, double distance, double delta) {
@@ -58,7 +60,7 @@ void TimelineBuilder::place(LegPlan leg, double travel) {
   }
   // A tour-improvement slice blocks the robot too: the next location is not
   // known until it ends, so expected legs wait for the processor.
-  leg.begin = std::max(robot_, processor_);
+  leg.begin = departure(robot_, processor_);
   leg.end = leg.begin + travel;
   robot_ = leg.end;
   schedule_.legs.push_back(std::move(leg));

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "scheduling/departure.hpp"
 #include "scheduling/scheduler.hpp"
 #include "sim/rng.hpp"
 #include "tools/scenario/quantile.hpp"
@@ -155,7 +156,7 @@ std::optional<CompletionDraws> completion_draws(
       double ready = slice_end[i];
       if (on_arrival) ready = arrival + (slice_end[i] - planning_start);
       if (everything_first && i == 0) ready = slice_end[k - 1];
-      const double begin = std::max(arrival, ready);
+      const double begin = scheduling::departure(arrival, ready);
       wait_sum[i] += begin - arrival;
       arrival = begin + travel_of[i];
     }

@@ -6,9 +6,12 @@
 
 #include <unistd.h>
 
+#include <fmt/format.h>
 #include <cmath>
 #include <filesystem>
+
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -17,6 +20,8 @@
 #include "../scratch_dir.hpp"
 #include "cli_support.hpp"
 #include "tools/cli/app.hpp"
+#include "tools/experiments/comparison.hpp"
+#include "tools/experiments/comparison_sweep.hpp"
 #include "tools/scenario/default_profile.hpp"
 #include "tools/scenario/profile_yaml.hpp"
 
@@ -48,6 +53,15 @@ const std::vector<std::string> kCompare{"compare",
                                         "--schedulers",
                                         "none,plan-first,pr1,pr2,pr1:paper"};
 
+// The fields of a CSV row (compare's fields hold no commas).
+std::vector<std::string> fields(const std::string& row) {
+  std::vector<std::string> v;
+  std::istringstream in(row);
+  for (std::string f; std::getline(in, f, ',');) v.push_back(f);
+  if (!row.empty() && row.back() == ',') v.emplace_back();
+  return v;
+}
+
 std::vector<std::string> with(std::vector<std::string> base, std::vector<std::string> more) {
   base.insert(base.end(), more.begin(), more.end());
   return base;
@@ -62,17 +76,17 @@ TEST_CASE("compare writes one CSV row per trial and scheduler, predicted and sim
   const auto rows = lines(read_file(s / "out.csv"));
   REQUIRE(rows.size() == 1 + 6 * 5);
   CHECK(rows[0] ==
-        "trial,scenario,seed,scheduler,predicted,simulated,predicted_low,predicted_high");
+        "trial,scenario,seed,scheduler,predicted,simulated,predicted_low,predicted_high,"
+        "planning_used,expansions,fallback_cells,tour_given,tour_driven,profile");
   CHECK(rows[1].rfind("0,standard,11,none,", 0) == 0);
   CHECK(rows[5].rfind("0,standard,11,pr1:paper,", 0) == 0);
   CHECK(rows[30].rfind("5,standard,16,pr1:paper,", 0) == 0);
   for (std::size_t i = 1; i < rows.size(); ++i) {
-    const std::string row = rows[i];
-    const auto sim = std::stod(row.substr(row.rfind(',') + 1));
-    const std::string rest = row.substr(0, row.rfind(','));
-    const auto pred = std::stod(rest.substr(rest.rfind(',') + 1));
-    CHECK(sim > 0);
-    CHECK(pred > 0);
+    const std::vector<std::string> row = fields(rows[i]);
+    REQUIRE(row.size() == 14);
+    CHECK(std::stod(row[4]) > 0);  // predicted
+    CHECK(std::stod(row[5]) > 0);  // simulated
+    CHECK(row[13] == (row[3] == "pr1:paper" ? "paper" : "built-in"));
   }
   CHECK(r.out.find("pr1 vs none") != std::string::npos);
   CHECK(r.out.find("pr2 vs pr1") != std::string::npos);
@@ -424,4 +438,299 @@ TEST_CASE("calibrate: same profile for any thread count and for merged shards") 
   CHECK(run_courier(with(base, {"--shard", "2/1", "--out", s / "x"})).status == 2);
   CHECK(run_courier(with(base, {"--merge", s / "p1", "--out", s / "x"})).status ==
         2);  // p2 missing
+}
+
+namespace {
+
+// Rows of a compare CSV by scheduler, each row's fields.
+std::map<std::string, std::vector<std::vector<std::string>>> rows_by_scheduler(
+    const std::string& csv) {
+  std::map<std::string, std::vector<std::vector<std::string>>> rows;
+  const std::vector<std::string> all = lines(csv);
+  for (std::size_t i = 1; i < all.size(); ++i) {
+    std::vector<std::string> f = fields(all[i]);
+    rows[f[3]].push_back(std::move(f));
+  }
+  return rows;
+}
+
+// The lines of the report's paired table (after its header).
+std::vector<std::string> pair_lines(const std::string& report) {
+  std::vector<std::string> out;
+  bool in = false;
+  for (const std::string& l : lines(report)) {
+    if (l.rfind("paired (simulated)", 0) == 0) {
+      in = true;
+    } else if (in && l.find(" vs ") != std::string::npos) {
+      out.push_back(l);
+    } else if (in) {
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "--pairs pairs what it names, `all` every unordered pair, and the default adds each vs "
+    "the first") {
+  Scratch s;
+  const std::vector<std::string> base{"compare",      "--trials",      "5", "--seed", "3",
+                                      "--schedulers", "pr1,pr2,pr1-cl"};
+  // Named: exactly that pair, with the mean difference of the trials' CSV.
+  const Result named = run_courier(with(base, {"--pairs", "pr1-cl:pr2", "--csv", s / "t.csv"}));
+  REQUIRE(named.status == 0);
+  const std::vector<std::string> one = pair_lines(named.out);
+  REQUIRE(one.size() == 1);
+  CHECK(one[0].rfind("pr1-cl vs pr2 ", 0) == 0);
+  auto rows = rows_by_scheduler(read_file(s / "t.csv"));
+  double sum = 0;
+  for (std::size_t t = 0; t < 5; ++t)
+    sum += std::stod(rows["pr1-cl"][t][5]) - std::stod(rows["pr2"][t][5]);
+  const double printed = std::stod(one[0].substr(std::string("pr1-cl vs pr2").size()));
+  CHECK(std::abs(printed - sum / 5) <= 0.05 + 1e-9);
+  // All: the three unordered pairs, each later one against each earlier one.
+  const std::vector<std::string> all = pair_lines(run_courier(with(base, {"--pairs", "all"})).out);
+  REQUIRE(all.size() == 3);
+  CHECK(all[0].rfind("pr2 vs pr1 ", 0) == 0);
+  CHECK(all[1].rfind("pr1-cl vs pr1 ", 0) == 0);
+  CHECK(all[2].rfind("pr1-cl vs pr2 ", 0) == 0);
+  // Default: the rules' pairs (pr2 vs pr1, pr1-cl vs pr1), nothing else
+  // here; with pr2 first, pr1-cl is paired with it too.
+  CHECK(pair_lines(run_courier(base).out).size() == 2);
+  const std::vector<std::string> first =
+      pair_lines(run_courier({"compare", "--trials", "3", "--schedulers", "pr2,pr1-cl"}).out);
+  REQUIRE(first.size() == 1);
+  CHECK(first[0].rfind("pr1-cl vs pr2 ", 0) == 0);
+  // One scheduler: nothing paired, and no table header without rows.
+  const Result alone = run_courier({"compare", "--trials", "3", "--schedulers", "pr1"});
+  REQUIRE(alone.status == 0);
+  CHECK(alone.out.find("paired") == std::string::npos);
+}
+
+TEST_CASE(
+    "schedulers that simulate alike on every trial are reported identical; tour order is "
+    "noted") {
+  // greedy simulates exactly as plan-first (docs/results.md).
+  const Result same =
+      run_courier({"compare", "--trials", "4", "--schedulers", "plan-first,greedy"});
+  REQUIRE(same.status == 0);
+  const std::vector<std::string> pairs = pair_lines(same.out);
+  REQUIRE(pairs.size() == 1);
+  CHECK(pairs[0].rfind("greedy vs plan-first ", 0) == 0);
+  CHECK(pairs[0].find("identical on every trial") != std::string::npos);
+  CHECK(pairs[0].find("no worse") == std::string::npos);
+  CHECK(same.out.find("note:") == std::string::npos);  // both keep the order given
+  const Result order = run_courier({"compare", "--trials", "4", "--schedulers", "pr1,pr2"});
+  REQUIRE(order.status == 0);
+  CHECK(order.out.find("note: pr2 improves the tour order, pr1 keeps it; the difference "
+                       "includes tour ordering") != std::string::npos);
+}
+
+TEST_CASE("bad --pairs is refused with status 2, one line naming --pairs") {
+  for (const std::string bad :
+       {"pr1:pr3", "pr1:fastest", "pr1", "pr1:", ":pr2", "pr1:pr1", "pr1:pr2,", "pr1:pr2:pr1-cl"}) {
+    const Result r =
+        run_courier({"compare", "--trials", "2", "--schedulers", "pr1,pr2", "--pairs", bad});
+    CAPTURE(bad);
+    CHECK(r.status == 2);
+    CHECK(lines(r.err).size() == 1);
+    CHECK(r.err.find("--pairs") != std::string::npos);
+  }
+  CHECK(run_courier({"compare", "--trials", "2", "--schedulers", "pr1", "--pairs", "all"}).status ==
+        2);
+  // A :paper label is one scheduler.
+  CHECK(run_courier({"compare", "--trials", "2", "--schedulers", "pr1,pr1:paper", "--pairs",
+                     "pr1:paper:pr1"})
+            .status == 0);
+}
+
+TEST_CASE("skill: per-trial error over that of predicting the mean, by hand") {
+  // Simulated 100, 200, 300 (mean 200). Scheduler a predicts 110, 180, 300:
+  // per-trial error (0.1 + 0.1 + 0) / 3; the mean's (1 + 0 + 1/3) / 3;
+  // skill = 0.2 / (4/3) = 0.15. Scheduler b predicts the mean: skill 1.
+  courier::ComparisonSetup setup;
+  setup.templates.push_back(courier::standard_scenario());
+  setup.trials = 3;
+  setup.schedulers = {courier::parse_scheduler_spec("pr1"), courier::parse_scheduler_spec("pr2")};
+  const double sim[] = {100, 200, 300}, pred_a[] = {110, 180, 300};
+  std::vector<std::string> records;
+  for (int t = 0; t < 3; ++t) {
+    std::string record;
+    for (const double p : {pred_a[t], 200.0}) {
+      record += fmt::format("{}{} {} {} {}", record.empty() ? "" : " ", p, sim[t], p, p);
+      for (int i = 4; i < 26; ++i) record += " 0";
+    }
+    records.push_back(record);
+  }
+  const courier::ComparisonResult r = courier::summarise(setup, records);
+  REQUIRE(r.summaries[0].skill);
+  CHECK(*r.summaries[0].skill == doctest::Approx(0.15).epsilon(1e-12));
+  REQUIRE(r.summaries[1].skill);
+  CHECK(*r.summaries[1].skill == doctest::Approx(1.0).epsilon(1e-12));
+  // Every trial alike: the mean predicts exactly, and skill is undefined.
+  std::string alike;
+  for (int k = 0; k < 2; ++k) {
+    alike += std::string(k ? " " : "") + "110 100 110 110";
+    for (int i = 4; i < 26; ++i) alike += " 0";
+  }
+  const courier::ComparisonResult flat = courier::summarise(setup, {alike, alike, alike});
+  CHECK_FALSE(flat.summaries[0].skill);
+}
+
+TEST_CASE("compare's per-trial metrics are those of the run of that trial") {
+  Scratch s;
+  REQUIRE(run_courier({"compare", "--trials", "3", "--seed", "5", "--schedulers", "pr1,pr2",
+                       "--csv", s / "t.csv"})
+              .status == 0);
+  auto rows = rows_by_scheduler(read_file(s / "t.csv"));
+  courier::testing::write_file(s / "standard.yaml",
+                               "world: {width: 64, height: 64, obstacle_density: 0.2}\n"
+                               "deliveries: 12\n");
+  double given = 0, driven = 0;
+  for (const std::string scheduler : {"pr1", "pr2"}) {
+    for (std::size_t t = 0; t < 3; ++t) {
+      const std::vector<std::string>& row = rows[scheduler][t];
+      CAPTURE(scheduler);
+      CAPTURE(t);
+      const Result run = run_courier(
+          {"run", s / "standard.yaml", "--json", "--seed", row[2], "--scheduler", scheduler});
+      REQUIRE(run.status == 0);
+      const auto j = nlohmann::json::parse(run.out);
+      CHECK(j["simulated_completion"].get<double>() == doctest::Approx(std::stod(row[5])));
+      double used = 0, expansions = 0, fallback = 0, distance = 0;
+      for (const auto& leg : j["simulation"]["legs"]) {
+        used += leg["realised_deliberation"].get<double>();
+        expansions += leg["expansions"].get<double>();
+        fallback += leg["fallback_cells"].get<double>();
+        distance += leg["distance"].get<double>();
+      }
+      CHECK(std::stod(row[8]) == doctest::Approx(used));
+      CHECK(std::stod(row[9]) == expansions);
+      CHECK(std::stod(row[10]) == fallback);
+      CHECK(std::stod(row[12]) == distance);
+      if (scheduler == "pr1") CHECK(row[11] == row[12]);  // the order given
+      given += std::stod(row[11]);
+      driven += scheduler == "pr2" ? std::stod(row[12]) : 0;
+    }
+  }
+  // 2-opt shortens the random order.
+  double pr1_given = 0;
+  for (const auto& row : rows["pr1"]) pr1_given += std::stod(row[11]);
+  CHECK(driven < pr1_given);
+  CHECK(given == 2 * pr1_given);  // both schedulers start from the same order
+}
+
+TEST_CASE("--set on run, plan and compare: the same bytes as the file edited") {
+  Scratch s;
+  courier::testing::write_file(s / "a.yaml",
+                               "name: same\nseed: 2\nworld: {width: 32, height: 32, "
+                               "obstacle_density: 0.1}\ndeliveries: 6\n");
+  courier::testing::write_file(s / "b.yaml",
+                               "name: same\nseed: 2\nworld: {width: 32, height: 32, "
+                               "obstacle_density: 0.25}\ndeliveries: 4\n");
+  // run: a top-level and a nested key reach the run.
+  const Result run = run_courier({"run", s / "a.yaml", "--json", "--set", "deliveries=4", "--set",
+                                  "world.obstacle_density=0.25"});
+  REQUIRE(run.status == 0);
+  CHECK(nlohmann::json::parse(run.out)["simulation"]["legs"].size() == 4);
+  CHECK(run.out == run_courier({"run", s / "b.yaml", "--json"}).out);
+  const Result seeded = run_courier({"run", s / "a.yaml", "--json", "--set", "seed=7"});
+  REQUIRE(seeded.status == 0);
+  CHECK(nlohmann::json::parse(seeded.out)["simulation"]["seed"] == 7);
+  // plan
+  const Result plan = run_courier({"plan", s / "a.yaml", "--json", "--set", "deliveries=3"});
+  REQUIRE(plan.status == 0);
+  CHECK(nlohmann::json::parse(plan.out)["legs"].size() == 3);
+  // compare: --set before the file too; the CSV byte for byte.
+  REQUIRE(
+      run_courier({"compare", "--trials", "4", "--schedulers", "pr1,pr2", "--set", "deliveries=4",
+                   "--set", "world.obstacle_density=0.25", s / "a.yaml", "--csv", s / "set.csv"})
+          .status == 0);
+  REQUIRE(run_courier({"compare", s / "b.yaml", "--trials", "4", "--schedulers", "pr1,pr2", "--csv",
+                       s / "edited.csv"})
+              .status == 0);
+  CHECK(read_file(s / "set.csv") == read_file(s / "edited.csv"));
+  CHECK(lines(read_file(s / "set.csv")).size() == 1 + 4 * 2);
+}
+
+TEST_CASE("a --set the scenario format does not know, or a malformed one, exits 2 naming it") {
+  Scratch s;
+  courier::testing::write_file(s / "a.yaml",
+                               "world: {width: 16, height: 16, obstacle_density: 0}\n"
+                               "deliveries: 3\n");
+  const std::vector<std::vector<std::string>> bad{
+      {"run", s / "a.yaml", "--set", "world.widht=8"},
+      {"plan", s / "a.yaml", "--set", "speed=2"},
+      {"step", s / "a.yaml", "--set", "deliveries=[1,"},
+      {"compare", s / "a.yaml", "--trials", "2", "--set", "deliveries"},
+      {"compare", "--trials", "2", "--set", "deliveries=3"},  // the standard scenario: no file
+  };
+  for (const auto& args : bad) {
+    const Result r = run_courier(args);
+    CAPTURE(args.back());
+    CHECK(r.status == 2);
+    CHECK(lines(r.err).size() == 1);
+    CHECK(r.err.find("--set") != std::string::npos);
+    if (args.back().find('=') != std::string::npos && args.front() != "compare")
+      CHECK(r.err.find(args.back()) != std::string::npos);
+  }
+}
+
+TEST_CASE("--sweep values: a range to its end, with the inputs' decimals, or a list") {
+  CHECK(courier::parse_sweep("world.obstacle_density=0.1:0.3:0.1").values ==
+        std::vector<std::string>{"0.1", "0.2", "0.3"});
+  CHECK(courier::parse_sweep("deliveries=4:10:3").values ==
+        std::vector<std::string>{"4", "7", "10"});
+  CHECK(courier::parse_sweep("deliveries=4:9:3").values == std::vector<std::string>{"4", "7"});
+  const courier::ComparisonSweep list = courier::parse_sweep("scheduler=pr1,pr2");
+  CHECK(list.key == "scheduler");
+  CHECK(list.values == std::vector<std::string>{"pr1", "pr2"});
+  CHECK(list.setting(1) == "scheduler=pr2");
+  CHECK(courier::sweep_point_file("out/t.csv", list, 0) == "out/t.scheduler=pr1.csv");
+  for (const char* bad :
+       {"deliveries", "=1,2", "deliveries=", "deliveries=1,,2", "deliveries=a:5:1",
+        "deliveries=5:1:1", "deliveries=1:5:0", "deliveries=1:5000:1"}) {
+    CAPTURE(bad);
+    CHECK_THROWS_AS(courier::parse_sweep(bad), std::invalid_argument);
+  }
+}
+
+TEST_CASE("a sweep's points are the comparisons with --set, byte for byte") {
+  Scratch s;
+  courier::testing::write_file(s / "a.yaml",
+                               "name: same\nseed: 2\nworld: {width: 32, height: 32, "
+                               "obstacle_density: 0.1}\ndeliveries: 6\n");
+  const std::vector<std::string> base{"compare",      s / "a.yaml", "--trials", "3",
+                                      "--schedulers", "pr1,pr2",    "--set",    "seed=4"};
+  const Result sweep = run_courier(
+      with(base, {"--sweep", "deliveries=3:5:1", "--csv", s / "t.csv", "--plots", s / "plots"}));
+  REQUIRE(sweep.status == 0);
+  for (const std::string v : {"3", "4", "5"}) {
+    CAPTURE(v);
+    const Result point =
+        run_courier(with(base, {"--set", "deliveries=" + v, "--csv", s / ("p" + v + ".csv")}));
+    REQUIRE(point.status == 0);
+    CHECK(read_file(s / ("t.deliveries=" + v + ".csv")) == read_file(s / ("p" + v + ".csv")));
+    CHECK(lines(read_file(s / ("p" + v + ".csv"))).size() == 1 + 3 * 2);
+    // The point's report is the comparison's, up to the files it names.
+    const std::string report = point.out.substr(0, point.out.find("wrote "));
+    const std::string header = "== deliveries=" + v + " ==\n";
+    REQUIRE(sweep.out.find(header) != std::string::npos);
+    CHECK(sweep.out.compare(sweep.out.find(header) + header.size(), report.size(), report) == 0);
+    CHECK(std::filesystem::exists(s / ("plots/deliveries=" + v + "/predicted-vs-simulated.svg")));
+  }
+  CHECK(sweep.out.find("sweep over deliveries (3 points") != std::string::npos);
+  CHECK(std::filesystem::exists(s / "plots/sweep.svg"));
+  CHECK(std::filesystem::exists(s / "plots/sweep.gp"));
+  // Bad sweeps are usage errors.
+  for (const std::vector<std::string>& more :
+       {std::vector<std::string>{"--sweep", "deliveries=1:5:0"},
+        std::vector<std::string>{"--sweep", "deliveries=3,4", "--shard", "1/2", "--csv",
+                                 s / "x.csv"}}) {
+    const Result r = run_courier(with(base, more));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("--sweep") != std::string::npos);
+  }
 }

@@ -186,7 +186,7 @@ TEST_CASE("journals and shards of an older format or another version are refused
   Result r = run_courier(room.compare({"--csv", room.s / "out.csv"}));
   CHECK(r.status == 2);
   CHECK(contains(r.err,
-                 "its job is `compare v3`, this one `compare v4` (another command, or an "
+                 "its job is `compare v3`, this one `compare v5` (another command, or an "
                  "older format)"));
   // Another version of courier.
   std::string other = journal;

@@ -5,6 +5,10 @@
 
 #include <doctest/doctest.h>
 
+#include <string>
+#include <vector>
+
+#include "../scratch_dir.hpp"
 #include "sim/input_error.hpp"
 #include "tools/runs/planning.hpp"
 #include "tools/runs/prepared_run.hpp"
@@ -22,8 +26,8 @@ bool same_world(const World& a, const World& b) {
 }  // namespace
 
 TEST_CASE("overrides are applied before the world is built") {
-  const OpenedScenario opened =
-      open_scenario(parse_scenario(kStandard, "s.yaml"), {.seed = 7, .scheduler = "pr2"});
+  const OpenedScenario opened = open_scenario(parse_scenario(kStandard, "s.yaml"),
+                                              {.seed = 7, .scheduler = "pr2", .set = {}});
   CHECK(opened.scenario.seed == 7);
   CHECK(opened.scenario.scheduler == "pr2");
   REQUIRE(opened.world);
@@ -58,6 +62,93 @@ TEST_CASE("a bad override is the scenario's error, found when it opens") {
       open_scenario(parse_scenario(
           "world: {width: 4, height: 4, obstacle_density: 0}\ndeliveries: 40\n", "tiny.yaml")),
       InputError);
+}
+
+// The message of the InputError `f` throws, and its kind.
+template <typename F>
+std::pair<std::string, InputError::Kind> error_of(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return {e.what(), e.kind()};
+  }
+  return {"", InputError::Kind::value};
+}
+
+ScenarioOverrides setting(std::vector<std::string> set) {
+  ScenarioOverrides o;
+  o.set = std::move(set);
+  return o;
+}
+
+TEST_CASE("--set reaches top-level and nested keys, and the parsed scenario shows them") {
+  const testing::ScratchDir dir("courier_set_test");
+  const std::string file = dir.write("s.yaml", kStandard).string();
+  const Scenario s = load_scenario(
+      file, {"deliveries=25", "world.obstacle_density=0.3", "robot.start=[1, 2]", "seed=9"});
+  CHECK(s.delivery_count == 25);
+  REQUIRE(s.world);
+  CHECK(s.world->obstacle_density == 0.3);
+  CHECK(s.world->width == 64);  // the rest as in the file
+  REQUIRE(s.start);
+  CHECK(s.start->cell == Cell{1, 2});
+  CHECK(s.seed == 9);
+  CHECK(s.name == "s");  // named for the file, as without --set
+  // Later settings win; a mapping made on the way.
+  CHECK(load_scenario(file, {"deliveries=5", "deliveries=6"}).delivery_count == 6);
+  CHECK(load_scenario(file, {"planning.expansion_cost=0.9"}).expansion_cost == 0.9);
+  // The opened scenario is the one set: its world has 25 deliveries.
+  const OpenedScenario opened = open_scenario(file, setting({"deliveries=25"}));
+  REQUIRE(opened.world);
+  CHECK(opened.world->deliveries.size() == 25);
+  // A setting mends a file that lacks a key.
+  const std::string partial =
+      dir.write("p.yaml", "world: {width: 16, height: 16, obstacle_density: 0}\n").string();
+  CHECK(load_scenario(partial, {"deliveries=3"}).delivery_count == 3);
+}
+
+TEST_CASE("a --set the format does not know, or a malformed one, is an error naming it") {
+  const testing::ScratchDir dir("courier_set_test");
+  const std::string file = dir.write("s.yaml", kStandard).string();
+  const auto unknown = error_of([&] { load_scenario(file, {"world.widht=8"}); });
+  CHECK(unknown.first.rfind("--set: world.widht=8: ", 0) == 0);
+  CHECK(unknown.first.find("unknown key 'widht'") != std::string::npos);
+  const auto top = error_of([&] { load_scenario(file, {"deliveries=5", "speed=2"}); });
+  CHECK(top.first.rfind("--set: speed=2: ", 0) == 0);  // the setting it is due to
+  const auto refused = error_of([&] { load_scenario(file, {"world.obstacle_density=1.5"}); });
+  CHECK(refused.first.rfind("--set: world.obstacle_density=1.5: ", 0) == 0);
+  for (const char* bad :
+       {"deliveries", "=3", "world..width=3", "deliveries=[1,", "deliveries=", "seed.x=3"}) {
+    CAPTURE(bad);
+    const auto e = error_of([&] { load_scenario(file, {bad}); });
+    CHECK(e.first.rfind(std::string("--set: ") + bad + ": ", 0) == 0);
+    CHECK(e.second == InputError::Kind::usage);
+  }
+  CHECK(error_of([&] {
+          load_scenario(file, {"deliveries=many"});
+        }).first.rfind("--set: deliveries=many: deliveries: ", 0) == 0);
+  // The file's own error keeps its line, whatever is set.
+  const std::string broken =
+      dir.write("b.yaml", "seed: 1\nworld: {width: x, height: 4}\ndeliveries: 2\n").string();
+  CHECK(error_of([&] { load_scenario(broken, {"deliveries=3"}); }).first.rfind(broken + ":2:", 0) ==
+        0);
+  // Settings apply to a file; a scenario parsed already cannot take them.
+  CHECK_THROWS_AS(open_scenario(parse_scenario(kStandard, "s.yaml"), setting({"seed=2"})),
+                  std::invalid_argument);
+}
+
+TEST_CASE("a --set scenario's cells keep the file's lines for messages") {
+  const testing::ScratchDir dir("courier_set_test");
+  const std::string file = dir.write("c.yaml",
+                                     "seed: 1\nworld: {width: 8, height: 8, obstacle_density: 0}\n"
+                                     "deliveries:\n  - [1, 1]\n  - [2, 2]\n")
+                               .string();
+  const Scenario plain = load_scenario(file);
+  const Scenario set = load_scenario(file, {"seed=4"});
+  REQUIRE(set.delivery_cells.size() == 2);
+  CHECK(set.delivery_cells[1].line == plain.delivery_cells[1].line);
+  CHECK(set.deliveries_line == plain.deliveries_line);
+  CHECK(load_scenario(file, {"deliveries=[[3, 3]]"}).delivery_cells[0].line == 0);
 }
 
 }  // namespace courier

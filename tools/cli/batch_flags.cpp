@@ -35,6 +35,16 @@ void add_batch_flags(CLI::App& cmd, BatchFlags& f, const std::string& output_fla
   cmd.add_flag("--no-progress", f.no_progress, "No progress bar");
 }
 
+void add_set_option(CLI::App& cmd, std::vector<std::string>& set) {
+  cmd.add_option("--set", set,
+                 "Set a scenario key before the file is parsed, dotted for nesting "
+                 "(deliveries=25, world.obstacle_density=0.3, robot.start=[0,0]); VALUE is YAML; "
+                 "repeatable; a key the scenario format does not know is an error")
+      ->type_name("KEY=VALUE")
+      ->take_all()
+      ->allow_extra_args(false);
+}
+
 std::string job_fingerprint(const std::string& options, const std::vector<ScenarioInput>& inputs) {
   return options + input_fields(inputs) + " " + fingerprint_field("courier", kCourierVersion);
 }

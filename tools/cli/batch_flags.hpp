@@ -23,6 +23,10 @@ struct BatchFlags {
 
 void add_batch_flags(CLI::App& command, BatchFlags& flags, const std::string& output_flag);
 
+// `--set KEY=VALUE` (repeatable), which every command that opens scenario
+// files takes (ScenarioOverrides::set, tools/experiments/opened_scenario.hpp).
+void add_set_option(CLI::App& command, std::vector<std::string>& set);
+
 // A job's fingerprint (tools/experiments/batch.hpp): `options` (its kind,
 // format and option fields), then a digest of each input file, then
 // `courier=VERSION`.

@@ -17,6 +17,8 @@
 #include "tools/experiments/auto_profile.hpp"
 #include "tools/experiments/comparison.hpp"
 #include "tools/experiments/comparison_page.hpp"
+#include "tools/experiments/comparison_sweep.hpp"
+#include "tools/experiments/opened_scenario.hpp"
 #include "tools/experiments/plot.hpp"
 #include "tools/io/json.hpp"
 #include "tools/io/text_file.hpp"
@@ -38,20 +40,52 @@ struct CompareOptions {
   std::optional<std::uint64_t> seed;
   std::string schedulers = "none,plan-first,greedy,pr1,pr2,pr3";
   std::optional<double> expansion_cost;
+  std::string pairs;             // --pairs; empty: default_pairs
+  std::vector<std::string> set;  // --set KEY=VALUE, applied to every template
+  std::string sweep;             // --sweep KEY=A:B:STEP or KEY=V1,V2,...
   std::string csv;
   std::string plots;
   std::string html;
   BatchFlags batch;
 };
 
+// Where a template's path profile comes from, before `profile: auto` is
+// resolved: its inputs from `first` on are the ones it was made of; an auto
+// calibration is named by its cache key (auto_profile.hpp).
+std::string profile_source(const Scenario& s, const World* world,
+                           const std::vector<ScenarioInput>& inputs, std::size_t first) {
+  if (uses_auto_profile(s) && world != nullptr) {
+    const Grid& grid = world->grid;
+    return "auto:" + auto_profile_key(scenario_calibration_setup(
+                         s, auto_legs(grid.width(), grid.height()), kAutoTourTrials, &grid));
+  }
+  if (s.profile_file)
+    for (std::size_t i = first; i < inputs.size(); ++i)
+      if (inputs[i].role == "profile") return inputs[i].path;
+  return s.profile ? "inline" : "built-in";
+}
+
 // The setup, and in `inputs` the files its templates are made of.
 ComparisonSetup setup_of(const CompareOptions& o, std::vector<ScenarioInput>& inputs) {
   ComparisonSetup setup;
+  if (!o.set.empty() && o.scenarios.empty())
+    throw InputError("--set", 0, 0,
+                     "--set edits scenario files: name one (the standard "
+                     "scenario is not read from a file)",
+                     InputError::Kind::usage);
   for (const std::string& file : o.scenarios) {
-    setup.templates.push_back(load_scenario(file, inputs));
-    resolve_profile(setup.templates.back());  // `profile: auto`: once per template
+    const std::size_t first_input = inputs.size();
+    Scenario& s = setup.templates.emplace_back(load_scenario(file, o.set, &inputs));
+    std::optional<World> world;
+    if (!s.abstract()) world = build_world(s);
+    const World* built = world ? &*world : nullptr;
+    setup.profile_sources.push_back(profile_source(s, built, inputs, first_input));
+    resolve_profile(s, built);  // `profile: auto`: once per template
   }
-  if (setup.templates.empty()) setup.templates.push_back(standard_scenario());
+  if (setup.templates.empty()) {
+    setup.templates.push_back(standard_scenario());
+    setup.profile_sources.push_back("built-in");
+  }
   for (const Scenario& s : setup.templates)
     if (s.abstract())
       throw InputError(s.file, 0, 0,
@@ -70,6 +104,13 @@ ComparisonSetup setup_of(const CompareOptions& o, std::vector<ScenarioInput>& in
     }
   }
   if (setup.schedulers.empty()) throw InputError("--schedulers", 0, 0, "expected at least one");
+  if (!o.pairs.empty()) {
+    try {
+      setup.pairs = parse_scheduler_pairs(o.pairs, setup.schedulers);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--pairs", 0, 0, e.what(), InputError::Kind::usage);
+    }
+  }
   return setup;
 }
 
@@ -77,30 +118,34 @@ ComparisonSetup setup_of(const CompareOptions& o, std::vector<ScenarioInput>& in
 // are made of, seeds, costs, schedulers, the program's version.
 std::string fingerprint(const CompareOptions& o, const ComparisonSetup& setup,
                         const std::vector<ScenarioInput>& inputs) {
-  std::string files;
+  std::string files, set;
   for (const std::string& f : o.scenarios) files += (files.empty() ? "" : ",") + f;
+  for (const std::string& k : o.set) set += (set.empty() ? "" : "\n") + k;
   return job_fingerprint(
-      fmt::format("compare v4 {} {} {} {} {}",
+      fmt::format("compare v5 {} {} {} {} {} {}",
                   fingerprint_field("scenarios", files.empty() ? "standard" : files),
                   fingerprint_field("trials", std::to_string(setup.trials)),
                   fingerprint_field("seed", o.seed ? std::to_string(*o.seed) : "own"),
                   fingerprint_field(
                       "cost", o.expansion_cost ? fmt::format("{}", *o.expansion_cost) : "own"),
-                  fingerprint_field("schedulers", o.schedulers)),
+                  fingerprint_field("schedulers", o.schedulers), fingerprint_field("set", set)),
       inputs);
 }
 
 // How good the predictions are, per scheduler: the 90% interval's coverage,
-// the per-trial error and R^2 of predicted against simulated.
+// the per-trial error, R^2 and skill of predicted against simulated.
 void print_prediction_quality(const ComparisonResult& r, std::ostream& out) {
-  out << fmt::format("\n{:<14} {:>14} {:>16} {:>8}\n", "prediction", "90% coverage",
-                     "per-trial |err| %", "R^2");
+  out << fmt::format("\n{:<14} {:>14} {:>16} {:>8} {:>7}\n", "prediction", "90% coverage",
+                     "per-trial |err| %", "R^2", "skill");
   for (const SchedulerSummary& m : r.summaries)
-    out << fmt::format("{:<14} {:>14} {:>16.1f} {:>8.3f}\n", m.label,
+    out << fmt::format("{:<14} {:>14} {:>16.1f} {:>8.3f} {:>7}\n", m.label,
                        m.coverage ? fmt::format("{:.1f}%", 100 * *m.coverage) : std::string("-"),
-                       100 * m.trial_mae_fraction, m.r_squared);
+                       100 * m.trial_mae_fraction, m.r_squared,
+                       m.skill ? fmt::format("{:.3f}", *m.skill) : std::string("-"));
   out << "coverage: trials whose simulated completion lies in the central 90% prediction "
-         "interval (- : no measured spread); |err| = |predicted - simulated| / simulated\n";
+         "interval (- : no measured spread); |err| = |predicted - simulated| / simulated; "
+         "skill: per-trial |err| over that of always predicting the mean simulated completion "
+         "(1 is worthless, lower is better; - : every trial simulated the same)\n";
   out << fmt::format("\n{:<14} {:>16} {:>20} {:>16}\n", "deliberation", "unused planning",
                      "halfway |err| of rest", "halfway bias");
   for (const SchedulerSummary& m : r.summaries)
@@ -137,6 +182,53 @@ void print_prediction_quality(const ComparisonResult& r, std::ostream& out) {
          "/ sum(simulated), by class of d at the calibration's tertiles\n";
 }
 
+std::string join(const std::vector<std::string>& labels) {
+  std::string text;
+  for (const std::string& l : labels) text += (text.empty() ? "" : ", ") + l;
+  return text;
+}
+
+// The paired differences; nothing without pairs. Schedulers whose trials
+// all simulate the same are said to be identical, and pairs of a tour
+// improver with one that keeps the given order are noted.
+void print_pairs(const ComparisonResult& r, bool intervals, std::ostream& out) {
+  if (r.pairs.empty()) return;
+  auto pm = [&](double half_width) {
+    return intervals ? fmt::format("+- {:<6.1f}", half_width) : std::string(9, ' ');
+  };
+  out << fmt::format("\n{:<26} {:>22} {:>9} {:>8}  {}\n", "paired (simulated)",
+                     "mean difference s (95%)", "diff %", "wins", "verdict");
+  std::vector<std::string> improve, keep;
+  auto add = [](std::vector<std::string>& to, const std::string& label) {
+    if (std::find(to.begin(), to.end(), label) == to.end()) to.push_back(label);
+  };
+  for (const PairedComparison& c : r.pairs) {
+    if (c.identical) {
+      out << fmt::format("{:<26} {:>22}  identical on every trial\n", c.a + " vs " + c.b, "");
+      continue;
+    }
+    out << fmt::format("{:<26} {:>12.1f} {} {:>+8.1f}% {:>7.1f}%  {}\n", c.a + " vs " + c.b,
+                       c.difference.value, pm(c.difference.half_width), 100 * c.difference_fraction,
+                       100 * c.win_rate,
+                       !intervals ? "none (1 trial; use --trials 2 or more)"
+                       : c.difference.value + c.difference.half_width < 0 ? "better"
+                       : c.no_worse()                                     ? "no worse (within CI)"
+                                                                          : "WORSE");
+    if (c.tour_order_differs()) {
+      add(improve, c.a_improves_tour ? c.a : c.b);
+      add(keep, c.a_improves_tour ? c.b : c.a);
+    }
+  }
+  out << "difference = mean(simulated a - simulated b): negative when a finishes first; wins: "
+         "trials a finishes first (ties count half)\n";
+  if (improve.empty()) return;
+  const bool one = improve.size() == 1 && keep.size() == 1;
+  out << fmt::format("note: {} {} the tour order, {} {} it; {} tour ordering\n", join(improve),
+                     improve.size() == 1 ? "improves" : "improve", join(keep),
+                     keep.size() == 1 ? "keeps" : "keep",
+                     one ? "the difference includes" : "the differences between them include");
+}
+
 void print_report(const ComparisonSetup& setup, const ComparisonResult& r, std::ostream& out) {
   const Scenario first = trial_scenario(
       setup, 0, {std::string(scheduling::traits(scheduling::SchedulerId::pr1).name), false});
@@ -167,19 +259,7 @@ void print_report(const ComparisonSetup& setup, const ComparisonResult& r, std::
   out << "bias = mean(predicted - simulated): negative when the prediction is too early; "
          "MAE = mean |predicted - simulated|; % of the mean simulated completion\n";
   print_prediction_quality(r, out);
-  out << fmt::format("\n{:<26} {:>22} {:>9} {:>8}  {}\n", "paired (simulated)",
-                     "mean difference s (95%)", "diff %", "wins", "verdict");
-  for (const PairedComparison& c : r.pairs)
-    out << fmt::format("{:<26} {:>12.1f} {} {:>+8.1f}% {:>7.1f}%  {}\n", c.a + " vs " + c.b,
-                       c.difference.value, pm(c.difference.half_width, 6),
-                       100 * c.difference_fraction, 100 * c.win_rate,
-                       !intervals ? "none (1 trial; use --trials 2 or more)"
-                       : c.difference.value + c.difference.half_width < 0 ? "better"
-                       : c.no_worse()                                     ? "no worse (within CI)"
-                                                                          : "WORSE");
-  if (!r.pairs.empty())
-    out << "difference = mean(simulated a - simulated b): negative when a finishes first; wins: "
-           "trials a finishes first (ties count half)\n";
+  print_pairs(r, intervals, out);
 }
 
 // Series styles: colours without yellow (hard to see on white), open markers
@@ -334,10 +414,9 @@ void write_plots(const CompareOptions& o, const ComparisonSetup& setup, const Co
   out << "wrote " << scatter << " and " << gantt << '\n';
 }
 
-void run_compare(const CompareOptions& o, Streams io) {
-  if (!o.csv.empty()) check_output_path(o.csv, "--csv");
-  if (!o.plots.empty()) check_output_path(o.plots, "--plots", /*folder=*/true);
-  if (!o.html.empty()) check_output_path(o.html, "--html");
+// One comparison: its records (computed, merged or, with --shard, written
+// as a shard: then nothing is returned), its report and its files.
+std::optional<ComparisonResult> compare_once(const CompareOptions& o, Streams io) {
   std::vector<ScenarioInput> inputs;
   const ComparisonSetup setup = setup_of(o, inputs);
   const std::string job = fingerprint(o, setup, inputs);
@@ -345,8 +424,8 @@ void run_compare(const CompareOptions& o, Streams io) {
   const BatchOptions batch = batch_options(o.batch, job, o.csv, io.err, "trials");
   const auto records = batch_records(
       o.batch, batch, count, [&](std::size_t t) { return run_trial(setup, t); }, o.csv, io.out);
-  if (!records) return;  // a shard, written
-  const ComparisonResult result = summarise(setup, *records);
+  if (!records) return std::nullopt;  // a shard, written
+  ComparisonResult result = summarise(setup, *records);
   print_report(setup, result, io.out);
   if (!o.plots.empty()) write_plots(o, setup, result, io.out);
   if (!o.html.empty()) {
@@ -358,6 +437,52 @@ void run_compare(const CompareOptions& o, Streams io) {
     io.out << "wrote " << o.csv << '\n';
   }
   remove_journal(batch.journal);
+  return result;
+}
+
+// --sweep: a comparison per value, each with --set KEY=VALUE after the
+// other settings and its files named for the point, then the table over the
+// points and, with --plots, sweep.svg.
+void run_sweep(const CompareOptions& o, Streams io) {
+  if (!o.batch.shard.empty() || !o.batch.merge.empty())
+    throw InputError("--sweep", 0, 0, "a sweep runs whole comparisons: no --shard or --merge",
+                     InputError::Kind::usage);
+  ComparisonSweep sweep;
+  try {
+    sweep = parse_sweep(o.sweep);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("--sweep", 0, 0, e.what(), InputError::Kind::usage);
+  }
+  std::vector<ComparisonResult> points;
+  for (std::size_t i = 0; i < sweep.values.size(); ++i) {
+    CompareOptions point = o;
+    point.sweep.clear();
+    point.set.push_back(sweep.setting(i));
+    if (!o.csv.empty()) point.csv = sweep_point_file(o.csv, sweep, i);
+    if (!o.html.empty()) point.html = sweep_point_file(o.html, sweep, i);
+    if (!o.plots.empty()) point.plots = o.plots + "/" + sweep_point_tag(sweep, i);
+    io.out << "== " << sweep.setting(i) << " ==\n";
+    points.push_back(*compare_once(point, io));
+    io.out << '\n';
+  }
+  io.out << fmt::format("sweep over {} ({} points; each a comparison of the same trials)\n",
+                        sweep.key, points.size())
+         << sweep_table(sweep, points);
+  if (!o.plots.empty()) {
+    const std::string plot = o.plots + "/sweep.svg";
+    write_svg_plot(plot, sweep_plot_script(sweep, points));
+    io.out << "wrote " << plot << '\n';
+  }
+}
+
+void run_compare(const CompareOptions& o, Streams io) {
+  if (!o.csv.empty()) check_output_path(o.csv, "--csv");
+  if (!o.plots.empty()) check_output_path(o.plots, "--plots", /*folder=*/true);
+  if (!o.html.empty()) check_output_path(o.html, "--html");
+  if (o.sweep.empty())
+    compare_once(o, io);
+  else
+    run_sweep(o, io);
 }
 
 }  // namespace
@@ -388,16 +513,36 @@ void add_compare_command(CLI::App& app, Streams io) {
                       "profile; a closed-loop NAME-cl is paired with NAME")
       ->type_name("LIST")
       ->capture_default_str();
+  cmd->add_option("--pairs", o->pairs,
+                  "The paired differences to print: A:B,C:D (schedulers of --schedulers) or "
+                  "all (every unordered pair); default: the pairs compare's rules make (against "
+                  "the baselines, open against closed loop, ...) and every scheduler against "
+                  "the first one given")
+      ->type_name("LIST");
+  add_set_option(*cmd, o->set);
+  cmd->add_option("--sweep", o->sweep,
+                  "Compare at each value of a scenario key, KEY=A:B:STEP (A, A + STEP, ... up to "
+                  "B) or KEY=V1,V2,...: each point is the comparison with --set KEY=VALUE (the "
+                  "same trials), then a table over the points; --csv, --html and --plots files "
+                  "are written per point (FILE.KEY=VALUE.csv, DIR/KEY=VALUE/), and --plots adds "
+                  "DIR/sweep.svg")
+      ->type_name("KEY=RANGE");
   cmd->add_option("--expansion-cost", o->expansion_cost,
                   "Seconds per A* expansion for every trial (> 0; the planning-cost regime)")
       ->check(positive_number())
       ->type_name("S");
-  cmd->add_option("--csv", o->csv,
-                  "Write every trial here, one row per trial and scheduler: " +
-                      std::string(kComparisonCsvColumns) +
-                      " (predicted_low, predicted_high: the prediction's 90% interval, both the "
-                      "prediction where it was not measured; atomically; with --shard, the shard "
-                      "file). An interrupted run resumes from CSV.partial")
+  cmd->add_option(
+         "--csv", o->csv,
+         "Write every trial here, one row per trial and scheduler: " +
+             std::string(kComparisonCsvColumns) +
+             " (predicted_low, predicted_high: the prediction's 90% interval, both the "
+             "prediction where it was not measured; planning_used: seconds of path "
+             "planning; expansions: A* expansions; fallback_cells: cells moved by the "
+             "fallback navigator; tour_given, tour_driven: the tour's Manhattan length "
+             "in the order given and as driven; profile: built-in, auto:CACHE-KEY, inline, "
+             "paper "
+             "or the profile file; atomically; with --shard, the shard file). An "
+             "interrupted run resumes from CSV.partial")
       ->type_name("FILE");
   cmd->add_option("--plots", o->plots,
                   "Write predicted-vs-simulated.svg and schedule.svg (trial 0) here")

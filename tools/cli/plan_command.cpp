@@ -10,6 +10,7 @@
 #include <ostream>
 
 #include "sim/input_error.hpp"
+#include "tools/cli/batch_flags.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/experiments/auto_profile.hpp"
 #include "tools/experiments/opened_scenario.hpp"
@@ -26,6 +27,7 @@ struct PlanOptions {
   int width = 64;
   std::optional<std::uint64_t> seed;
   std::string scheduler;
+  std::vector<std::string> set;  // --set KEY=VALUE
 };
 
 // A text Gantt chart like the paper's Figure 4: per leg, its deliberation
@@ -111,8 +113,10 @@ void add_plan_command(CLI::App& app, Streams io) {
   cmd->add_option("--scheduler", o->scheduler, "Override the scenario's scheduler")
       ->type_name("NAME")
       ->check(scheduler_name());
+  add_set_option(*cmd, o->set);
   cmd->callback([o, io] {
-    OpenedScenario opened = open_scenario(o->scenario, command_overrides(o->seed, o->scheduler));
+    OpenedScenario opened =
+        open_scenario(o->scenario, command_overrides(o->seed, o->scheduler, o->set));
     const Scenario& s = opened.scenario;
     const Prediction predicted = scenario_prediction(s, plan_scenario(s, opened.world_or_null()));
     if (o->json)

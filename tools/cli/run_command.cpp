@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "sim/input_error.hpp"
+#include "tools/cli/batch_flags.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/experiments/auto_profile.hpp"
 #include "tools/experiments/opened_scenario.hpp"
@@ -28,6 +29,7 @@ struct RunOptions {
   std::string csv;
   std::optional<std::uint64_t> seed;
   std::string scheduler;
+  std::vector<std::string> set;  // --set KEY=VALUE
   DebugBreakAt break_at;
 };
 
@@ -57,12 +59,14 @@ void add_run_command(CLI::App& app, Streams io) {
   run->add_option("--scheduler", o->scheduler, "Override the scenario's scheduler")
       ->type_name("NAME")
       ->check(scheduler_name());
+  add_set_option(*run, o->set);
   add_debug_break_options(*run, o->break_at);
   run->callback([o, io] {
     if (!o->trace.empty()) check_output_path(o->trace, "--trace");
     if (!o->html.empty()) check_output_path(o->html, "--html");
     if (!o->csv.empty()) check_output_path(o->csv, "--csv");
-    OpenedScenario opened = open_scenario(o->scenario, command_overrides(o->seed, o->scheduler));
+    OpenedScenario opened =
+        open_scenario(o->scenario, command_overrides(o->seed, o->scheduler, o->set));
     const auto prepared = prepare_run(std::move(opened.scenario), opened.world_or_null());
     log_info(
         "scenario {} (seed {}): scheduler {} predicts completion at {:.2f} s; simulating {} "

@@ -41,6 +41,7 @@
 
 #include "sim/ascii_render.hpp"
 #include "sim/input_error.hpp"
+#include "tools/cli/batch_flags.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/experiments/auto_profile.hpp"
 #include "tools/experiments/opened_scenario.hpp"
@@ -59,6 +60,7 @@ struct StepOptions {
   std::string scenario;
   std::optional<std::uint64_t> seed;
   std::string scheduler;
+  std::vector<std::string> set;  // --set KEY=VALUE
   std::string commands;
 };
 
@@ -547,13 +549,15 @@ void add_step_command(CLI::App& app, Streams io) {
   cmd->add_option("--scheduler", o->scheduler, "Override the scenario's scheduler")
       ->type_name("NAME")
       ->check(scheduler_name());
+  add_set_option(*cmd, o->set);
   cmd->add_option("--commands", o->commands,
                   "Read the commands from FILE instead of stdin (a script: its first bad command "
                   "exits 2, naming FILE:LINE)")
       ->type_name("FILE");
   cmd->footer(kHelp);
   cmd->callback([o, io] {
-    OpenedScenario opened = open_scenario(o->scenario, command_overrides(o->seed, o->scheduler));
+    OpenedScenario opened =
+        open_scenario(o->scenario, command_overrides(o->seed, o->scheduler, o->set));
     std::istringstream file;
     if (!o->commands.empty()) file.str(read_text_file(o->commands, "command file", kMaxYamlBytes));
     const bool terminal = o->commands.empty() && ::isatty(STDIN_FILENO);

@@ -14,6 +14,7 @@ add_library(courier_experiments
   auto_profile.cpp
   opened_scenario.cpp
   comparison.cpp
+  comparison_sweep.cpp
   comparison_page.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/comparison_page_text.cpp)
 add_library(courier::experiments ALIAS courier_experiments)

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -65,9 +66,11 @@ Scenario trial_scenario(const ComparisonSetup& setup, std::size_t trial,
 namespace {
 
 // Numbers per scheduler in a trial record: completions, interval,
-// deliberation and halfway (8), the leg classes' two bounds, and per class
-// its legs' count, predicted travel, simulated travel and absolute error.
-constexpr std::size_t kFields = 8 + 2 + 4 * kLegClasses;
+// deliberation and halfway (8), the leg classes' two bounds, per class its
+// legs' count, predicted travel, simulated travel and absolute error, then
+// the TrialMetrics beyond planning used (4).
+constexpr std::size_t kClassFields = 2 + 4 * kLegClasses;
+constexpr std::size_t kFields = 8 + kClassFields + 4;
 
 // What a run did with its deliberation, and how well it foresaw the rest at
 // the halfway arrival (the end of leg ceil(k / 2)).
@@ -116,6 +119,23 @@ std::vector<double> leg_classes_of(const PreparedRun& run) {
   return f;
 }
 
+// Expansions, fallback cells and the tour's length as given and as driven
+// (planning_used is the record's deliberation).
+std::array<double, 4> metrics_of(const PreparedRun& run) {
+  std::array<double, 4> m{};
+  for (const LegRecord& leg : run.execution->legs()) {
+    m[0] += static_cast<double>(leg.expansions);
+    m[1] += leg.fallback_cells;
+    m[3] += leg.distance;
+  }
+  Cell at = run.world.start;
+  for (const Cell& next : run.world.deliveries) {
+    m[2] += manhattan(at, next);
+    at = next;
+  }
+  return m;
+}
+
 }  // namespace
 
 std::string run_trial(const ComparisonSetup& setup, std::size_t trial) {
@@ -140,9 +160,131 @@ std::string run_trial(const ComparisonSetup& setup, std::size_t trial) {
                           run->execution->simulated_completion(), interval[0], interval[1],
                           d.scheduled, d.used, d.remaining_predicted, d.remaining);
     for (const double x : leg_classes_of(*run)) record += fmt::format(" {}", x);
+    for (const double x : metrics_of(*run)) record += fmt::format(" {}", x);
   }
   return record;
 }
+
+std::vector<SchedulerPair> default_pairs(const std::vector<SchedulerSpec>& schedulers) {
+  const std::size_t k = schedulers.size();
+  std::vector<SchedulerPair> pairs;
+  auto index_of = [&](SchedulerId id, bool paper) -> std::optional<std::size_t> {
+    for (std::size_t s = 0; s < k; ++s)
+      if (schedulers[s].traits().id == id && schedulers[s].paper_profile == paper) return s;
+    return std::nullopt;
+  };
+  auto paired_already = [&](std::size_t a, std::size_t b) {
+    return std::find(pairs.begin(), pairs.end(), SchedulerPair{a, b}) != pairs.end();
+  };
+  auto pair = [&](std::size_t a, std::size_t b) {
+    if (!paired_already(a, b)) pairs.push_back({a, b});  // paired already, for another reason
+  };
+  for (std::size_t a = 0; a < k; ++a) {
+    const SchedulerSpec& spec = schedulers[a];
+    const SchedulerTraits& t = spec.traits();
+    // Everything against the baselines (as planned with the calibrated profile).
+    if (!t.baseline || spec.paper_profile)
+      for (const SchedulerTraits& baseline : scheduling::schedulers())
+        if (baseline.baseline)
+          if (auto b = index_of(baseline.id, false)) pair(a, *b);
+    // Tour improvers against Sched-1 on the tour as given, and against the
+    // tour improvers listed before them (pr3 vs pr2).
+    if (t.needs_tour_profile) {
+      if (auto b = index_of(SchedulerId::pr1, spec.paper_profile)) pair(a, *b);
+      for (std::size_t b = 0; b < a; ++b)
+        if (schedulers[b].traits().needs_tour_profile &&
+            schedulers[b].paper_profile == spec.paper_profile)
+          pair(a, b);
+    }
+    if (spec.paper_profile)
+      if (auto b = index_of(t.id, false)) pair(*b, a);
+    // Closed loop against the same scheduler open loop; a monitored one
+    // against the closed loop it monitors, and the myopic rule against the DP.
+    if (t.closed_loop_of && t.monitor == scheduling::Monitor::none)
+      if (auto b = index_of(*t.closed_loop_of, spec.paper_profile)) pair(a, *b);
+    if (t.closed_loop_of && t.monitor != scheduling::Monitor::none)
+      for (std::size_t b = 0; b < k; ++b) {
+        const SchedulerTraits& u = schedulers[b].traits();
+        if (b == a || u.closed_loop_of != t.closed_loop_of ||
+            schedulers[b].paper_profile != spec.paper_profile)
+          continue;
+        if (u.monitor == scheduling::Monitor::none ||
+            (t.monitor == scheduling::Monitor::myopic && u.monitor == scheduling::Monitor::dp))
+          pair(a, b);
+      }
+  }
+  // Then everything against the first scheduler given, unless paired with it either way.
+  for (std::size_t a = 1; a < k; ++a)
+    if (!paired_already(0, a)) pair(a, 0);
+  return pairs;
+}
+
+std::vector<SchedulerPair> parse_scheduler_pairs(const std::string& text,
+                                                 const std::vector<SchedulerSpec>& schedulers) {
+  std::vector<SchedulerPair> pairs;
+  if (text == "all") {
+    for (std::size_t a = 1; a < schedulers.size(); ++a)
+      for (std::size_t b = 0; b < a; ++b) pairs.push_back({a, b});
+    if (pairs.empty()) throw std::invalid_argument("`all` needs at least two schedulers");
+    return pairs;
+  }
+  auto index_of = [&](const std::string& label, const std::string& item) {
+    for (std::size_t s = 0; s < schedulers.size(); ++s)
+      if (schedulers[s].label() == label) return s;
+    parse_scheduler_spec(label);  // an unknown name: its own message
+    throw std::invalid_argument("`" + item + "`: " + label + " is not in --schedulers");
+  };
+  std::size_t from = 0;
+  while (from <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', from), text.size());
+    const std::string item = text.substr(from, comma - from);
+    // The separator is the first ':' not starting a ":paper" suffix.
+    std::size_t colon = item.find(':');
+    if (colon != std::string::npos && item.compare(colon, 6, ":paper") == 0 &&
+        (colon + 6 == item.size() || item[colon + 6] == ':'))
+      colon = item.find(':', colon + 6);
+    if (item.empty() || colon == std::string::npos || colon == 0 || colon + 1 == item.size())
+      throw std::invalid_argument("`" + item +
+                                  "`: expected A:B (schedulers of --schedulers) or all");
+    const std::size_t a = index_of(item.substr(0, colon), item),
+                      b = index_of(item.substr(colon + 1), item);
+    if (a == b) throw std::invalid_argument("`" + item + "`: a scheduler paired with itself");
+    pairs.push_back({a, b});
+    from = comma + 1;
+  }
+  return pairs;
+}
+
+namespace {
+
+PairedComparison paired(const ComparisonSetup& setup, const ComparisonResult& r,
+                        const SchedulerPair& pair) {
+  const auto [a, b] = pair;
+  PairedComparison p;
+  p.a = setup.schedulers[a].label();
+  p.b = setup.schedulers[b].label();
+  std::vector<double> diff;
+  double wins = 0;
+  p.identical = true;
+  for (std::size_t t = 0; t < r.simulated[a].size(); ++t) {
+    const double d = r.simulated[a][t] - r.simulated[b][t];
+    diff.push_back(d);
+    wins += d < 0 ? 1.0 : d == 0 ? 0.5 : 0.0;
+    // The same to rounding: schedulers that sum the same times in another
+    // order (greedy and plan-first) differ in the last digit.
+    const double scale = std::max({1.0, std::abs(r.simulated[a][t]), std::abs(r.simulated[b][t])});
+    p.identical = p.identical && std::abs(d) <= 1e-9 * scale;
+  }
+  p.difference = mean_of(diff);
+  const double base = r.summaries[b].simulated.value;
+  p.difference_fraction = base > 0 ? p.difference.value / base : 0;
+  p.win_rate = diff.empty() ? 0 : wins / static_cast<double>(diff.size());
+  p.a_improves_tour = setup.schedulers[a].traits().needs_tour_profile;
+  p.b_improves_tour = setup.schedulers[b].traits().needs_tour_profile;
+  return p;
+}
+
+}  // namespace
 
 ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::string>& records) {
   const std::size_t k = setup.schedulers.size();
@@ -151,6 +293,7 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
   r.simulated.assign(k, {});
   r.low.assign(k, {});
   r.high.assign(k, {});
+  r.metrics.assign(k, {});
   std::vector<double> scheduled(k, 0.0), used(k, 0.0), halfway_abs(k, 0.0), halfway_signed(k, 0.0);
   std::vector<int> halfway_n(k, 0);
   std::vector<std::array<double, 2>> class_bounds(k, {0.0, 0.0});
@@ -170,6 +313,8 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
       used[s] += f[5];
       if (class_bounds[s][1] == 0) class_bounds[s] = {f[8], f[9]};
       for (std::size_t j = 0; j < 4 * kLegClasses; ++j) class_sums[s][j] += f[10 + j];
+      const double* m = f + 8 + kClassFields;
+      r.metrics[s].push_back({f[5], m[0], m[1], m[2], m[3]});
       if (f[7] > 0) {
         halfway_abs[s] += std::abs(f[6] - f[7]) / f[7];
         halfway_signed[s] += (f[6] - f[7]) / f[7];
@@ -193,12 +338,14 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
     m.mean_absolute_error = error.empty() ? 0 : absolute / static_cast<double>(error.size());
     m.bias_fraction = m.simulated.value > 0 ? m.bias.value / m.simulated.value : 0;
     m.mae_fraction = m.simulated.value > 0 ? m.mean_absolute_error / m.simulated.value : 0;
-    // Per trial: the relative error, the interval's coverage, R^2.
+    // Per trial: the relative error (and that of predicting the mean), the
+    // interval's coverage, R^2.
     const std::size_t n = r.simulated[s].size();
-    double relative = 0, covered = 0, with_interval = 0, sse = 0, sst = 0;
+    double relative = 0, relative_to_mean = 0, covered = 0, with_interval = 0, sse = 0, sst = 0;
     for (std::size_t t = 0; t < n; ++t) {
       const double sim = r.simulated[s][t];
       relative += sim > 0 ? std::abs(r.predicted[s][t] - sim) / sim : 0;
+      relative_to_mean += sim > 0 ? std::abs(m.simulated.value - sim) / sim : 0;
       sse += (r.predicted[s][t] - sim) * (r.predicted[s][t] - sim);
       sst += (sim - m.simulated.value) * (sim - m.simulated.value);
       if (r.high[s][t] > r.low[s][t]) {
@@ -208,6 +355,7 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
     }
     m.trial_mae_fraction = n ? relative / static_cast<double>(n) : 0;
     m.r_squared = sst > 0 ? 1 - sse / sst : 0;
+    if (relative_to_mean > 0) m.skill = relative / relative_to_mean;
     if (with_interval == static_cast<double>(n) && n > 0) m.coverage = covered / with_interval;
     if (scheduled[s] > 0) m.unused_fraction = std::max(0.0, 1 - used[s] / scheduled[s]);
     if (halfway_n[s] > 0) {
@@ -229,80 +377,39 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
       }
     r.summaries.push_back(m);
   }
-  auto index_of = [&](SchedulerId id, bool paper) -> std::optional<std::size_t> {
-    for (std::size_t s = 0; s < k; ++s)
-      if (setup.schedulers[s].traits().id == id && setup.schedulers[s].paper_profile == paper)
-        return s;
-    return std::nullopt;
-  };
-  auto pair = [&](std::size_t a, std::size_t b) {
-    PairedComparison p;
-    p.a = setup.schedulers[a].label();
-    p.b = setup.schedulers[b].label();
-    for (const PairedComparison& q : r.pairs)
-      if (q.a == p.a && q.b == p.b) return;  // paired already, for another reason
-    std::vector<double> diff;
-    double wins = 0;
-    for (std::size_t t = 0; t < r.simulated[a].size(); ++t) {
-      const double d = r.simulated[a][t] - r.simulated[b][t];
-      diff.push_back(d);
-      wins += d < 0 ? 1.0 : d == 0 ? 0.5 : 0.0;
-    }
-    p.difference = mean_of(diff);
-    const double base = r.summaries[b].simulated.value;
-    p.difference_fraction = base > 0 ? p.difference.value / base : 0;
-    p.win_rate = diff.empty() ? 0 : wins / static_cast<double>(diff.size());
-    r.pairs.push_back(p);
-  };
-  for (std::size_t a = 0; a < k; ++a) {
-    const SchedulerSpec& spec = setup.schedulers[a];
-    const SchedulerTraits& t = spec.traits();
-    // Everything against the baselines (as planned with the calibrated profile).
-    if (!t.baseline || spec.paper_profile)
-      for (const SchedulerTraits& baseline : scheduling::schedulers())
-        if (baseline.baseline)
-          if (auto b = index_of(baseline.id, false)) pair(a, *b);
-    // Tour improvers against Sched-1 on the tour as given, and against the
-    // tour improvers listed before them (pr3 vs pr2).
-    if (t.needs_tour_profile) {
-      if (auto b = index_of(SchedulerId::pr1, spec.paper_profile)) pair(a, *b);
-      for (std::size_t b = 0; b < a; ++b)
-        if (setup.schedulers[b].traits().needs_tour_profile &&
-            setup.schedulers[b].paper_profile == spec.paper_profile)
-          pair(a, b);
-    }
-    if (spec.paper_profile)
-      if (auto b = index_of(t.id, false)) pair(*b, a);
-    // Closed loop against the same scheduler open loop; a monitored one
-    // against the closed loop it monitors, and the myopic rule against the DP.
-    if (t.closed_loop_of && t.monitor == scheduling::Monitor::none)
-      if (auto b = index_of(*t.closed_loop_of, spec.paper_profile)) pair(a, *b);
-    if (t.closed_loop_of && t.monitor != scheduling::Monitor::none)
-      for (std::size_t b = 0; b < k; ++b) {
-        const SchedulerTraits& u = setup.schedulers[b].traits();
-        if (b == a || u.closed_loop_of != t.closed_loop_of ||
-            setup.schedulers[b].paper_profile != spec.paper_profile)
-          continue;
-        if (u.monitor == scheduling::Monitor::none ||
-            (t.monitor == scheduling::Monitor::myopic && u.monitor == scheduling::Monitor::dp))
-          pair(a, b);
-      }
-  }
+  for (const SchedulerPair& p : setup.pairs ? *setup.pairs : default_pairs(setup.schedulers))
+    r.pairs.push_back(paired(setup, r, p));
   return r;
 }
+
+namespace {
+
+// Text that cannot split or quote a CSV field.
+std::string csv_field(std::string text) {
+  for (char& c : text)
+    if (c == ',' || c == '"' || c == '\n') c = '_';
+  return text;
+}
+
+}  // namespace
 
 std::string comparison_csv(const ComparisonSetup& setup, const ComparisonResult& result) {
   std::string csv = std::string(kComparisonCsvColumns) + '\n';
   const std::size_t trials = result.simulated.empty() ? 0 : result.simulated.front().size();
   for (std::size_t t = 0; t < trials; ++t) {
     const Scenario& s = setup.templates[t / static_cast<std::size_t>(setup.trials)];
-    std::string name = s.name.empty() ? s.file : s.name;
-    for (char& c : name)
-      if (c == ',' || c == '"' || c == '\n') c = '_';
-    for (std::size_t k = 0; k < setup.schedulers.size(); ++k)
-      csv += fmt::format("{},{},{},{},{},{},{},{}\n", t, name, trial_seed(setup, t),
-                         setup.schedulers[k].label(), result.predicted[k][t],
-                         result.simulated[k][t], result.low[k][t], result.high[k][t]);
+    const std::string name = csv_field(s.name.empty() ? s.file : s.name);
+    const std::size_t at = t / static_cast<std::size_t>(setup.trials);
+    const std::string profile =
+        at < setup.profile_sources.size() ? csv_field(setup.profile_sources[at]) : "";
+    for (std::size_t k = 0; k < setup.schedulers.size(); ++k) {
+      const TrialMetrics& m = result.metrics[k][t];
+      csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", t, name,
+                         trial_seed(setup, t), setup.schedulers[k].label(), result.predicted[k][t],
+                         result.simulated[k][t], result.low[k][t], result.high[k][t],
+                         m.planning_used, m.expansions, m.fallback_cells, m.tour_given,
+                         m.tour_driven, setup.schedulers[k].paper_profile ? "paper" : profile);
+    }
   }
   return csv;
 }

@@ -11,6 +11,7 @@
 // profile instead of the scenario's (convex) one.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -36,13 +37,29 @@ struct SchedulerSpec {
 // Throws std::invalid_argument for an unknown name.
 SchedulerSpec parse_scheduler_spec(const std::string& text);
 
+// Two schedulers of a comparison, by their index in ComparisonSetup::schedulers.
+using SchedulerPair = std::array<std::size_t, 2>;
+
 struct ComparisonSetup {
   std::vector<Scenario> templates;  // the scenario files, or the standard scenario
   int trials = 200;                 // per template
   std::optional<std::uint64_t> seed;
   std::vector<SchedulerSpec> schedulers;
   std::optional<double> expansion_cost;  // overrides the templates'
+  // The pairs to compare (a against b); none: default_pairs.
+  std::optional<std::vector<SchedulerPair>> pairs;
+  // Per template, where its profile comes from, for the CSV: "built-in",
+  // "auto:KEY" (the auto calibration's cache key), "inline" or the profile file's path (empty: not
+  // recorded).
+  std::vector<std::string> profile_sources;
 };
+
+// `--pairs`: "a:b,c:d" (labels of `schedulers`, as --schedulers spells them)
+// or "all" (every unordered pair, each later one against each earlier one).
+// Throws std::invalid_argument for a malformed list, a label not in
+// `schedulers`, or a scheduler paired with itself.
+std::vector<SchedulerPair> parse_scheduler_pairs(const std::string& text,
+                                                 const std::vector<SchedulerSpec>& schedulers);
 
 // The standard scenario of docs/model.md: 64 x 64, p = 0.2, 12 deliveries in a
 // random order, the calibrated default profile and planning costs.
@@ -54,8 +71,9 @@ std::uint64_t trial_seed(const ComparisonSetup& setup, std::size_t trial);
 Scenario trial_scenario(const ComparisonSetup& setup, std::size_t trial, const SchedulerSpec& spec);
 // Record, for each scheduler in order: predicted and simulated completion,
 // the interval's ends, the scheduled and the used path-planning seconds, the
-// predicted and simulated time from the halfway arrival to the end, and the
-// legs' predicted and simulated travel per class of d.
+// predicted and simulated time from the halfway arrival to the end, the
+// legs' predicted and simulated travel per class of d, and the trial's
+// TrialMetrics.
 std::string run_trial(const ComparisonSetup& setup, std::size_t trial);
 
 // Legs are classed by d at the calibration's tertiles (its spread's bounds).
@@ -80,6 +98,10 @@ struct SchedulerSummary {
   double mae_fraction = 0;        // / mean simulated
   double trial_mae_fraction = 0;  // mean over trials of |predicted - simulated| / simulated
   double r_squared = 0;           // 1 - sum (predicted - simulated)^2 / sum (simulated - mean)^2
+  // trial_mae_fraction over that of always predicting the mean simulated
+  // completion m: mean |p - s| / s over mean |m - s| / s. 1 is worthless,
+  // lower is better; none when every trial simulates the same completion.
+  std::optional<double> skill;
   // Share of trials whose simulated completion lies in the 90% prediction
   // interval; none when the profile has no measured spread.
   std::optional<double> coverage;
@@ -102,24 +124,48 @@ struct PairedComparison {
   Estimate difference;             // mean(simulated_a - simulated_b): negative is better for a
   double difference_fraction = 0;  // / mean simulated of b
   double win_rate = 0;             // trials a < b (ties count half)
+  bool identical = false;  // the same simulated completion on every trial (to 1e-9, relative)
+  // Whether each improves the tour order (needs_tour_profile) or keeps the
+  // order given: when they differ, the difference includes tour ordering.
+  bool a_improves_tour = false, b_improves_tour = false;
+  bool tour_order_differs() const { return a_improves_tour != b_improves_tour; }
   bool no_worse() const { return difference.value - difference.half_width <= 0; }
+};
+
+// What a trial did under one scheduler, beyond its completion.
+struct TrialMetrics {
+  double planning_used = 0;   // seconds path planning took
+  double expansions = 0;      // A* node expansions, every leg
+  double fallback_cells = 0;  // cells moved by the fallback navigator
+  // Manhattan length of the tour from the start through every delivery:
+  // in the order given, and in the order driven (after any improvement).
+  double tour_given = 0, tour_driven = 0;
 };
 
 struct ComparisonResult {
   std::vector<std::vector<double>> predicted, simulated;  // [scheduler][trial]
   std::vector<std::vector<double>> low, high;             // the 90% interval (low == high: none)
+  std::vector<std::vector<TrialMetrics>> metrics;         // [scheduler][trial]
   std::vector<SchedulerSummary> summaries;
   std::vector<PairedComparison> pairs;
 };
 
-// Parses the records (index order) and computes the statistics. The pairs:
-// every scheduler against each baseline present (none, plan-first, greedy),
-// pr2 and pr3 against pr1, and every X:paper against X.
+// The pairs compared when --pairs is not given: every scheduler against
+// each baseline present (none, plan-first, greedy), tour improvers against
+// pr1 and against the tour improvers before them, X:paper against X, closed
+// loop against open loop and monitored against unmonitored; then every
+// scheduler not yet paired with the first one given against it.
+std::vector<SchedulerPair> default_pairs(const std::vector<SchedulerSpec>& schedulers);
+
+// Parses the records (index order) and computes the statistics, for the
+// setup's pairs (default_pairs without them).
 ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::string>& records);
 
-// The CSV's columns (its header line, without the newline).
+// The CSV's columns (its header line, without the newline). New columns are
+// appended, so readers by position keep working.
 inline constexpr std::string_view kComparisonCsvColumns =
-    "trial,scenario,seed,scheduler,predicted,simulated,predicted_low,predicted_high";
+    "trial,scenario,seed,scheduler,predicted,simulated,predicted_low,predicted_high,"
+    "planning_used,expansions,fallback_cells,tour_given,tour_driven,profile";
 
 // kComparisonCsvColumns, then one row per trial and scheduler (without a
 // measured spread, low = high = predicted).

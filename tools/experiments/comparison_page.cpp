@@ -34,7 +34,9 @@ std::string comparison_page(const ComparisonSetup& setup, const ComparisonResult
                           {"bias_half_width", m.bias.half_width},
                           {"bias_fraction", m.bias_fraction},
                           {"mae", m.mean_absolute_error},
-                          {"mae_fraction", m.mae_fraction}});
+                          {"mae_fraction", m.mae_fraction},
+                          {"r_squared", m.r_squared},
+                          {"skill", m.skill ? Json(*m.skill) : Json(nullptr)}});
   }
   Json pairs = Json::array();
   for (const PairedComparison& c : r.pairs)
@@ -43,7 +45,8 @@ std::string comparison_page(const ComparisonSetup& setup, const ComparisonResult
                      {"difference", c.difference.value},
                      {"half_width", c.difference.half_width},
                      {"fraction", c.difference_fraction},
-                     {"win_rate", c.win_rate}});
+                     {"win_rate", c.win_rate},
+                     {"identical", c.identical}});
   const Json data{{"templates", templates},
                   {"expansion_cost", setup.expansion_cost ? *setup.expansion_cost
                                                           : setup.templates.front().expansion_cost},

@@ -725,7 +725,7 @@ TEST_CASE("compare --csv's help lists every column the CSV has") {
   std::string header = read_file(csv);
   header = header.substr(0, header.find('\n'));
   std::filesystem::remove_all(dir);
-  CHECK(std::count(header.begin(), header.end(), ',') == 7);
+  CHECK(std::count(header.begin(), header.end(), ',') == 13);  // 14 columns
   const Result help = run_courier({"compare", "--help"});
   CHECK(help.out.find(header) != std::string::npos);
 }

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include <fstream>
@@ -733,4 +734,28 @@ TEST_CASE("a sweep's points are the comparisons with --set, byte for byte") {
     CHECK(r.status == 2);
     CHECK(r.err.find("--sweep") != std::string::npos);
   }
+}
+
+TEST_CASE("the CSV's profile column names the auto calibration's cache entry") {
+  Scratch s;
+  courier::testing::write_file(s / "small.yaml",
+                               "world: {width: 12, height: 12, obstacle_density: 0.1}\n"
+                               "deliveries: 3\n");
+  const std::string cache = s / "cache";
+  const char* const was = std::getenv("COURIER_CACHE_DIR");
+  const std::string before = was != nullptr ? was : "";
+  ::setenv("COURIER_CACHE_DIR", cache.c_str(), 1);  // this test's own cache
+  const Result r = run_courier({"compare", s / "small.yaml", "--trials", "2", "--schedulers",
+                                "pr1,pr1:paper", "--csv", s / "t.csv"});
+  if (was != nullptr)
+    ::setenv("COURIER_CACHE_DIR", before.c_str(), 1);
+  else
+    ::unsetenv("COURIER_CACHE_DIR");
+  REQUIRE(r.status == 0);
+  const auto rows = rows_by_scheduler(read_file(s / "t.csv"));
+  const std::string profile = rows.at("pr1").at(0).at(13);
+  REQUIRE(profile.rfind("auto:", 0) == 0);
+  CHECK(profile.size() == 5 + 32);
+  CHECK(std::filesystem::exists(cache + "/" + profile.substr(5) + ".yaml"));
+  CHECK(rows.at("pr1:paper").at(0).at(13) == "paper");
 }

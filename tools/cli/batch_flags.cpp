@@ -41,6 +41,7 @@ void add_set_option(CLI::App& cmd, std::vector<std::string>& set) {
                  "(deliveries=25, world.obstacle_density=0.3, robot.start=[0,0]); VALUE is YAML; "
                  "repeatable; a key the scenario format does not know is an error")
       ->type_name("KEY=VALUE")
+      ->default_str("")
       ->take_all()
       ->allow_extra_args(false);
 }

@@ -20,6 +20,7 @@
 #include "tools/experiments/comparison_sweep.hpp"
 #include "tools/experiments/opened_scenario.hpp"
 #include "tools/experiments/plot.hpp"
+#include "tools/io/file_cache.hpp"
 #include "tools/io/json.hpp"
 #include "tools/io/text_file.hpp"
 #include "tools/runs/planning.hpp"
@@ -51,13 +52,14 @@ struct CompareOptions {
 
 // Where a template's path profile comes from, before `profile: auto` is
 // resolved: its inputs from `first` on are the ones it was made of; an auto
-// calibration is named by its cache key (auto_profile.hpp).
+// calibration is named by its cache entry's name, the hash of its key
+// (auto_profile.hpp, file_cache.hpp).
 std::string profile_source(const Scenario& s, const World* world,
                            const std::vector<ScenarioInput>& inputs, std::size_t first) {
   if (uses_auto_profile(s) && world != nullptr) {
     const Grid& grid = world->grid;
-    return "auto:" + auto_profile_key(scenario_calibration_setup(
-                         s, auto_legs(grid.width(), grid.height()), kAutoTourTrials, &grid));
+    return "auto:" + FileCache::hash(auto_profile_key(scenario_calibration_setup(
+                         s, auto_legs(grid.width(), grid.height()), kAutoTourTrials, &grid)));
   }
   if (s.profile_file)
     for (std::size_t i = first; i < inputs.size(); ++i)
@@ -145,7 +147,7 @@ void print_prediction_quality(const ComparisonResult& r, std::ostream& out) {
   out << "coverage: trials whose simulated completion lies in the central 90% prediction "
          "interval (- : no measured spread); |err| = |predicted - simulated| / simulated; "
          "skill: per-trial |err| over that of always predicting the mean simulated completion "
-         "(1 is worthless, lower is better; - : every trial simulated the same)\n";
+         "(0 exact, 1 worthless: no closer than the mean; - : every trial simulated the same)\n";
   out << fmt::format("\n{:<14} {:>16} {:>20} {:>16}\n", "deliberation", "unused planning",
                      "halfway |err| of rest", "halfway bias");
   for (const SchedulerSummary& m : r.summaries)
@@ -531,18 +533,18 @@ void add_compare_command(CLI::App& app, Streams io) {
                   "Seconds per A* expansion for every trial (> 0; the planning-cost regime)")
       ->check(positive_number())
       ->type_name("S");
-  cmd->add_option(
-         "--csv", o->csv,
-         "Write every trial here, one row per trial and scheduler: " +
-             std::string(kComparisonCsvColumns) +
-             " (predicted_low, predicted_high: the prediction's 90% interval, both the "
-             "prediction where it was not measured; planning_used: seconds of path "
-             "planning; expansions: A* expansions; fallback_cells: cells moved by the "
-             "fallback navigator; tour_given, tour_driven: the tour's Manhattan length "
-             "in the order given and as driven; profile: built-in, auto:CACHE-KEY, inline, "
-             "paper "
-             "or the profile file; atomically; with --shard, the shard file). An "
-             "interrupted run resumes from CSV.partial")
+  cmd->add_option("--csv", o->csv,
+                  "Write every trial here, one row per trial and scheduler: " +
+                      std::string(kComparisonCsvColumns) +
+                      " (predicted_low, predicted_high: the prediction's 90% interval, both the "
+                      "prediction where it was not measured; planning_used: seconds of path "
+                      "planning; expansions: A* expansions; fallback_cells: cells moved by the "
+                      "fallback navigator; tour_given, tour_driven: the tour's Manhattan length "
+                      "in the order given and as driven; profile: built-in, auto:HASH (its cache "
+                      "entry), inline, "
+                      "paper "
+                      "or the profile file; atomically; with --shard, the shard file). An "
+                      "interrupted run resumes from CSV.partial")
       ->type_name("FILE");
   cmd->add_option("--plots", o->plots,
                   "Write predicted-vs-simulated.svg and schedule.svg (trial 0) here")

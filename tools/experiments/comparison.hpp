@@ -49,8 +49,8 @@ struct ComparisonSetup {
   // The pairs to compare (a against b); none: default_pairs.
   std::optional<std::vector<SchedulerPair>> pairs;
   // Per template, where its profile comes from, for the CSV: "built-in",
-  // "auto:KEY" (the auto calibration's cache key), "inline" or the profile file's path (empty: not
-  // recorded).
+  // "auto:HASH" (the auto calibration's cache entry, FileCache::hash of its key), "inline" or the
+  // profile file's path (empty: not recorded).
   std::vector<std::string> profile_sources;
 };
 

@@ -94,7 +94,7 @@ std::string sweep_point_file(const std::string& file, const ComparisonSweep& swe
 
 std::string sweep_table(const ComparisonSweep& sweep, const std::vector<ComparisonResult>& points) {
   const std::size_t width = std::max<std::size_t>(12, sweep.key.size());
-  std::string out = fmt::format("{:<{}} {:<14} {:>18} {:>11} {:>8} {:>7}\n", sweep.key, width,
+  std::string out = fmt::format("{:<{}} {:<14} {:>19} {:>11} {:>8} {:>7}\n", sweep.key, width,
                                 "scheduler", "simulated s (95%)", "predicted s", "bias %", "skill");
   for (std::size_t i = 0; i < points.size(); ++i)
     for (const SchedulerSummary& m : points[i].summaries)

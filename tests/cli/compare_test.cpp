@@ -497,6 +497,9 @@ TEST_CASE(
   CHECK(all[0].rfind("pr2 vs pr1 ", 0) == 0);
   CHECK(all[1].rfind("pr1-cl vs pr1 ", 0) == 0);
   CHECK(all[2].rfind("pr1-cl vs pr2 ", 0) == 0);
+  // A pair named twice is printed once; both directions are two pairs.
+  CHECK(pair_lines(run_courier(with(base, {"--pairs", "pr2:pr1,pr2:pr1,pr1:pr2"})).out).size() ==
+        2);
   // Default: the rules' pairs (pr2 vs pr1, pr1-cl vs pr1), nothing else
   // here; with pr2 first, pr1-cl is paired with it too.
   CHECK(pair_lines(run_courier(base).out).size() == 2);

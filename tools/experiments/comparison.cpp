@@ -249,7 +249,8 @@ std::vector<SchedulerPair> parse_scheduler_pairs(const std::string& text,
     const std::size_t a = index_of(item.substr(0, colon), item),
                       b = index_of(item.substr(colon + 1), item);
     if (a == b) throw std::invalid_argument("`" + item + "`: a scheduler paired with itself");
-    pairs.push_back({a, b});
+    if (std::find(pairs.begin(), pairs.end(), SchedulerPair{a, b}) == pairs.end())
+      pairs.push_back({a, b});  // a pair named twice is printed once
     from = comma + 1;
   }
   return pairs;

@@ -18,6 +18,7 @@ endif()
 
 option(COURIER_WERROR "Treat warnings as errors" ON)
 option(COURIER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(COURIER_TSAN "Build with ThreadSanitizer (tools/tsan)" OFF)
 # The Python module is not tested under the sanitizers (tests/python), so a
 # sanitized build need not spend minutes compiling it.
 option(COURIER_PYTHON "Build the Python module when pybind11 is found (tools/python)" ON)
@@ -38,6 +39,13 @@ if(COURIER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(COURIER_TSAN)
+  if(COURIER_SANITIZE)
+    message(FATAL_ERROR "COURIER_TSAN and COURIER_SANITIZE cannot be combined")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # The pinned outputs (scenarios/regression, docs/results) are byte-exact, so

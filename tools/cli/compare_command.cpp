@@ -20,11 +20,11 @@
 #include "tools/experiments/comparison_sweep.hpp"
 #include "tools/experiments/opened_scenario.hpp"
 #include "tools/experiments/plot.hpp"
-#include "tools/io/file_cache.hpp"
 #include "tools/io/json.hpp"
 #include "tools/io/text_file.hpp"
 #include "tools/runs/planning.hpp"
 #include "tools/runs/prepared_run.hpp"
+#include "tools/scenario/profile_used.hpp"
 
 namespace courier {
 namespace {
@@ -50,21 +50,11 @@ struct CompareOptions {
   BatchFlags batch;
 };
 
-// Where a template's path profile comes from, before `profile: auto` is
-// resolved: its inputs from `first` on are the ones it was made of; an auto
-// calibration is named by its cache entry's name, the hash of its key
-// (auto_profile.hpp, file_cache.hpp).
-std::string profile_source(const Scenario& s, const World* world,
-                           const std::vector<ScenarioInput>& inputs, std::size_t first) {
-  if (uses_auto_profile(s) && world != nullptr) {
-    const Grid& grid = world->grid;
-    return "auto:" + FileCache::hash(auto_profile_key(scenario_calibration_setup(
-                         s, auto_legs(grid.width(), grid.height()), kAutoTourTrials, &grid)));
-  }
-  if (s.profile_file)
-    for (std::size_t i = first; i < inputs.size(); ++i)
-      if (inputs[i].role == "profile") return inputs[i].path;
-  return s.profile ? "inline" : "built-in";
+// Its profile for the CSV's column: profile_used's source, and its detail
+// after a colon (auto:HASH, file:PATH).
+std::string profile_column(const Scenario& s) {
+  const ProfileUsed p = profile_used(s);
+  return p.detail.empty() ? p.source : p.source + ":" + p.detail;
 }
 
 // The setup, and in `inputs` the files its templates are made of.
@@ -76,13 +66,12 @@ ComparisonSetup setup_of(const CompareOptions& o, std::vector<ScenarioInput>& in
                      "scenario is not read from a file)",
                      InputError::Kind::usage);
   for (const std::string& file : o.scenarios) {
-    const std::size_t first_input = inputs.size();
     Scenario& s = setup.templates.emplace_back(load_scenario(file, o.set, &inputs));
     std::optional<World> world;
     if (!s.abstract()) world = build_world(s);
     const World* built = world ? &*world : nullptr;
-    setup.profile_sources.push_back(profile_source(s, built, inputs, first_input));
     resolve_profile(s, built);  // `profile: auto`: once per template
+    setup.profile_sources.push_back(profile_column(s));
   }
   if (setup.templates.empty()) {
     setup.templates.push_back(standard_scenario());

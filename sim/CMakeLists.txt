@@ -7,17 +7,19 @@ target_link_libraries(courier_kernel PUBLIC Boost::headers)
 courier_warnings(courier_kernel)
 
 # The gridworld: cells, random standard worlds, Moving AI map files, ASCII
-# rendering, BFS distances, the grid as an A* environment, the path planners
-# (A* and registered ones, path_planner.hpp), and the obstacle-avoidance
-# fallback navigator.
+# rendering, BFS distances, landmark distances, the grid as an A* environment,
+# the path planners (A*, ALT and registered ones, path_planner.hpp), and the
+# obstacle-avoidance fallback navigator.
 add_library(courier_world
   grid.cpp
   world_generator.cpp
   map_file.cpp
   ascii_render.cpp
   bfs.cpp
+  landmarks.cpp
   navigator.cpp
-  path_planner.cpp)
+  path_planner.cpp
+  alt_planner.cpp)
 add_library(courier::world ALIAS courier_world)
 target_include_directories(courier_world PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(courier_world PUBLIC courier::planners)

@@ -61,6 +61,7 @@ Execution::Execution(const World& world, DeliberationPlan plan, ExecutionConfig 
     throw std::invalid_argument("the plan has " + std::to_string(plan_.legs.size()) +
                                 " legs for a tour of " + std::to_string(order_.size()));
   if (!config_.planner) config_.planner = astar_planner();
+  env_.attach_landmarks(config_.landmarks);
   visited_.assign(order_.size(), false);
   legs_.assign(order_.size(), {});
   deadline_.assign(order_.size(), 0);

@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "sim/grid_environment.hpp"
+#include "sim/landmarks.hpp"
 #include "sim/motion_model.hpp"
 #include "sim/navigator.hpp"
 #include "sim/path_planner.hpp"
@@ -133,6 +134,9 @@ struct ExecutionConfig {
   // stopped costs (a monitoring point of pr1-dp, pr1-voc); the slice goes on after it.
   double monitoring_cost = 0;
   PathPlanner planner;  // each leg's anytime path search; empty: A* (astar_planner())
+  // The world's landmark table, attached to the environment every search
+  // gets (the planners that read one, sim/alt_planner.hpp); null: none.
+  std::shared_ptr<const Landmarks> landmarks;
 };
 
 // Everything measured about one leg.

@@ -21,6 +21,10 @@
 // cell's four neighbours then lie in one or two cache lines, where the
 // row-major grid spreads them over three rows.
 //
+// It may carry the world's landmark table (sim/landmarks.hpp), offline work
+// built once per grid and shared by every search of the world: the planners
+// that use one read it here (sim/alt_planner.hpp); A* ignores it.
+//
 // Trap: built from the grid at construction; if the grid changes later,
 // build a new environment. It also keeps a pointer to the grid (grid()).
 #pragma once
@@ -28,10 +32,13 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "planners/astar.hpp"
 #include "sim/grid.hpp"
+#include "sim/landmarks.hpp"
 
 namespace courier {
 
@@ -59,6 +66,15 @@ class GridEnvironment {
   }
 
   const Grid& grid() const { return *grid_; }
+
+  // The landmark table, or null. `table` must have been built from this
+  // grid (checked: its size); attach before any search starts.
+  const std::shared_ptr<const Landmarks>& landmarks() const { return landmarks_; }
+  void attach_landmarks(std::shared_ptr<const Landmarks> table) {
+    if (table && (table->width() != grid_->width() || table->height() != grid_->height()))
+      throw std::invalid_argument("a landmark table for another grid");
+    landmarks_ = std::move(table);
+  }
 
   // A free cell inside the grid (the padding of edge tiles is never free).
   bool valid(Cell c) const {
@@ -103,6 +119,7 @@ class GridEnvironment {
   int tiles_y_;
   int row_bits_;                     // log2 of the tile row's id stride, in tiles
   std::vector<std::uint64_t> free_;  // bit id % 64 of word id / 64: cell id is free
+  std::shared_ptr<const Landmarks> landmarks_;
 };
 
 static_assert(AStarEnvironment<GridEnvironment>);

@@ -5,6 +5,8 @@
 #include <shared_mutex>
 #include <stdexcept>
 
+#include "sim/alt_planner.hpp"
+
 namespace courier {
 namespace {
 
@@ -13,6 +15,10 @@ struct Registry {
     planners.push_back({"astar",
                         "anytime A*, Manhattan heuristic, ties toward larger g (the default)",
                         astar_planner()});
+    planners.push_back({"alt",
+                        "A* with the landmark lower bound (planning.landmarks, default 16): "
+                        "optimal paths, fewer expansions",
+                        alt_planner(), /*landmarks=*/true});
   }
   std::shared_mutex mutex;
   std::deque<NamedPathPlanner> planners;  // a deque never moves its elements

@@ -70,14 +70,19 @@ struct NamedPathPlanner {
   std::string name;  // letters, digits, '-', '_', '.'
   std::string help;  // one line
   PathPlanner make;
+  // It reads the world's landmark table (GridEnvironment::landmarks()):
+  // runs and calibrations attach one, of the scenario's `planning.landmarks`
+  // (sim/landmarks.hpp, world_landmarks). Only such planners accept the key.
+  bool landmarks = false;
 };
 
 // Adds a named planner. Thread-safe. Throws std::invalid_argument for a taken
 // or malformed name, a help of more than one line, or no `make`.
 void register_path_planner(NamedPathPlanner planner);
-// The planner named `name` ("astar" is built in), or null. Entries never move.
+// The planner named `name` ("astar" and "alt", sim/alt_planner.hpp, are
+// built in), or null. Entries never move.
 const NamedPathPlanner* find_path_planner(std::string_view name);
-// "astar, ..." for messages and help.
+// "astar, alt, ..." for messages and help.
 std::string path_planner_list();
 
 }  // namespace courier

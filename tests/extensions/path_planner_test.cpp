@@ -133,7 +133,7 @@ TEST_CASE("bad weights and registrations are refused") {
                   std::invalid_argument);
   CHECK_THROWS_AS(register_path_planner({"no-make", "none", nullptr}), std::invalid_argument);
   CHECK(find_path_planner("astar") != nullptr);
-  CHECK(path_planner_list() == "astar, weighted-astar");
+  CHECK(path_planner_list() == "astar, alt, weighted-astar");
 }
 
 std::filesystem::path corridor_with(const std::string& planner) {
@@ -165,7 +165,7 @@ TEST_CASE("the execution drives the scenario's planner: run, and compare beside 
   const auto bad = run_courier({"run", corridor_with("dijkstra").string()});
   CHECK(bad.status == 2);
   CHECK(bad.err.find("unknown path planner 'dijkstra'") != std::string::npos);
-  CHECK(bad.err.find("astar, weighted-astar") != std::string::npos);
+  CHECK(bad.err.find("astar, alt, weighted-astar") != std::string::npos);
 }
 
 TEST_CASE("calibrate measures a registered planner: its own profile, keyed by its name") {

@@ -1,6 +1,7 @@
 // The anytime contract (planners/anytime.hpp), checked once over every
-// AnytimeAlgorithm in planners/: A* on random grids (against BFS), 2-opt and
-// Or-opt on random point sets. Each property is a TEST_CASE_TEMPLATE; what
+// AnytimeAlgorithm in planners/: A* on random grids (against BFS), with the
+// Manhattan heuristic and with the landmark bound (sim/alt_planner.hpp), 2-opt
+// and Or-opt on random point sets. Each property is a TEST_CASE_TEMPLATE; what
 // differs between the algorithms (the instance, what "valid" and "no worse"
 // mean) is in a small Fixture per type.
 //
@@ -16,6 +17,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <limits>
+#include <memory>
 #include <ostream>
 #include <random>
 #include <string>
@@ -28,9 +30,11 @@
 #include "planners/or_opt.hpp"
 #include "planners/tour.hpp"
 #include "planners/two_opt.hpp"
+#include "sim/alt_planner.hpp"
 #include "sim/bfs.hpp"
 #include "sim/grid.hpp"
 #include "sim/grid_environment.hpp"
+#include "sim/landmarks.hpp"
 
 namespace {
 
@@ -81,15 +85,18 @@ struct Fixture;
 
 // A* on a 40 x 24 grid (three 16 x 16 tiles wide), about 30% blocked, so
 // that some goals are unreachable (exhausted); every eighth instance has a
-// blocked start (invalid).
-template <>
-struct Fixture<GridAStar> {
+// blocked start (invalid). `Search` is GridAStar (Manhattan) or AltAStar
+// (6 landmarks attached to the environment: goals off their component get
+// Manhattan).
+template <class Search>
+struct GridFixture {
+  static constexpr bool kAlt = std::is_same_v<Search, AltAStar>;
   Grid grid{40, 24};
   GridEnvironment env{grid};  // rebuilt once the grid is drawn
   Cell start, goal;
   std::vector<int> from_start;  // BFS distances, by Grid::index
 
-  explicit Fixture(std::uint64_t seed) {
+  explicit GridFixture(std::uint64_t seed) {
     std::mt19937_64 rng(seed);
     for (int y = 0; y < grid.height(); ++y)
       for (int x = 0; x < grid.width(); ++x) grid.set_blocked({x, y}, below(rng, 10) < 3);
@@ -102,21 +109,28 @@ struct Fixture<GridAStar> {
     while (grid.blocked(goal));
     if (seed % 8 == 7) grid.set_blocked(start, true);
     env = GridEnvironment(grid);
+    if constexpr (kAlt) env.attach_landmarks(std::make_shared<const Landmarks>(grid, 6));
     from_start = bfs_distances(grid, start);
   }
-  Fixture(const Fixture&) = delete;
-  Fixture& operator=(const Fixture&) = delete;
+  GridFixture(const GridFixture&) = delete;
+  GridFixture& operator=(const GridFixture&) = delete;
 
-  GridAStar make() const { return GridAStar(env, start, goal); }
+  Search make() const { return Search(env, start, goal); }
   static constexpr std::uint64_t kMaxBudget = 40;
-  static std::vector<std::uint64_t> internals(const GridAStar& s) {
+  static std::vector<std::uint64_t> internals(const Search& s) {
     return {s.generated(), s.open_size(), s.memory_bytes()};
   }
   int bfs(Cell c) const { return from_start[grid.index(c)]; }
+  int h(Cell c) const {
+    if constexpr (kAlt)
+      return env.landmarks()->lower_bound(c, goal);
+    else
+      return manhattan(c, goal);
+  }
 
   // A path from the start, as short as any to where it ends, and optimal
   // once complete.
-  void check_answer(const Snapshot<GridAStar>& s) const {
+  void check_answer(const Snapshot<Search>& s) const {
     constexpr auto kNone = std::numeric_limits<GridEnvironment::Cost>::max();
     if (s.outcome == Outcome::invalid || s.outcome == Outcome::exhausted) {
       CHECK(s.best.empty());
@@ -143,7 +157,7 @@ struct Fixture<GridAStar> {
   // No worse: the lower bound g + h on the goal's cost never falls; once
   // the goal is reached it stays reached and its cost never rises; once
   // complete the path never changes.
-  void check_progress(const Snapshot<GridAStar>& before, const Snapshot<GridAStar>& after) const {
+  void check_progress(const Snapshot<Search>& before, const Snapshot<Search>& after) const {
     if (before.best.empty() || after.best.empty()) return;
     const bool reached_before = before.best.back() == goal;
     const bool reached_after = after.best.back() == goal;
@@ -151,11 +165,19 @@ struct Fixture<GridAStar> {
       CHECK(reached_after);
       CHECK(after.cost <= before.cost);
     } else if (!reached_after) {
-      CHECK(after.cost + manhattan(after.best.back(), goal) >=
-            before.cost + manhattan(before.best.back(), goal));
+      CHECK(after.cost + h(after.best.back()) >= before.cost + h(before.best.back()));
     }
     if (before.outcome == Outcome::complete) CHECK(after.best == before.best);
   }
+};
+
+template <>
+struct Fixture<GridAStar> : GridFixture<GridAStar> {
+  using GridFixture::GridFixture;
+};
+template <>
+struct Fixture<AltAStar> : GridFixture<AltAStar> {
+  using GridFixture::GridFixture;
 };
 
 // Random points in a 100 x 100 square, 8..60 of them, from a random tour,
@@ -218,6 +240,7 @@ struct Fixture<OrOpt<DistanceMatrix>> : TourInstance {
 };
 
 static_assert(AnytimeAlgorithm<GridAStar>);
+static_assert(AnytimeAlgorithm<AltAStar>);
 
 template <class T>
 Snapshot<T> snapshot(const T& a) {
@@ -246,7 +269,7 @@ struct Trajectory {
 
 constexpr std::uint64_t kNoLimit = std::numeric_limits<std::uint64_t>::max();
 
-#define ALGORITHMS GridAStar, TwoOpt<DistanceMatrix>, OrOpt<DistanceMatrix>
+#define ALGORITHMS GridAStar, AltAStar, TwoOpt<DistanceMatrix>, OrOpt<DistanceMatrix>
 
 TEST_CASE_TEMPLATE("resuming: b1 then b2 gives bit for bit what b1 + b2 at once gives", T,
                    ALGORITHMS) {
@@ -365,11 +388,12 @@ TEST_CASE_TEMPLATE("work counted equals work asked, unless the run ended first",
 }
 
 // The fixtures do reach every way an A* run can end.
-TEST_CASE("the A* fixtures cover complete, exhausted and invalid runs") {
+TEST_CASE_TEMPLATE("the A* fixtures cover complete, exhausted and invalid runs", T, GridAStar,
+                   AltAStar) {
   int complete = 0, exhausted = 0, invalid = 0;
   for (int seed = 1; seed <= 40; ++seed) {
-    const Fixture<GridAStar> fx(static_cast<std::uint64_t>(seed));
-    GridAStar a = fx.make();
+    const Fixture<T> fx(static_cast<std::uint64_t>(seed));
+    T a = fx.make();
     const Outcome o = a.step(kNoLimit);
     complete += o == Outcome::complete;
     exhausted += o == Outcome::exhausted;

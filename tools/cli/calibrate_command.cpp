@@ -4,10 +4,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
 #include "sim/input_error.hpp"
+#include "sim/landmarks.hpp"
 #include "sim/path_planner.hpp"
 #include "tools/cli/batch_flags.hpp"
 #include "tools/cli/commands.hpp"
@@ -28,6 +30,7 @@ struct CalibrateOptions {
   std::string plots;
   BatchFlags batch;
   bool max_locations_given = false;  // --max-locations: kept with --scenario too
+  std::optional<int> landmarks;      // --landmarks
   const PathCalibrationOptions& path() const { return setup.path; }
   const TourCalibrationOptions& tour() const { return setup.tour; }
 };
@@ -193,6 +196,13 @@ void run_calibrate(CalibrateOptions o, Streams io) {
                      "unknown path planner '" + o.setup.path.planner +
                          "' (expected one of: " + path_planner_list() + ")",
                      InputError::Kind::usage);
+  if (o.landmarks) {
+    if (*o.landmarks > 0 && !find_path_planner(o.setup.path.planner)->landmarks)
+      throw InputError("--landmarks", 0, 0,
+                       "planner " + o.setup.path.planner + " uses no landmarks (alt does)",
+                       InputError::Kind::usage);
+    o.setup.path.landmarks = o.landmarks;
+  }
   std::vector<ScenarioInput> inputs;  // the scenario's files, for the fingerprint
   if (!o.scenario.empty()) {
     const CalibrationSetup given = o.setup;
@@ -261,6 +271,13 @@ void add_calibrate_command(CLI::App& app, Streams io) {
           ->type_name("NAME")
           ->capture_default_str();
   planner->excludes(scenario);
+  cmd->add_option("--landmarks", o->landmarks,
+                  fmt::format("Landmarks of the table a planner that reads one gets (alt), 0 "
+                              "to {}; default {}, fewer where the table would pass 64 MiB",
+                              kMaxLandmarks, kDefaultLandmarks))
+      ->check(range_check(0, kMaxLandmarks))
+      ->type_name("K")
+      ->excludes(scenario);
   cmd->add_option("--seed", o->setup.path.seed, "Seed of the first world")->type_name("N");
   cmd->add_option("--tour-trials", o->setup.tour.trials,
                   "Random tours per number of locations, 1 to 10^6")

@@ -13,6 +13,7 @@
 #include "planners/two_opt.hpp"
 #include "sim/grid_environment.hpp"
 #include "sim/input_error.hpp"
+#include "sim/landmarks.hpp"
 #include "sim/path_planner.hpp"
 #include "sim/rng.hpp"
 #include "sim/world_generator.hpp"
@@ -110,13 +111,14 @@ std::string measure_path_unit(const PathCalibrationOptions& o, std::size_t world
   World w =
       calibration_world(o.map, o.width, o.height, o.density, per, o.seed * 1000003 + world_index);
   if (o.improved_order) w.deliveries = two_opt_order(w.start, w.deliveries);
-  const GridEnvironment env(w.grid);
   const NamedPathPlanner* planner = find_path_planner(o.planner);
   if (planner == nullptr)
     throw InputError(
         "--planner", 0, 0,
         "unknown path planner '" + o.planner + "' (expected one of: " + path_planner_list() + ")",
         InputError::Kind::usage);
+  GridEnvironment env(w.grid);
+  if (planner->landmarks) env.attach_landmarks(world_landmarks(w.grid, o.landmarks));
   Cell from = w.start;
   for (int leg = 0; leg < legs; ++leg) {
     const Cell to = w.deliveries[static_cast<std::size_t>(leg)];

@@ -41,6 +41,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -75,6 +76,9 @@ struct PathCalibrationOptions {
   // The anytime path planner measured, by its registered name
   // (sim/path_planner.hpp): a user's planner gets its own profile.
   std::string planner = "astar";
+  // Its landmarks, when it reads a table (sim/landmarks.hpp, world_landmarks):
+  // absent, its default.
+  std::optional<int> landmarks;
   // Budgets in expansions per cell of Manhattan distance, increasing; the
   // last should complete nearly every leg (reported: `complete_fraction`).
   std::vector<double> expansions_per_cell{0, 0.25, 0.5, 0.75, 1,  1.5, 2,  2.5, 3,  4, 5,

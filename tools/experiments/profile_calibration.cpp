@@ -37,6 +37,7 @@ CalibrationSetup scenario_calibration_setup(const Scenario& s, int legs, int tou
     throw InputError(s.file, 0, 0, "an abstract scenario has no world to calibrate on");
   CalibrationSetup setup;
   setup.path.planner = s.planner;
+  setup.path.landmarks = s.landmarks;
   const WorldSpec& w = *s.world;
   if (!w.map_file.empty()) {
     const std::string bytes = read_scenario_map(s);
@@ -96,8 +97,11 @@ std::string calibration_fingerprint(const CalibrationSetup& setup) {
              p.locations_per_world, p.seed, p.speed, p.motion.unplanned_speed_factor,
              p.motion.wall_following_speed_factor, budgets, setup.tour.trials,
              setup.tour.min_locations, setup.tour.max_locations) +
-         // A* keeps the keys it always had; another planner is part of the key.
-         (p.planner == "astar" ? std::string() : " planner=" + p.planner);
+         // A* keeps the keys it always had; another planner is part of the key,
+         // and so are its landmarks when given.
+         (p.planner == "astar" ? std::string() : " planner=" + p.planner) +
+         (p.planner == "astar" || !p.landmarks ? std::string()
+                                               : fmt::format(" landmarks={}", *p.landmarks));
 }
 
 namespace {

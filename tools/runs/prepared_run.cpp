@@ -8,6 +8,7 @@
 #include "scheduling/scheduler.hpp"
 #include "sim/deliberation_plan.hpp"
 #include "sim/input_error.hpp"
+#include "sim/landmarks.hpp"
 #include "tools/io/json.hpp"
 #include "tools/runs/planning.hpp"
 #include "tools/runs/prediction_interval.hpp"
@@ -41,6 +42,7 @@ std::unique_ptr<PreparedRun> prepare_run(Scenario scenario, const World* world) 
         s.file, 0, 0,
         "unknown path planner '" + s.planner + "' (expected one of: " + path_planner_list() + ")");
   config.planner = planner->make;
+  if (planner->landmarks) config.landmarks = world_landmarks(run->world.grid, s.landmarks);
   run->execution = std::make_unique<Execution>(run->world, deliberation_plan(run->schedule), config,
                                                replanner_for(s), rescheduler_for(s));
   return run;

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "scheduling/scheduler.hpp"
+#include "sim/landmarks.hpp"
 #include "sim/path_planner.hpp"
 #include "sim/rng.hpp"
 #include "sim/world_generator.hpp"
@@ -93,8 +94,15 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   }
   if (root.has("planning")) {
     const YamlReader planning = root["planning"];
-    planning.allow_only({"expansion_cost", "exchange_cost", "carry_over", "monitoring_cost"});
+    planning.allow_only(
+        {"expansion_cost", "exchange_cost", "carry_over", "monitoring_cost", "landmarks"});
     if (planning.has("carry_over")) s.carry_over = planning["carry_over"].as_bool();
+    if (planning.has("landmarks")) {
+      const YamlReader v = planning["landmarks"];
+      s.landmarks = static_cast<int>(v.as_int(0, kMaxLandmarks));
+      if (*s.landmarks > 0 && !find_path_planner(s.planner)->landmarks)
+        v.fail("planner " + s.planner + " uses no landmarks (planner: alt does)");
+    }
     if (planning.has("monitoring_cost")) {
       const YamlReader v = planning["monitoring_cost"];
       s.monitoring_cost = v.as_double();

@@ -56,6 +56,10 @@ struct Scenario {
   // The anytime path planner of every leg (sim/path_planner.hpp): "astar",
   // or one registered with register_path_planner.
   std::string planner = "astar";
+  // `planning.landmarks`: the landmarks of the world's table, for planners
+  // that read one (alt; sim/landmarks.hpp). Absent: their default (16,
+  // fewer where the table would pass 64 MiB); 0 for the others.
+  std::optional<int> landmarks;
 
   // Planning costs in simulated seconds per unit of work.
   // Defaults put standard worlds where planning pays: the calibrated

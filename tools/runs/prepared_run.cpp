@@ -10,6 +10,7 @@
 #include "sim/input_error.hpp"
 #include "sim/landmarks.hpp"
 #include "tools/io/json.hpp"
+#include "tools/io/log.hpp"
 #include "tools/runs/planning.hpp"
 #include "tools/runs/prediction_interval.hpp"
 
@@ -42,7 +43,12 @@ std::unique_ptr<PreparedRun> prepare_run(Scenario scenario, const World* world) 
         s.file, 0, 0,
         "unknown path planner '" + s.planner + "' (expected one of: " + path_planner_list() + ")");
   config.planner = planner->make;
-  if (planner->landmarks) config.landmarks = world_landmarks(run->world.grid, s.landmarks);
+  if (planner->landmarks) {
+    config.landmarks = world_landmarks(run->world.grid, s.landmarks);
+    if (config.landmarks)
+      log_debug("{}: {} landmarks, {} bytes of distances", s.file, config.landmarks->count(),
+                config.landmarks->memory_bytes());
+  }
   run->execution = std::make_unique<Execution>(run->world, deliberation_plan(run->schedule), config,
                                                replanner_for(s), rescheduler_for(s));
   return run;

@@ -40,3 +40,6 @@ add_test(NAME step_tty_test COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_
   $<TARGET_FILE:courier> ${PROJECT_SOURCE_DIR}/scenarios/default.yaml)
 set_tests_properties(step_tty_test PROPERTIES TIMEOUT 120)
 courier_hermetic(step_tty_test)
+# Held-out statistics and pins (its first case, 400 trials under 11
+# schedulers, is skipped under the sanitizers: COURIER_SANITIZED=1).
+courier_test(held_out_test courier::cli)

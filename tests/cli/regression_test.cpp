@@ -1,5 +1,6 @@
 // The regression set: each scenarios/regression/*.yaml run gives exactly its
-// pinned output (and the arena scenario its pinned trace), byte for byte.
+// pinned output (and the traced ones, arena and the closed loops pr1-cl and
+// pr1-dp, their pinned traces), byte for byte.
 // A difference means behaviour changed: if deliberately, regenerate with
 // tools/update-golden and say why in the commit.
 #include <doctest/doctest.h>
@@ -41,7 +42,9 @@ std::string run(const std::vector<std::string>& args) {
 // The regression set, exactly: a scenario that went missing, or one added
 // without being listed here, fails.
 const std::vector<std::string> kScenarios{"arena", "carry-over", "greedy", "none", "plan-first",
-                                          "pr1",   "pr1-cl",     "pr2",    "pr3"};
+                                          "pr1",   "pr1-cl",     "pr1-dp", "pr2",  "pr3"};
+// Those whose --trace is pinned too (NAME.trace.jsonl; tools/update-golden's list).
+const std::vector<std::string> kTraced{"arena", "pr1-cl", "pr1-dp"};
 
 // COURIER_CACHE_DIR set to `folder` while it lives.
 class CacheFolder {
@@ -82,7 +85,8 @@ TEST_CASE("the regression set is exactly its listed scenarios, each with its pin
   std::set<std::string> files;
   for (const auto& entry : std::filesystem::directory_iterator(kDir))
     files.insert(entry.path().filename().string());
-  std::set<std::string> expected{"arena.trace.jsonl"};
+  std::set<std::string> expected;
+  for (const std::string& name : kTraced) expected.insert(name + ".trace.jsonl");
   for (const std::string& name : kScenarios) {
     expected.insert(name + ".yaml");
     expected.insert(name + ".expected.json");
@@ -99,17 +103,21 @@ TEST_CASE("every regression scenario reproduces its pinned output byte for byte"
     CHECK(run({"run", (kDir / (name + ".yaml")).string(), "--json"}) == read_file(expected));
     ++checked;
   }
-  CHECK(checked == 9);
+  CHECK(checked == 10);
 }
 
-TEST_CASE("the arena scenario reproduces its pinned trace, and traces do not depend on the run") {
+TEST_CASE(
+    "the traced scenarios reproduce their pinned traces, and traces do not depend on the run") {
   const courier::testing::ScratchDir dir("courier_regression_test");
-  const std::string trace = dir.file("arena.jsonl").string();
-  run({"run", (kDir / "arena.yaml").string(), "--trace", trace});
-  const std::string first = read_file(trace);
-  CHECK(first == read_file(kDir / "arena.trace.jsonl"));
-  run({"run", (kDir / "arena.yaml").string(), "--trace", trace});
-  CHECK(read_file(trace) == first);
+  for (const std::string& name : kTraced) {
+    CAPTURE(name);
+    const std::string trace = dir.file(name + ".jsonl").string();
+    run({"run", (kDir / (name + ".yaml")).string(), "--trace", trace});
+    const std::string first = read_file(trace);
+    CHECK(first == read_file(kDir / (name + ".trace.jsonl")));
+    run({"run", (kDir / (name + ".yaml")).string(), "--trace", trace});
+    CHECK(read_file(trace) == first);
+  }
 }
 
 TEST_CASE(

@@ -5,9 +5,14 @@ Runs `courier run --json --trace` over every regression and example grid
 scenario (every scheduler, tour improvement, carry-over, a Moving AI map)
 and validates `run --json` against docs/schemas/run.schema.json and every
 trace line against docs/schemas/trace.schema.json (the header, then
-events), and the pinned golden trace too. Then checks that the schemas can
-fail: records with a missing or mistyped field, an unknown kind and a
-header in the wrong place must each be refused.
+events), and the pinned golden traces too. A line cannot tell a closed-loop
+decision event by itself (the header names the scheduler), so across lines:
+in a closed-loop trace `predicted_completion` is on every end of a path
+slice and every arrival's move but the last (after any tour improvement),
+and in an open-loop one on none. Then checks that the schemas can fail:
+records with a missing or mistyped field, an unknown kind and a header in
+the wrong place must each be refused, and the decision check a closed-loop
+trace with one prediction removed.
 
 Usage: schema_test.py COURIER SOURCE_DIR
 Needs Python's jsonschema (Debian: python3-jsonschema; tools/setup installs it).
@@ -44,6 +49,38 @@ def errors(cls, schema, instance, ref=None):
     return [e.message for e in cls(schema).iter_errors(instance)]
 
 
+CLOSED_LOOPS = {"pr1-cl", "pr1-dp", "pr1-voc", "pr2-cl", "pr3-cl"}
+
+
+def decision_problems(records):
+    """Where a trace's predicted_completion is missing or extra (docs/model.md,
+    "Closed loop": a decision at every slice end and every arrival but the
+    last; before a tour improvement ends only Pr-III's prefix decides, which
+    this leaves unchecked)."""
+    header, events = records[0], records[1:]
+    closed = header["scheduler"] in CLOSED_LOOPS
+    improving = any(e.get("slice") == "tour" for e in events)
+    arrivals = sum(1 for e in events if e["kind"] == "arrival")
+    seen, problems = 0, []
+    for i, e in enumerate(events):
+        if e.get("slice") == "tour":
+            improving = False
+        if e["kind"] == "arrival":
+            seen += 1
+            continue
+        arrives = (e["kind"] == "move" and i + 1 < len(events)
+                   and events[i + 1]["kind"] == "arrival")
+        point = e["kind"] == "slice_end" or arrives
+        last = arrives and seen + 1 == arrivals
+        if improving and closed:
+            continue
+        want = closed and point and not last
+        if ("predicted_completion" in e) != want:
+            problems.append("event %d (%s, leg %d): predicted_completion %s" % (
+                e["event"], e["kind"], e["leg"], "missing" if want else "not expected"))
+    return problems
+
+
 def main():
     courier, source = sys.argv[1], sys.argv[2]
     trace_schema, trace_cls = validator(os.path.join(source, "docs/schemas/trace.schema.json"))
@@ -55,6 +92,8 @@ def main():
     kinds = set()
 
     def check_trace(lines, name):
+        for message in decision_problems([json.loads(l) for l in lines]):
+            failures.append("%s: %s" % (name, message))
         header = json.loads(lines[0])
         for message in errors(trace_cls, trace_schema, header, "header"):
             failures.append("%s: header: %s" % (name, message))
@@ -78,9 +117,11 @@ def main():
                 failures.append("%s: run --json: %s" % (scenario, message))
             with open(trace) as f:
                 check_trace(f.read().splitlines(), scenario)
+    for name in ("arena", "pr1-cl", "pr1-dp"):
+        pinned = os.path.join(source, "scenarios/regression/%s.trace.jsonl" % name)
+        with open(pinned) as f:
+            check_trace(f.read().splitlines(), pinned)
     golden = os.path.join(source, "scenarios/regression/arena.trace.jsonl")
-    with open(golden) as f:
-        check_trace(f.read().splitlines(), golden)
     for kind in [("slice_end", "path"), ("slice_end", "tour"), ("depart", None), ("move", None),
                  ("arrival", None)]:
         if kind not in kinds:
@@ -105,6 +146,15 @@ def main():
     for name, instance, ref in bad:
         if not errors(trace_cls, trace_schema, instance, ref):
             failures.append("the trace schema accepted a %s" % name)
+    with open(os.path.join(source, "scenarios/regression/pr1-cl.trace.jsonl")) as f:
+        closed = [json.loads(l) for l in f.read().splitlines()]
+    decided = [r for r in closed if "predicted_completion" in r]
+    if not decided:
+        failures.append("the pinned pr1-cl trace has no decision")
+    else:
+        del decided[len(decided) // 2]["predicted_completion"]
+        if not decision_problems(closed):
+            failures.append("the decision check accepted a decision without its prediction")
     run = json.loads(subprocess.run([courier, "run", scenarios[0], "--json"], capture_output=True,
                                     text=True, check=True).stdout)
     r = copy.deepcopy(run); del r["simulation"]["legs"][0]["expansions"]
@@ -118,8 +168,8 @@ def main():
     if failures:
         print("%d schema failures" % len(failures))
         return 1
-    print("ok: %d scenarios' run --json and traces, the golden trace, and %d bad records refused"
-          % (len(scenarios), len(bad) + 2))
+    print("ok: %d scenarios' run --json and traces, the golden traces, and %d bad records refused"
+          % (len(scenarios), len(bad) + 3))
     return 0
 
 

@@ -1,2 +1,3 @@
 courier_test(prediction_interval_test courier::runs)
 courier_test(tour_model_test courier::runs)
+courier_test(closed_loop_execution_test courier::runs)

@@ -229,3 +229,153 @@ TEST_CASE("an expected improved tour is drawn as a real one: its length spread, 
   REQUIRE(given);
   CHECK(given->interval == completion_draws(schedule, &spread, 1, profile)->interval);
 }
+
+namespace {
+
+// Three classes of d (up to 15, up to 30, beyond) whose travel multipliers
+// spread around 1 by a half-width of their own at each budget (0, 1 and 4
+// expansions per cell), narrow for short legs and wide for long ones, and
+// not monotone in the budget: a leg drawn from the wrong class, or at the
+// wrong place between two budgets, gets the wrong spread. Each sampled leg
+// sits at the same quantile u of its class at every budget (multiplier
+// 1 + h (2u - 1)), so between budgets its multiplier is that of the
+// interpolated half-width.
+const double kHalfWidth[3][3] = {{0.02, 0.06, 0.03}, {0.10, 0.35, 0.15}, {0.20, 0.85, 0.30}};
+const std::vector<double> kBudgets{0, 1, 4};
+
+LegSpread class_spread() {
+  LegSpread s;
+  s.class_bounds = {15, 30};
+  s.budgets = kBudgets;
+  const int n = 1000;
+  s.legs.resize(3);
+  for (int c = 0; c < 3; ++c)
+    for (int i = 0; i < n; ++i) {
+      const double u = (i + 0.5) / n;
+      std::vector<double> travel;
+      for (const double h : kHalfWidth[c]) travel.push_back(1 + h * (2 * u - 1));
+      s.legs[static_cast<std::size_t>(c)].push_back({1e9, travel});
+    }
+  return s;
+}
+
+// The half-width of class c at e expansions per cell, by hand.
+double half_width(int c, double e) {
+  const double* h = kHalfWidth[c];
+  if (e <= kBudgets[0]) return h[0];
+  if (e >= kBudgets[2]) return h[2];
+  const int j = e <= kBudgets[1] ? 0 : 1;
+  const double f = (e - kBudgets[j]) / (kBudgets[j + 1] - kBudgets[j]);
+  return (1 - f) * h[j] + f * h[j + 1];
+}
+
+}  // namespace
+
+TEST_CASE(
+    "with classes of their own and per-budget spreads, the 90% interval covers about 90% of "
+    "completions whose legs are drawn per class at the leg's budget") {
+  const auto profile = scheduling::PathProfile::paper(1, 3, 0.5, 1);
+  const double cost = 0.25;
+  // Leg lengths in all three classes, two of them on a class bound.
+  const std::vector<double> legs{12, 30, 7, 25, 40, 9, 15, 33, 52, 18};
+  const scheduling::Schedule schedule =
+      scheduling::make_schedule("pr1", profile, legs, std::nullopt);
+  // The truth: leg i's class by hand, its budget (expansions per cell) from
+  // its allotment, and its multiplier drawn there.
+  std::vector<int> cls;
+  std::vector<double> h;
+  int between = 0;
+  for (const auto& leg : schedule.legs) {
+    const int c = leg.distance <= 15 ? 0 : leg.distance <= 30 ? 1 : 2;
+    const double e = leg.deliberation / cost / leg.distance;
+    between += e > kBudgets[0] && e < kBudgets[2] && e != kBudgets[1] ? 1 : 0;
+    cls.push_back(c);
+    h.push_back(half_width(c, e));
+  }
+  REQUIRE(between >= 5);  // most legs fall between budgets: interpolation matters
+  const LegSpread spread = class_spread();
+  const auto interval = prediction_interval(schedule, &spread, cost, profile);
+  REQUIRE(interval);
+  Rng truth(246813579);  // another stream than the interval's
+  int below = 0, above = 0;
+  const int n = 6000;
+  for (int t = 0; t < n; ++t) {
+    std::vector<double> m;
+    for (std::size_t i = 0; i < legs.size(); ++i) m.push_back(1 + h[i] * (2 * truth.uniform() - 1));
+    const double c = completion(schedule, m);
+    below += c < (*interval)[0] ? 1 : 0;
+    above += c > (*interval)[1] ? 1 : 0;
+  }
+  // Each tail holds about 5% (binomial sd 0.28% at n = 6000; the interval's
+  // own 2000 draws add about as much).
+  CHECK(below > 0.035 * n);
+  CHECK(below < 0.065 * n);
+  CHECK(above > 0.035 * n);
+  CHECK(above < 0.065 * n);
+  // The width is the classes' own: with every leg drawn from the widest
+  // class, or the narrowest, the interval is another.
+  LegSpread all_wide = spread, all_narrow = spread;
+  all_wide.legs = {spread.legs[2], spread.legs[2], spread.legs[2]};
+  all_narrow.legs = {spread.legs[0], spread.legs[0], spread.legs[0]};
+  const auto wide = prediction_interval(schedule, &all_wide, cost, profile);
+  const auto narrow = prediction_interval(schedule, &all_narrow, cost, profile);
+  const double width = (*interval)[1] - (*interval)[0];
+  CHECK((*wide)[1] - (*wide)[0] > 1.1 * width);
+  CHECK((*narrow)[1] - (*narrow)[0] < 0.8 * width);
+}
+
+namespace {
+
+// Two measured legs, each drawn half the time: A completes after 2
+// expansions per cell and then travels 0.8 of the prediction, B after 6 and
+// travels 1.2 of it (the last budget's multipliers: plans until complete).
+LegSpread two_legs() {
+  LegSpread s;
+  s.budgets = {0, 4};
+  s.legs.assign(1, {{2, {1.4, 0.8}}, {6, {1.6, 1.2}}});
+  return s;
+}
+
+// Legs of 10 and 20 cells planned until complete, predicted to travel 10 and
+// 20 s, the processor from time 0.
+scheduling::Schedule until_complete(const char* scheduler) {
+  scheduling::Schedule s;
+  s.scheduler = scheduler;
+  s.legs = {{10, 20, {}, 20, 30, false, true}, {20, 40, {}, 70, 90, false, true}};
+  s.processor = {{scheduling::SliceKind::path, 0, 0, 20}, {scheduling::SliceKind::path, 1, 30, 70}};
+  s.predicted_completion = 90;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "greedy and plan-first by hand: planning every path whole, the completion is the planning "
+    "plus the travel, and they wait for it on arrival or before the first leg") {
+  // At 0.5 s an expansion leg 1 (10 cells) plans 10 s and travels 8 s (A)
+  // or plans 30 s and travels 12 s (B); leg 2 (20 cells) 20 + 16 s or
+  // 60 + 24 s. Both baselines end after all the planning and all the travel:
+  // 54, 78, 102 or 126 s, a quarter of the draws each, so the central 90% is
+  // [54, 126].
+  const LegSpread spread = two_legs();
+  const auto profile = scheduling::PathProfile::paper(1, 3, 0.5, 1);
+  for (const char* scheduler : {"greedy", "plan-first"}) {
+    CAPTURE(scheduler);
+    const auto draws = completion_draws(until_complete(scheduler), &spread, 0.5, profile);
+    REQUIRE(draws);
+    CHECK(draws->interval[0] == doctest::Approx(54));
+    CHECK(draws->interval[1] == doctest::Approx(126));
+    REQUIRE(draws->waits.size() == 2);
+    // greedy waits each leg's own planning (20 and 40 s expected); plan-first
+    // waits all of it (60 s) before the first leg and never after.
+    const bool greedy = std::string(scheduler) == "greedy";
+    CHECK(draws->waits[0] == doctest::Approx(greedy ? 20 : 60).epsilon(0.05));
+    CHECK(draws->waits[1] == doctest::Approx(greedy ? 40 : 0).epsilon(0.05));
+  }
+  // pr1's timeline on the same legs overlaps leg 2's planning with leg 1's
+  // travel: it ends earlier in the best draw (10 + 20 + 16 = 46 s).
+  scheduling::Schedule overlapped = until_complete("pr1");
+  const auto draws = completion_draws(overlapped, &spread, 0.5, profile);
+  REQUIRE(draws);
+  CHECK(draws->interval[0] == doctest::Approx(46));
+}

@@ -396,7 +396,7 @@ std::vector<bool> traced_decisions(const ClosedLoopRun& r, const std::vector<boo
 TEST_CASE(
     "the closed loop decides exactly where the model says, at the points the trace shows, and "
     "each traced predicted_completion is its decision's") {
-  int untraced = 0, monitored = 0, prefixed = 0;
+  int traced_count = 0, untraced = 0, monitored = 0, prefixed = 0;
   for_each_run([&](const ClosedLoopRun& r) {
     const std::vector<bool> traced = decision_events(r);
     // The events that carry a decision are the model's, in the trace and in
@@ -419,7 +419,7 @@ TEST_CASE(
       const Recorded& d = r.decisions[j];
       if (own[j]) {
         // The traced prediction is this decision's, exactly.
-        ++matched;
+        ++matched, ++traced_count;
         CHECK(r.trace[d.position].predicted_completion == d.decision.predicted_completion);
       } else {
         // Inside a slice: its allotment ran out short of a complete path.
@@ -470,6 +470,8 @@ TEST_CASE(
             t.predicted_completion);
   });
   // The runs reach every kind of decision point.
+  MESSAGE(traced_count, " decisions traced, ", untraced, " inside a slice (untraced), ", monitored,
+          " with a search under way, ", prefixed, " in a Pr-III prefix");
   CHECK(untraced > 0);
   CHECK(monitored > 0);
   CHECK(prefixed > 0);

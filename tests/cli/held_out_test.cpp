@@ -50,13 +50,16 @@ std::map<std::string, std::vector<Trial>> held_out(int trials, const std::string
   std::istringstream in(read_file(csv));
   std::string line;
   std::getline(in, line);
-  REQUIRE(line == "trial,scenario,seed,scheduler,predicted,simulated,predicted_low,predicted_high");
+  // The first eight columns; compare only ever appends more.
+  REQUIRE(
+      line.rfind("trial,scenario,seed,scheduler,predicted,simulated,predicted_low,predicted_high",
+                 0) == 0);
   std::map<std::string, std::vector<Trial>> by;
   while (std::getline(in, line)) {
     std::vector<std::string> f;
     std::istringstream fields(line);
     for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
-    REQUIRE(f.size() == 8);
+    REQUIRE(f.size() >= 8);
     by[f[3]].push_back({std::stod(f[4]), std::stod(f[5]), std::stod(f[6]), std::stod(f[7])});
   }
   for (const auto& [name, rows] : by) REQUIRE(rows.size() == static_cast<std::size_t>(trials));

@@ -813,3 +813,39 @@ TEST_CASE("calibrate --scenario keeps an explicit --max-locations, else the scen
   CHECK(last_kappa({}) == 6);  // 5 deliveries and the start
   CHECK(last_kappa({"--max-locations", "9"}) == 9);
 }
+
+TEST_CASE("a Moving AI map is a scenario wherever one is: its world, 12 deliveries, profile auto") {
+  const std::string map = std::string(COURIER_DATA_DIR) + "/movingai/mapf/random-32-32-20.map";
+  // The same scenario written out: named for the map, its defaults.
+  const courier::testing::ScratchDir dir{"courier_cli_test"};
+  const std::string yaml =
+      dir.write("random-32-32-20.yaml", "world: {map: " + map + "}\ndeliveries: 12\n").string();
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{}, {"--set", "deliveries=5", "--set", "seed=3"}}) {
+    std::vector<std::string> from_map{"run", map, "--json"}, from_yaml{"run", yaml, "--json"};
+    from_map.insert(from_map.end(), extra.begin(), extra.end());
+    from_yaml.insert(from_yaml.end(), extra.begin(), extra.end());
+    const Result a = run_courier(from_map);
+    REQUIRE_MESSAGE(a.status == 0, a.err);
+    CHECK(a.out == run_courier(from_yaml).out);
+    const auto j = nlohmann::json::parse(a.out);
+    CHECK(j["profile"]["source"] == "auto");
+    CHECK(j["legs"].size() == (extra.empty() ? 12U : 5U));
+    CHECK(j["simulation"]["scenario"] == "random-32-32-20");
+  }
+  const Result plan = run_courier({"plan", map});
+  CHECK(plan.status == 0);
+  // compare takes several maps; each is its own template.
+  const std::string csv = (dir.path() / "t.csv").string();
+  const Result compare = run_courier({"compare", map, map, "--trials", "2", "--schedulers", "pr1",
+                                      "--set", "deliveries=4", "--no-progress", "--csv", csv});
+  REQUIRE_MESSAGE(compare.status == 0, compare.err);
+  const std::string rows = read_file(csv);
+  CHECK(std::count(rows.begin(), rows.end(), '\n') == 1 + 2 * 2);
+  // A map that is not there is named, with status 2.
+  const std::string missing = (dir.path() / "no-such.map").string();
+  const Result gone = run_courier({"run", missing});
+  CHECK(gone.status == 2);
+  CHECK(gone.err.find(missing) != std::string::npos);
+  CHECK(gone.out.empty());
+}

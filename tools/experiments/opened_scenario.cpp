@@ -127,7 +127,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
                        std::vector<ScenarioInput>* inputs) {
   if (set.empty()) return inputs ? load_scenario(path, *inputs) : load_scenario(path);
   const FileReadLog log;
-  const std::string text = YamlReader::read_file(path);
+  const std::string text = scenario_text(path);
   YAML::Node root = YamlReader::parse(text, path).node();  // the file's syntax errors, located
   std::optional<Scenario> file;
   try {

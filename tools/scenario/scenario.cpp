@@ -1,5 +1,7 @@
 #include "tools/scenario/scenario.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -205,8 +207,26 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   return s;
 }
 
+std::string scenario_text(const std::string& path) {
+  if (std::filesystem::path(path).extension() != ".map") return YamlReader::read_file(path);
+  read_text_file(path, "map file", kMaxMapBytes);  // missing, a directory, a device: named
+  // The map key is resolved against the scenario's folder, the map's own.
+  std::string name;
+  for (const char c : std::filesystem::path(path).filename().string()) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 32 || byte == 127) {  // YAML's double-quoted escapes
+      name += fmt::format("\\x{:02x}", byte);
+      continue;
+    }
+    if (c == '"' || c == '\\') name += '\\';
+    name += c;
+  }
+  return "world: {map: \"" + name + "\"}\ndeliveries: " + std::to_string(kMapScenarioDeliveries) +
+         "\n";
+}
+
 Scenario load_scenario(const std::string& path) {
-  return parse_scenario(YamlReader::read_file(path), path);
+  return parse_scenario(scenario_text(path), path);
 }
 
 Scenario load_scenario(const std::string& path, std::vector<ScenarioInput>& inputs) {

@@ -89,8 +89,21 @@ struct Scenario {
 // was expected) on any problem, unknown keys included. Worlds are limited to
 // kMaxGridCells (2^26 cells, e.g. 8192 x 8192; sim/grid.hpp) and sides to
 // kMaxGridSide, so a huge size is an InputError, never a bad_alloc or an OOM.
+// A Moving AI map (a path ending in ".map") is read as the scenario
+// scenario_text gives it.
 Scenario load_scenario(const std::string& path);
 Scenario parse_scenario(const std::string& text, const std::string& file);
+
+// The text of the scenario at `path`: the file's own, or, for a Moving AI
+// map (a path ending in ".map"), the scenario of that map with the defaults
+// of any map world,
+//     world: {map: FILE}
+//     deliveries: 12          (kMapScenarioDeliveries)
+// named for the map, seed 1, scheduler pr1, `profile: auto`; so a map can be
+// given wherever a scenario is (`courier compare maps/*.map --set
+// deliveries=25`). A map that cannot be read is an InputError naming it.
+inline constexpr int kMapScenarioDeliveries = 12;
+std::string scenario_text(const std::string& path);
 
 // A file a scenario is made of, with a digest of its bytes (FileCache::hash).
 struct ScenarioInput {

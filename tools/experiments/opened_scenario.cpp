@@ -110,17 +110,6 @@ void keep_file_locations(Scenario& s, const std::optional<Scenario>& file,
   }
 }
 
-// The files a log saw, as load_scenario(path, inputs) lists them.
-void list_inputs(const FileReadLog& log, std::vector<ScenarioInput>& inputs) {
-  std::vector<ScenarioInput> read;
-  for (const FileReadLog::Read& r : log.reads()) {
-    const std::string role = read.empty() ? "scenario" : r.what == "map file" ? "map" : "profile";
-    const auto same = [&](const ScenarioInput& i) { return i.role == role && i.path == r.path; };
-    if (std::none_of(read.begin(), read.end(), same)) read.push_back({role, r.path, r.digest});
-  }
-  inputs.insert(inputs.end(), read.begin(), read.end());
-}
-
 }  // namespace
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& set,
@@ -150,7 +139,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   keep_file_locations(s, file, set);
   if (inputs) {
     if (s.world && !s.world->map_file.empty()) read_scenario_map(s);  // hashed, as load_scenario
-    list_inputs(log, *inputs);
+    list_scenario_inputs(log, *inputs);
   }
   return s;
 }

@@ -233,6 +233,11 @@ Scenario load_scenario(const std::string& path, std::vector<ScenarioInput>& inpu
   const FileReadLog log;
   Scenario s = load_scenario(path);
   if (s.world && !s.world->map_file.empty()) read_scenario_map(s);
+  list_scenario_inputs(log, inputs);
+  return s;
+}
+
+void list_scenario_inputs(const FileReadLog& log, std::vector<ScenarioInput>& inputs) {
   std::vector<ScenarioInput> read;
   for (const FileReadLog::Read& r : log.reads()) {
     const std::string role = read.empty() ? "scenario" : r.what == "map file" ? "map" : "profile";
@@ -240,7 +245,6 @@ Scenario load_scenario(const std::string& path, std::vector<ScenarioInput>& inpu
     if (std::none_of(read.begin(), read.end(), same)) read.push_back({role, r.path, r.digest});
   }
   inputs.insert(inputs.end(), read.begin(), read.end());
-  return s;
 }
 
 std::string read_scenario_map(const Scenario& s) {

@@ -119,6 +119,12 @@ struct ScenarioInput {
 // fingerprint (tools/experiments/batch.hpp).
 Scenario load_scenario(const std::string& path, std::vector<ScenarioInput>& inputs);
 
+class FileReadLog;
+// Appends to `inputs` the files `log` saw while a scenario was read, as
+// load_scenario(path, inputs) lists them: the first read is the scenario,
+// then each map and profile file once, in the order read.
+void list_scenario_inputs(const FileReadLog& log, std::vector<ScenarioInput>& inputs);
+
 // The bytes of a grid scenario's map file (WorldSpec::map_file). A file
 // that cannot be read (missing, a directory, a device) is an InputError
 // naming the scenario, the line of its `world: {map: ...}` and the map.

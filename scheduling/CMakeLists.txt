@@ -17,7 +17,8 @@ add_library(courier_scheduling
   leg_spread.cpp
   search_outlook.cpp
   incomplete_profile.cpp
-  expected_use.cpp)
+  expected_use.cpp
+  closed_loop_model.cpp)
 add_library(courier::scheduling ALIAS courier_scheduling)
 target_include_directories(courier_scheduling PUBLIC ${PROJECT_SOURCE_DIR})
 courier_warnings(courier_scheduling)

@@ -1,44 +1,49 @@
 #include "sim/closed_loop.hpp"
 
 #include <algorithm>
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace courier {
 
-scheduling::RunState run_state(const scheduling::PathProfile& profile, double speed,
-                               const DecisionPoint& point, const IncompleteProfile& incomplete,
-                               const LegProfile& leg_profile) {
-  scheduling::RunState state;
-  state.now = point.now;
+namespace sch = courier::scheduling;
+
+sch::RunState run_state(const sch::ClosedLoopModel& model, const DecisionPoint& point) {
+  double robot_busy = 0;
   for (const DecisionPoint::Travel& t : point.ahead)
-    state.robot_busy += t.planned_cells / speed + profile.unplanned_travel(t.unplanned_distance);
-  state.open = point.open_distances;
-  state.window = point.window;
-  if (leg_profile)
-    for (const double d : state.open) state.open_profiles.push_back(leg_profile(d));
-  if (state.open.empty() || !(point.work_done > 0)) return state;
-  // A slice never outruns its leg's useful planning; clamp the rounding.
-  const scheduling::PathProfile& first = leg_profile ? state.open_profiles.front() : profile;
-  state.work_done = std::min(point.work_done, first.max_useful_deliberation(state.open.front()));
-  if (incomplete && state.open.front() > 0)
-    state.first_profile = incomplete(state.open.front(), point.work_done);
-  return state;
+    robot_busy += model.travel(t.planned_cells, t.unplanned_distance);
+  return model.state(point.now, robot_busy, point.open_distances, point.work_done, point.window);
 }
 
-scheduling::Schedule rescheduled(const scheduling::PathProfile& profile, double speed,
-                                 const DecisionPoint& point, const IncompleteProfile& incomplete,
-                                 const LegProfile& leg_profile) {
-  return scheduling::sched1_from(profile,
-                                 run_state(profile, speed, point, incomplete, leg_profile));
+sch::Schedule rescheduled(const sch::ClosedLoopModel& model, const DecisionPoint& point) {
+  return sch::sched1_from(model.profile(), run_state(model, point));
+}
+
+namespace {
+
+sch::ClosedLoopModel profile_only(const sch::PathProfile& profile, double speed) {
+  return sch::ClosedLoopModel({.profile = profile, .speed = speed});
+}
+
+}  // namespace
+
+sch::RunState run_state(const sch::PathProfile& profile, double speed, const DecisionPoint& point) {
+  return run_state(profile_only(profile, speed), point);
+}
+
+sch::Schedule rescheduled(const sch::PathProfile& profile, double speed,
+                          const DecisionPoint& point) {
+  return rescheduled(profile_only(profile, speed), point);
 }
 
 namespace {
 
 // The execution's decision from the re-solved rest of the schedule: the
 // first open leg's allotment counts its work done.
-Decision decision_from(const scheduling::Schedule& rest, const DecisionPoint& point) {
+Decision decision_from(const sch::Schedule& rest, const DecisionPoint& point) {
   Decision decision;
-  for (const scheduling::LegPlan& leg : rest.legs) decision.allotments.push_back(leg.deliberation);
+  for (const sch::LegPlan& leg : rest.legs) decision.allotments.push_back(leg.deliberation);
   if (!decision.allotments.empty()) decision.allotments.front() += point.work_done;
   decision.predicted_completion = rest.predicted_completion + point.rest;
   return decision;
@@ -46,83 +51,131 @@ Decision decision_from(const scheduling::Schedule& rest, const DecisionPoint& po
 
 // The completion predicted when the search under way stops at `t` and its leg
 // then takes `travel` seconds, the other open legs re-solved (Sched-1).
-double completion_if_stopped(const scheduling::PathProfile& profile,
-                             const scheduling::RunState& now_state, double t, double travel) {
-  scheduling::RunState s;
+double completion_if_stopped(const sch::PathProfile& profile, const sch::RunState& now_state,
+                             double t, double travel) {
+  sch::RunState s;
   s.now = t;
   // The robot travels on meanwhile; once it stands at the leg's start it waits.
   s.robot_busy = std::max(0.0, now_state.robot_busy - (t - now_state.now)) + travel;
   s.open.assign(now_state.open.begin() + 1, now_state.open.end());
   if (!now_state.open_profiles.empty())
     s.open_profiles.assign(now_state.open_profiles.begin() + 1, now_state.open_profiles.end());
-  return scheduling::sched1_from(profile, s).predicted_completion;
+  return sch::sched1_from(profile, s).predicted_completion;
+}
+
+// Along the outlook's chain of "still incomplete" states from point j (the
+// last one the search's work reached): the time each point is reached, and
+// the completion predicted if the search stops there or completes before
+// the next (from the last point, on to completion: its chance is 1).
+struct StoppingChain {
+  std::size_t j = 0;
+  std::vector<double> at, stop, done;
+};
+
+StoppingChain stopping_chain(const sch::PathProfile& profile, const sch::RunState& state,
+                             const sch::SearchOutlook& o, double work_done,
+                             double monitoring_cost) {
+  StoppingChain c;
+  while (c.j + 1 < o.work.size() && o.work[c.j + 1] <= work_done * (1 + 1e-9) + 1e-12) ++c.j;
+  const std::size_t last = o.work.size() - 1;
+  c.at.assign(last + 1, state.now);
+  c.stop.assign(last + 1, 0);
+  c.done.assign(last + 1, 0);
+  for (std::size_t i = c.j; i <= last; ++i) {
+    if (i > c.j) c.at[i] = c.at[i - 1] + (o.work[i] - o.work[i - 1]) + monitoring_cost;
+    c.stop[i] = completion_if_stopped(profile, state, c.at[i], o.stop_travel[i]);
+    c.done[i] = completion_if_stopped(profile, state,
+                                      c.at[i] + (o.complete_work[i] - o.work[i]) + monitoring_cost,
+                                      o.complete_travel[i]);
+  }
+  return c;
+}
+
+// Whether the search goes on from the chain's point j, and the completion
+// the choice predicts.
+std::pair<bool, double> choose(const StoppingChain& c, const sch::SearchOutlook& o,
+                               sch::Monitor monitor) {
+  const std::size_t j = c.j, last = o.work.size() - 1;
+  auto go_on = [&](std::size_t i, double next_value) {
+    const double q = o.complete_by_next[i];
+    return q * c.done[i] + (1 - q) * next_value;
+  };
+  if (monitor == sch::Monitor::myopic) {
+    const double one_more = go_on(j, j < last ? c.stop[j + 1] : c.done[j]);
+    return {one_more < c.stop[j], std::min(one_more, c.stop[j])};
+  }
+  bool continue_now = false;
+  double v = c.done[last];  // past the last point: never reached (its chance 1)
+  for (std::size_t i = last + 1; i-- > j;) {
+    const double on = go_on(i, v);
+    if (i == j) continue_now = on < c.stop[i];
+    v = std::min(c.stop[i], on);
+  }
+  return {continue_now, v};
+}
+
+// `decision` (Sched-1's) with the search under way monitored.
+void monitor_search(const sch::ClosedLoopModel& model, const sch::RunState& state,
+                    const DecisionPoint& point, const sch::SearchOutlook& o,
+                    const ClosedLoopPolicy& policy, Decision& decision) {
+  const StoppingChain chain =
+      stopping_chain(model.profile(), state, o, point.work_done, policy.monitoring_cost);
+  const auto [continue_now, value] = choose(chain, o, policy.monitor);
+  // The search goes on to the next monitoring point (from the last, on to
+  // completion), or stops now.
+  const std::size_t j = chain.j, last = o.work.size() - 1;
+  double until = o.work[std::min(j + 1, last)];
+  if (j == last) {
+    const double chunk = std::max(o.final_work - o.work[last], o.work[last] - o.work[0]);
+    until = std::max(o.final_work, point.work_done + chunk);
+  }
+  decision.allotments.front() = continue_now ? until : point.work_done;
+  decision.predicted_completion = value + point.rest;
+}
+
+bool monitorable(const DecisionPoint& point) {
+  return !point.open_distances.empty() && point.open_distances.front() > 0;
 }
 
 }  // namespace
 
-Rescheduler sched1_rescheduler(const scheduling::PathProfile& profile, double speed,
-                               IncompleteProfile incomplete, LegProfile leg_profile) {
-  return [profile, speed, incomplete = std::move(incomplete),
-          leg_profile = std::move(leg_profile)](const DecisionPoint& point) {
-    return decision_from(rescheduled(profile, speed, point, incomplete, leg_profile), point);
-  };
+Decision monitored_decision(const sch::ClosedLoopModel& model, const DecisionPoint& point,
+                            const sch::SearchOutlook& outlook, const ClosedLoopPolicy& policy) {
+  const sch::RunState state = run_state(model, point);
+  Decision decision = decision_from(sch::sched1_from(model.profile(), state), point);
+  if (monitorable(point) && !outlook.work.empty())
+    monitor_search(model, state, point, outlook, policy, decision);
+  return decision;
 }
 
-Rescheduler monitored_rescheduler(const scheduling::PathProfile& profile, double speed,
-                                  IncompleteProfile incomplete, Outlook outlook,
-                                  scheduling::Monitor monitor, double monitoring_cost,
-                                  LegProfile leg_profile) {
-  return [=](const DecisionPoint& point) {
-    const scheduling::RunState state = run_state(profile, speed, point, incomplete, leg_profile);
-    Decision decision = decision_from(scheduling::sched1_from(profile, state), point);
-    if (point.open_distances.empty() || !(point.open_distances.front() > 0)) return decision;
-    const std::optional<scheduling::SearchOutlook> o = outlook(point.open_distances.front());
-    if (!o || o->work.empty()) return decision;
-    // The monitoring point the search stands at (the last one its work reached).
-    std::size_t j = 0;
-    while (j + 1 < o->work.size() && o->work[j + 1] <= point.work_done * (1 + 1e-9) + 1e-12) ++j;
-    const std::size_t last = o->work.size() - 1;
-    // Along the chain of "still incomplete" states: the time each point is
-    // reached, stopping's value there, and going on one step (from the last
-    // point, to completion: its chance is 1).
-    std::vector<double> at(last + 1, point.now), stop(last + 1, 0), done(last + 1, 0);
-    for (std::size_t i = j; i <= last; ++i) {
-      if (i > j) at[i] = at[i - 1] + (o->work[i] - o->work[i - 1]) + monitoring_cost;
-      stop[i] = completion_if_stopped(profile, state, at[i], o->stop_travel[i]);
-      done[i] = completion_if_stopped(profile, state,
-                                      at[i] + (o->complete_work[i] - o->work[i]) + monitoring_cost,
-                                      o->complete_travel[i]);
-    }
-    auto go_on = [&](std::size_t i, double next_value) {
-      const double q = o->complete_by_next[i];
-      return q * done[i] + (1 - q) * next_value;
-    };
-    bool continue_now = false;
-    double value = stop[j];
-    if (monitor == scheduling::Monitor::myopic) {
-      const double one_more = go_on(j, j < last ? stop[j + 1] : done[j]);
-      continue_now = one_more < stop[j];
-      value = std::min(one_more, stop[j]);
-    } else {
-      double v = done[last];  // past the last point: never reached (its chance 1)
-      for (std::size_t i = last + 1; i-- > j;) {
-        const double on = go_on(i, v);
-        if (i == j) continue_now = on < stop[i];
-        v = std::min(stop[i], on);
-      }
-      value = v;
-    }
-    // The search goes on to the next monitoring point (from the last, on to
-    // completion), or stops now.
-    double until = o->work[std::min(j + 1, last)];
-    if (j == last) {
-      const double chunk = std::max(o->final_work - o->work[last], o->work[last] - o->work[0]);
-      until = std::max(o->final_work, point.work_done + chunk);
-    }
-    decision.allotments.front() = continue_now ? until : point.work_done;
-    decision.predicted_completion = value + point.rest;
-    return decision;
-  };
+ClosedLoopRescheduler::ClosedLoopRescheduler(
+    std::shared_ptr<const sch::ClosedLoopModel> own, ClosedLoopPolicy policy,
+    std::shared_ptr<const sch::ClosedLoopModel> given_order)
+    : own_(std::move(own)), given_order_(std::move(given_order)), policy_(policy) {}
+
+Decision ClosedLoopRescheduler::operator()(const DecisionPoint& point) const {
+  const sch::ClosedLoopModel& model = point.given_order && given_order_ ? *given_order_ : *own_;
+  const sch::RunState state = run_state(model, point);
+  Decision decision = decision_from(sch::sched1_from(model.profile(), state), point);
+  const bool monitored = policy_.monitor != sch::Monitor::none;
+  if (monitored && monitorable(point))
+    if (const std::optional<sch::SearchOutlook> o = model.outlook(point.open_distances.front()))
+      monitor_search(model, state, point, *o, policy_, decision);
+  if (!model.prices_by_use()) return decision;
+  // Each leg not begun yet under the allotment for the use set aside; the
+  // search under way keeps its allotment unless Sched-1 decides it and it has
+  // not begun.
+  for (std::size_t i = 0; i < decision.allotments.size(); ++i) {
+    if (i == 0 && (monitored || point.work_done != 0)) continue;
+    decision.allotments[i] =
+        model.allotment_for_use(point.open_distances[i], decision.allotments[i]);
+  }
+  return decision;
+}
+
+Rescheduler sched1_rescheduler(const sch::PathProfile& profile, double speed) {
+  return ClosedLoopRescheduler(
+      std::make_shared<const sch::ClosedLoopModel>(profile_only(profile, speed)), {});
 }
 
 }  // namespace courier

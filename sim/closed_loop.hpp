@@ -1,69 +1,79 @@
-// Closed-loop rescheduling for the -cl schedulers (pr1-cl, pr2-cl, pr3-cl):
+// The closed loop's rescheduler (pr1-cl, pr2-cl, pr3-cl, pr1-dp, pr1-voc):
 // at every decision point of a run (sim/execution.hpp's DecisionPoint) the
 // remaining Pr-I is solved again (scheduling/run_state.hpp) from what the run
 // knows: the time, the robot's remaining travel (planned cells at the speed,
 // the rest at the profile's unplanned cost per cell), the work the search
 // under way has done, and the open legs. Finished legs and planned paths stay.
-//
-// A search still incomplete after w seconds is not an average leg: the legs
-// whose plans come cheap have finished by then, and what is left needs more.
-// An IncompleteProfile says what more planning buys such a leg (measured by
-// calibration: tools/runs/planning.hpp builds it from the legs' spread);
-// without one the average profile shifted by w is used.
+// How each is priced is the model's (scheduling/closed_loop_model.hpp); what
+// is decided from the price is the policy's: Sched-1's allotments, or a
+// monitor of the search under way.
 #pragma once
 
-#include <functional>
-#include <optional>
-#include <vector>
+#include <memory>
 
+#include "scheduling/closed_loop_model.hpp"
 #include "scheduling/path_profile.hpp"
 #include "scheduling/run_state.hpp"
 #include "scheduling/schedule.hpp"
 #include "scheduling/scheduler.hpp"
 #include "scheduling/search_outlook.hpp"
-#include "sim/deliberation_plan.hpp"
 #include "sim/execution.hpp"
 
 namespace courier {
 
-// The profile, from now on, of a leg of `distance` cells whose search is
-// still incomplete after `work` seconds.
-using IncompleteProfile = std::function<scheduling::PathProfile(double distance, double work)>;
-
-// The remaining problem at `point`, priced with `profile` at `speed` cells/s
-// (each open leg with its own profile when `leg_profile` gives them).
-scheduling::RunState run_state(const scheduling::PathProfile& profile, double speed,
-                               const DecisionPoint& point,
-                               const IncompleteProfile& incomplete = nullptr,
-                               const LegProfile& leg_profile = nullptr);
-
+// The remaining problem at `point`, priced by `model`.
+scheduling::RunState run_state(const scheduling::ClosedLoopModel& model,
+                               const DecisionPoint& point);
 // Sched-1 re-solved at `point`: the rest of the schedule, in absolute time.
+scheduling::Schedule rescheduled(const scheduling::ClosedLoopModel& model,
+                                 const DecisionPoint& point);
+// The same with `profile` alone at `speed` cells/s (no classes, no measured legs).
+scheduling::RunState run_state(const scheduling::PathProfile& profile, double speed,
+                               const DecisionPoint& point);
 scheduling::Schedule rescheduled(const scheduling::PathProfile& profile, double speed,
-                                 const DecisionPoint& point,
-                                 const IncompleteProfile& incomplete = nullptr,
-                                 const LegProfile& leg_profile = nullptr);
+                                 const DecisionPoint& point);
 
-// The rescheduler an Execution calls: rescheduled()'s allotments (the first
-// open leg's with its work done) and prediction.
-Rescheduler sched1_rescheduler(const scheduling::PathProfile& profile, double speed,
-                               IncompleteProfile incomplete = nullptr,
-                               LegProfile leg_profile = nullptr);
+// What a closed loop decides with its prices.
+struct ClosedLoopPolicy {
+  // none: Sched-1's allotments. dp, myopic: the search under way is
+  // monitored: at each monitoring point of its outlook it goes on to the
+  // next one or stops, comparing the completion the re-solved rest of the
+  // schedule predicts either way. `dp`: the optimal stopping rule over the
+  // whole outlook (a backward recursion); `myopic`: go on while one more
+  // increment, then stopping, beats stopping now. Other legs keep Sched-1's
+  // allotments.
+  scheduling::Monitor monitor = scheduling::Monitor::none;
+  double monitoring_cost = 0;  // processor seconds per monitoring point
+};
 
-// Monitoring the search under way: its SearchOutlook (scheduling/search_outlook.hpp).
-// The outlook of a leg of `distance` cells; nothing when too few legs of its
-// kind were measured (the leg is then planned as pr1-cl would).
-using Outlook = std::function<std::optional<scheduling::SearchOutlook>(double distance)>;
+// The monitor's decision at `point` for a search with `outlook`: Sched-1's
+// for the other legs, the search under way's allotment (its work done: stop;
+// the next monitoring point's work, or on to completion from the last) and
+// the completion predicted. `policy.monitor` is dp or myopic.
+Decision monitored_decision(const scheduling::ClosedLoopModel& model, const DecisionPoint& point,
+                            const scheduling::SearchOutlook& outlook,
+                            const ClosedLoopPolicy& policy);
 
-// pr1-cl whose search under way is monitored: at each monitoring point the
-// search goes on to the next one or stops, comparing the completion the
-// re-solved rest of the schedule predicts either way (each monitoring point
-// costs `monitoring_cost` processor seconds). `dp`: the optimal stopping rule
-// over the whole outlook (a backward recursion); `myopic`: go on while one
-// more increment, then stopping, beats stopping now. Other legs keep
-// Sched-1's allotments. `monitor` is dp or myopic.
-Rescheduler monitored_rescheduler(const scheduling::PathProfile& profile, double speed,
-                                  IncompleteProfile incomplete, Outlook outlook,
-                                  scheduling::Monitor monitor, double monitoring_cost,
-                                  LegProfile leg_profile = nullptr);
+// The one rescheduler an Execution calls (its Rescheduler function type
+// wraps it): `own` prices the open legs, `given_order` (when set) the legs
+// that keep the given order while `own`'s are the improved tour's (a Pr-III
+// prefix of pr2-cl and pr3-cl). Where the model prices by expected use, each
+// leg not begun yet is given the allotment under which it is expected to use
+// what was set aside for it (the search under way too when Sched-1 decides
+// and it has not begun; a monitor decides it in work itself).
+class ClosedLoopRescheduler {
+ public:
+  ClosedLoopRescheduler(std::shared_ptr<const scheduling::ClosedLoopModel> own,
+                        ClosedLoopPolicy policy,
+                        std::shared_ptr<const scheduling::ClosedLoopModel> given_order = nullptr);
+  Decision operator()(const DecisionPoint& point) const;
+
+ private:
+  std::shared_ptr<const scheduling::ClosedLoopModel> own_, given_order_;
+  ClosedLoopPolicy policy_;
+};
+
+// Sched-1 re-solved at every decision point with `profile` alone.
+Rescheduler sched1_rescheduler(const scheduling::PathProfile& profile, double speed);
 
 }  // namespace courier

@@ -7,7 +7,9 @@
 
 #include <doctest/doctest.h>
 
+#include <memory>
 #include <optional>
+#include <utility>
 
 namespace courier {
 namespace {
@@ -56,8 +58,16 @@ sch::SearchOutlook cheap_last_interval() {
   return o;
 }
 
-Outlook fixed(sch::SearchOutlook o) {
-  return [o](double) { return std::optional<sch::SearchOutlook>(o); };
+// The model of kProfile alone, at 1 cell/s: no classes, no measured legs.
+std::shared_ptr<const sch::ClosedLoopModel> profile_model() {
+  return std::make_shared<const sch::ClosedLoopModel>(
+      sch::ClosedLoopModel::Inputs{.profile = kProfile, .speed = 1.0});
+}
+
+// A monitor's decision for a search with outlook `o` and `work` seconds done.
+Decision monitored(const sch::SearchOutlook& o, sch::Monitor m, double work, double cost = 0) {
+  return monitored_decision(*profile_model(), waiting_for(work), o,
+                            {.monitor = m, .monitoring_cost = cost});
 }
 
 }  // namespace
@@ -74,63 +84,54 @@ TEST_CASE("the robot's remaining travel is its planned cells at speed plus the r
 }
 
 TEST_CASE("the DP monitor plans through an increment that buys nothing; the myopic rule stops") {
-  const Rescheduler dp =
-      monitored_rescheduler(kProfile, 1.0, nullptr, fixed(two_step()), sch::Monitor::dp, 0);
-  const Rescheduler myopic =
-      monitored_rescheduler(kProfile, 1.0, nullptr, fixed(two_step()), sch::Monitor::myopic, 0);
+  const sch::Monitor dp = sch::Monitor::dp, myopic = sch::Monitor::myopic;
   // At work 0: stopping now ends at 100 + 60 = 160. Going on to 10 and
   // stopping there ends at 170 (myopic: stop); going on to the sure
   // completion ends at 100 + 12 + 20 = 132 (DP: go on, to the next point).
-  const Decision a = dp(waiting_for(0));
+  const Decision a = monitored(two_step(), dp, 0);
   REQUIRE(a.allotments.size() == 1);
   CHECK(a.allotments[0] == 10);
   CHECK(a.predicted_completion == doctest::Approx(132));
-  const Decision b = myopic(waiting_for(0));
+  const Decision b = monitored(two_step(), myopic, 0);
   CHECK(b.allotments[0] == 0);
   CHECK(b.predicted_completion == doctest::Approx(160));
   // At work 10 both see the sure completion one step ahead and go on.
-  CHECK(dp(waiting_for(10)).allotments[0] == 20);
-  CHECK(myopic(waiting_for(10)).allotments[0] == 20);
+  CHECK(monitored(two_step(), dp, 10).allotments[0] == 20);
+  CHECK(monitored(two_step(), myopic, 10).allotments[0] == 20);
   // At the last point going on to completion buys nothing here (45 s more
   // work for the same travel): stop where it stands.
-  CHECK(dp(waiting_for(20)).allotments[0] == 20);
-  CHECK(myopic(waiting_for(20)).allotments[0] == 20);
+  CHECK(monitored(two_step(), dp, 20).allotments[0] == 20);
+  CHECK(monitored(two_step(), myopic, 20).allotments[0] == 20);
 }
 
 TEST_CASE("the horizon is never absorbing: at the last point a search worth finishing goes on") {
   for (const sch::Monitor m : {sch::Monitor::dp, sch::Monitor::myopic}) {
-    const Rescheduler monitor =
-        monitored_rescheduler(kProfile, 1.0, nullptr, fixed(cheap_last_interval()), m, 0);
     // Stopping at 20 ends at 100 + 60 = 160; finishing ends at 100 + 5 + 20
     // = 125: the monitor allots on, to where every measured search was done.
-    const Decision d = monitor(waiting_for(20));
+    const Decision d = monitored(cheap_last_interval(), m, 20);
     CHECK(d.allotments[0] == 40);
     CHECK(d.predicted_completion == doctest::Approx(125));
     // A search past even that goes on by another stretch of the same length.
-    CHECK(monitor(waiting_for(41)).allotments[0] == doctest::Approx(61));
+    CHECK(monitored(cheap_last_interval(), m, 41).allotments[0] == doctest::Approx(61));
   }
   // From work 0 the DP values the chain with the last interval finished:
   // going on is worth 132 (done by 20 surely after 10 more), as before.
-  const Rescheduler dp = monitored_rescheduler(kProfile, 1.0, nullptr, fixed(cheap_last_interval()),
-                                               sch::Monitor::dp, 0);
-  CHECK(dp(waiting_for(0)).predicted_completion == doctest::Approx(132));
+  CHECK(monitored(cheap_last_interval(), sch::Monitor::dp, 0).predicted_completion ==
+        doctest::Approx(132));
 }
 
 TEST_CASE("a monitoring cost can make going on not worth it") {
   // Each monitoring point costs 30 s: the DP's two steps cost 60 s of waiting,
   // more than the 28 s they would save.
-  const Rescheduler dp =
-      monitored_rescheduler(kProfile, 1.0, nullptr, fixed(two_step()), sch::Monitor::dp, 30);
-  CHECK(dp(waiting_for(0)).allotments[0] == 0);
+  CHECK(monitored(two_step(), sch::Monitor::dp, 0, 30).allotments[0] == 0);
 }
 
 TEST_CASE("without an outlook the monitored rescheduler is the closed loop's") {
-  const Outlook none = [](double) { return std::optional<sch::SearchOutlook>(); };
-  const Rescheduler monitored =
-      monitored_rescheduler(kProfile, 1.0, nullptr, none, sch::Monitor::dp, 0);
+  // No measured legs: the model has no outlook to monitor by.
+  const ClosedLoopRescheduler monitor(profile_model(), {.monitor = sch::Monitor::dp});
   const Rescheduler closed = sched1_rescheduler(kProfile, 1.0);
   for (double work : {0.0, 3.0}) {
-    const Decision m = monitored(waiting_for(work)), c = closed(waiting_for(work));
+    const Decision m = monitor(waiting_for(work)), c = closed(waiting_for(work));
     CHECK(m.allotments == c.allotments);
     CHECK(m.predicted_completion == c.predicted_completion);
   }

@@ -306,97 +306,23 @@ Replanner replanner_for(const Scenario& s) {
 
 namespace {
 
-// A leg length in the spread's class k (its classes are by upper bound).
-double distance_in_class(const LegSpread& spread, std::size_t k) {
-  const std::vector<double>& bounds = spread.class_bounds;
-  return k < bounds.size() ? bounds[k] : bounds.empty() ? 1.0 : 2 * bounds.back();
-}
-
-// A rescheduler planning legs by their expected use, whose decisions give the
-// legs not begun yet the allotment under which they are expected to use what
-// Sched-1 set aside (allotment_for_use): each runs until its path is complete
-// or that allotment ends, as its profile assumed. The search under way keeps
-// its allotment unless `first` and it has not begun.
-Rescheduler in_allotments(Rescheduler solve, std::shared_ptr<const LegSpread> spread,
-                          double expansion_cost, bool first) {
-  // Each class's complete costs, sorted once: asked for every open leg at
-  // every decision.
-  auto sorted = std::make_shared<std::vector<std::vector<double>>>();
-  for (std::size_t k = 0; k < spread->legs.size(); ++k) {
-    sorted->push_back(
-        scheduling::complete_costs(*spread, expansion_cost, distance_in_class(*spread, k)));
-    std::sort(sorted->back().begin(), sorted->back().end());
+// The closed-loop model of scheduler `t` for legs whose profile is
+// `variant`, from the scenario's resolved values: the profile and classes of
+// that order, and `spread`, the measured legs every decision's statistics
+// come from.
+std::shared_ptr<const scheduling::ClosedLoopModel> closed_loop_model(
+    const Scenario& s, const scheduling::SchedulerTraits& t, scheduling::ProfileVariant variant,
+    const std::shared_ptr<const LegSpread>& spread) {
+  scheduling::ClosedLoopModel::Inputs in{.profile = scenario_profile(s, variant),
+                                         .spread = spread,
+                                         .expansion_cost = s.expansion_cost,
+                                         .speed = s.speed,
+                                         .expected_use = spread && plans_expected_use(&t)};
+  if (std::optional<ProfileClasses> classes = scenario_profile_classes(s, variant)) {
+    in.class_bounds = std::move(classes->bounds);
+    in.class_profiles = std::move(classes->profiles);
   }
-  return [solve = std::move(solve), spread, sorted, first](const DecisionPoint& point) {
-    Decision decision = solve(point);
-    for (std::size_t i = 0; i < decision.allotments.size(); ++i) {
-      if (i == 0 && !(first && point.work_done == 0)) continue;
-      const double d = point.open_distances[i];
-      decision.allotments[i] =
-          scheduling::allotment_for_use((*sorted)[spread->class_of(d)], d, decision.allotments[i]);
-    }
-    return decision;
-  };
-}
-
-// The calibration's measured legs of that order, shared by a rescheduler's
-// functions; null when none were measured.
-std::shared_ptr<const LegSpread> measured_legs(const Scenario& s,
-                                               scheduling::ProfileVariant variant) {
-  const LegSpread* measured = scenario_spread(s, variant);
-  if (measured == nullptr || measured->empty()) return nullptr;
-  return std::make_shared<const LegSpread>(*measured);
-}
-
-// The closed loop of scheduler `t` for legs whose profile is `variant`.
-Rescheduler closed_loop(const Scenario& s, const scheduling::SchedulerTraits& t,
-                        scheduling::ProfileVariant variant,
-                        const std::shared_ptr<const LegSpread>& spread) {
-  const scheduling::PathProfile profile = scenario_profile(s, variant);
-  const LegProfile leg_profile = leg_profile_for(s, variant);
-  IncompleteProfile incomplete;
-  if (spread)
-    incomplete = [spread, profile, leg_profile, cost = s.expansion_cost](double d, double work) {
-      if (auto p = scheduling::incomplete_profile(*spread, profile, cost, d, work)) return *p;
-      return (leg_profile ? leg_profile(d) : profile).after(work / d);
-    };
-  // The legs not begun yet: priced by the planning they will use.
-  const bool use = spread && plans_expected_use(&t);
-  LegProfile open_profile = leg_profile;
-  if (use) {
-    // One expected-use profile per pair of classes (the profile's of d, the
-    // spread's of d), made once: every decision asks for every open leg.
-    const std::optional<ProfileClasses> classes = scenario_profile_classes(s, variant);
-    auto table = std::make_shared<std::vector<std::vector<scheduling::PathProfile>>>();
-    const std::size_t own_classes = classes ? classes->profiles.size() : 1;
-    for (std::size_t c = 0; c < own_classes; ++c) {
-      table->emplace_back();
-      for (std::size_t k = 0; k < spread->legs.size(); ++k)
-        table->back().push_back(
-            scheduling::expected_use_profile(*spread, classes ? classes->profiles[c] : profile,
-                                             s.expansion_cost, distance_in_class(*spread, k)));
-    }
-    open_profile = [table, spread, classes](double d) {
-      return (*table)[classes ? classes->class_of(d) : 0][spread->class_of(d)];
-    };
-  }
-  if (t.monitor == scheduling::Monitor::none) {
-    Rescheduler solve = sched1_rescheduler(profile, s.speed, std::move(incomplete), open_profile);
-    if (!use) return solve;
-    return in_allotments(std::move(solve), spread, s.expansion_cost, /*first=*/true);
-  }
-  Outlook outlook = [spread, profile, cost = s.expansion_cost](double d) {
-    if (!spread) return std::optional<scheduling::SearchOutlook>();
-    scheduling::SearchOutlook o = scheduling::search_outlook(*spread, profile, cost, d);
-    if (o.work.empty()) return std::optional<scheduling::SearchOutlook>();
-    return std::optional<scheduling::SearchOutlook>(std::move(o));
-  };
-  Rescheduler monitored =
-      monitored_rescheduler(profile, s.speed, std::move(incomplete), std::move(outlook), t.monitor,
-                            s.monitoring_cost, open_profile);
-  if (!use) return monitored;
-  // The monitor decides the search under way in work itself.
-  return in_allotments(std::move(monitored), spread, s.expansion_cost, /*first=*/false);
+  return std::make_shared<const scheduling::ClosedLoopModel>(std::move(in));
 }
 
 }  // namespace
@@ -408,15 +334,16 @@ Rescheduler rescheduler_for(const Scenario& s) {
   // incomplete can expect is better sampled there (2-opt's short legs are
   // mostly complete early; with its legs pr2-cl and pr3-cl did worse).
   const auto given_order = scheduling::ProfileVariant::given_order;
-  const std::shared_ptr<const LegSpread> spread = measured_legs(s, given_order);
-  Rescheduler own = closed_loop(s, *t, t->profile, spread);
-  if (t->profile == given_order) return own;
+  const LegSpread* measured = scenario_spread(s, given_order);
+  std::shared_ptr<const LegSpread> spread;
+  if (measured != nullptr && !measured->empty())
+    spread = std::make_shared<const LegSpread>(*measured);
+  const ClosedLoopPolicy policy{.monitor = t->monitor, .monitoring_cost = s.monitoring_cost};
+  auto own = closed_loop_model(s, *t, t->profile, spread);
   // pr2-cl, pr3-cl: a Pr-III prefix (or a whole tour planned as given) keeps
   // the given order, and its legs their profile.
-  Rescheduler given = closed_loop(s, *t, given_order, spread);
-  return [own = std::move(own), given = std::move(given)](const DecisionPoint& point) {
-    return point.given_order ? given(point) : own(point);
-  };
+  auto given = t->profile == given_order ? nullptr : closed_loop_model(s, *t, given_order, spread);
+  return ClosedLoopRescheduler(std::move(own), policy, std::move(given));
 }
 
 Json schedule_json(const scheduling::Schedule& s,

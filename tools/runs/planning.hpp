@@ -85,8 +85,10 @@ scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& leg
 // improved tour's actual legs). The schedule itself becomes the execution's
 // plan through sim/deliberation_plan.hpp.
 Replanner replanner_for(const Scenario& s);
-// Closed-loop schedulers (pr1-cl, ...): Sched-1 re-solved at every decision
-// point with the scenario's profile; null for the others.
+// Closed-loop schedulers (pr1-cl, ...): the one ClosedLoopRescheduler
+// (sim/closed_loop.hpp) with the scenario's closed-loop models
+// (scheduling/closed_loop_model.hpp) and its scheduler's policy; null for
+// the others.
 Rescheduler rescheduler_for(const Scenario& s);
 
 // The schedule's object (docs/contracts.md), with its prediction interval

@@ -40,6 +40,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/decision_point.hpp"
 #include "sim/grid_environment.hpp"
 #include "sim/landmarks.hpp"
 #include "sim/motion_model.hpp"
@@ -89,39 +90,6 @@ struct DeliberationPlan {
 // improvement. Called only when tour_improvement > 0.
 using Replanner = std::function<DeliberationPlan(const std::vector<double>& leg_distances)>;
 
-// Closed-loop rescheduling (the -cl schedulers): at each decision point, an
-// arrival or the end of a path-planning slice, the execution says what it
-// knows and a Rescheduler decides the open legs' allotments again. How is not
-// the execution's business (sim/closed_loop.hpp re-solves Sched-1).
-struct DecisionPoint {
-  double now = 0;
-  // Travel the robot has before it stands at the first open leg's start: the
-  // rest of the leg it is on, then each planned leg it has not begun. Per
-  // leg: cells still to go along its planned path, and the Manhattan
-  // distance from where that path ends to the leg's goal (0 when complete).
-  struct Travel {
-    int planned_cells = 0;
-    int unplanned_distance = 0;
-  };
-  std::vector<Travel> ahead;
-  std::size_t first_open = 0;  // 0-based: the first leg whose planning is not over
-  double work_done = 0;        // seconds it has been planned (its slice is under way), else 0
-  std::vector<double> open_distances;  // Manhattan d of the open legs, in tour order
-  // The open legs keep the given order (a Pr-III prefix, or a Pr-III that
-  // plans the whole tour as given); else they are the improved tour's.
-  bool given_order = false;
-  // Pr-III before its tour improvement: the open legs are the prefix's, the
-  // plan's `window` seconds of improvement follow their planning, and the
-  // plan's `rest` seconds of tour follow the later of the robot's arrival at
-  // the prefix's end and the improvement's. Both 0 otherwise.
-  double window = 0;
-  double rest = 0;
-};
-struct Decision {
-  std::vector<double> allotments;  // per open leg: its total deliberation, work done included
-  double predicted_completion = 0;
-};
-using Rescheduler = std::function<Decision(const DecisionPoint&)>;
 
 struct ExecutionConfig {
   double speed = 1.0;            // v, cells per second on a planned path

@@ -8,16 +8,17 @@
 #pragma once
 
 #include <span>
-#include <string>
 
 #include "scheduling/path_profile.hpp"
 #include "scheduling/schedule.hpp"
 
 namespace courier::scheduling {
 
-// Throws std::invalid_argument for bad legs, a count of allotments other than
-// the count of legs, or an allotment that is not a finite number >= 0.
+// Throws SchedulingError (bad_argument) for bad legs, a count of allotments
+// other than the count of legs, or an allotment that is not a finite number
+// >= 0. The schedule's id is its row's once make_schedule returns it (none
+// until then).
 Schedule allotted_schedule(const PathProfile& profile, std::span<const double> legs,
-                           std::span<const double> deliberation, std::string scheduler = "");
+                           std::span<const double> deliberation);
 
 }  // namespace courier::scheduling

@@ -8,14 +8,14 @@ using detail::TimelineBuilder;
 
 Schedule schedule_none(const PathProfile& profile, std::span<const double> legs) {
   detail::validate_legs(legs);
-  TimelineBuilder builder(profile, "none");
+  TimelineBuilder builder(profile, SchedulerId::none);
   for (double d : legs) builder.add_leg(d, 0.0);
   return builder.finish();
 }
 
 Schedule schedule_plan_first(const PathProfile& profile, std::span<const double> legs) {
   detail::validate_legs(legs);
-  TimelineBuilder builder(profile, "plan-first");
+  TimelineBuilder builder(profile, SchedulerId::plan_first);
   // The robot may not move before every path is planned, so the legs' own
   // start times (after their own planning) are not enough: wait for all.
   double total = 0;
@@ -27,7 +27,7 @@ Schedule schedule_plan_first(const PathProfile& profile, std::span<const double>
 
 Schedule schedule_greedy(const PathProfile& profile, std::span<const double> legs) {
   detail::validate_legs(legs);
-  TimelineBuilder builder(profile, "greedy");
+  TimelineBuilder builder(profile, SchedulerId::greedy);
   for (double d : legs) {
     builder.processor_waits_for_robot();
     builder.add_complete_leg(d);

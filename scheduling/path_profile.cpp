@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "scheduling/scheduling_error.hpp"
+
 namespace courier::scheduling {
 namespace {
 
@@ -19,7 +21,7 @@ std::string num(double v) {
 // times a run, and formatting every number was a fifth of a trial's time.
 template <class Message>
 void require(bool ok, Message&& message) {
-  if (!ok) throw std::invalid_argument(message());
+  if (!ok) throw SchedulingError(SchedulingError::Code::bad_argument, message());
 }
 
 }  // namespace

@@ -159,7 +159,7 @@ Schedule pr3(const PathProfile& profile, const PathProfile& given_order,
   const std::size_t i = choice.prefix;
   if (i == k) {
     Schedule all = sched1(given_order, legs);
-    all.scheduler = "pr3";
+    all.scheduler = SchedulerId::pr3;
     all.prefix = k;
     return all;
   }
@@ -167,7 +167,7 @@ Schedule pr3(const PathProfile& profile, const PathProfile& given_order,
   const std::span<const double> prefix = legs.first(i);
   const std::vector<double> delta =
       i > 0 ? detail::sched1_deliberation(given_order, prefix, window) : std::vector<double>{};
-  detail::TimelineBuilder builder(given_order, "pr3", k);
+  detail::TimelineBuilder builder(given_order, SchedulerId::pr3, k);
   for (std::size_t l = 0; l < i; ++l) builder.add_leg(legs[l], delta[l]);
   builder.use_profile(profile);
   builder.add_tour_improvement(window);

@@ -7,14 +7,15 @@
 
 #include "scheduling/detail/timeline.hpp"
 #include "scheduling/sched1.hpp"
+#include "scheduling/scheduling_error.hpp"
 
 namespace courier::scheduling {
 namespace {
 
 void require_time(double value, const char* field) {
   if (!(std::isfinite(value) && value >= 0))
-    throw std::invalid_argument(std::string("run state: ") + field +
-                                " must be a finite number >= 0");
+    throw SchedulingError(SchedulingError::Code::bad_argument,
+                          std::string("run state: ") + field + " must be a finite number >= 0");
 }
 
 }  // namespace
@@ -26,18 +27,21 @@ Schedule sched1_from(const PathProfile& profile, const RunState& state) {
   require_time(state.window, "window");
   for (double d : state.open) require_time(d, "an open leg's distance");
   if (!state.open_profiles.empty() && state.open_profiles.size() != state.open.size())
-    throw std::invalid_argument("run state: one profile per open leg, or none");
+    throw SchedulingError(SchedulingError::Code::bad_argument,
+                          "run state: one profile per open leg, or none");
   auto profile_of = [&](std::size_t i) -> const PathProfile& {
     return state.open_profiles.empty() ? profile : state.open_profiles[i];
   };
   if (state.work_done > 0 &&
       (state.open.empty() ||
        state.work_done > profile_of(0).max_useful_deliberation(state.open[0]) * (1 + 1e-12)))
-    throw std::invalid_argument("run state: work done on a leg beyond its useful planning");
+    throw SchedulingError(SchedulingError::Code::bad_argument,
+                          "run state: work done on a leg beyond its useful planning");
   if (state.work_done > state.now)
-    throw std::invalid_argument("run state: more work done than time has passed");
+    throw SchedulingError(SchedulingError::Code::bad_argument,
+                          "run state: more work done than time has passed");
 
-  detail::TimelineBuilder builder(profile, "pr1", state.open.size());
+  detail::TimelineBuilder builder(profile, SchedulerId::pr1, state.open.size());
   builder.resume_at(state.now, state.now + state.robot_busy);
   if (state.open.empty()) return builder.finish();
 

@@ -10,13 +10,14 @@
 #include <vector>
 
 #include "scheduling/detail/timeline.hpp"
+#include "scheduling/scheduling_error.hpp"
 
 namespace courier::scheduling {
 namespace detail {
 
 Schedule build(const PathProfile& profile, std::span<const double> legs,
                const std::vector<double>& delta) {
-  TimelineBuilder builder(profile, "pr1", legs.size());
+  TimelineBuilder builder(profile, SchedulerId::pr1, legs.size());
   for (std::size_t i = 0; i < legs.size(); ++i) builder.add_leg(legs[i], delta[i]);
   return builder.finish();
 }
@@ -292,8 +293,9 @@ std::vector<double> sched1_deliberation(const PathProfile& profile, std::span<co
 std::vector<double> sched1_deliberation(std::span<const PathProfile> profiles,
                                         std::span<const double> legs, double window) {
   if (profiles.size() != legs.size())
-    throw std::invalid_argument("Sched-1: " + std::to_string(profiles.size()) + " profiles for " +
-                                std::to_string(legs.size()) + " legs");
+    throw SchedulingError(SchedulingError::Code::bad_argument,
+                          "Sched-1: " + std::to_string(profiles.size()) + " profiles for " +
+                              std::to_string(legs.size()) + " legs");
   return convex_deliberation([&](std::size_t i) -> const PathProfile& { return profiles[i]; }, legs,
                              window);
 }
@@ -319,7 +321,7 @@ Schedule sched1(const PathProfile& profile, std::span<const double> legs) {
 Schedule sched1(std::span<const PathProfile> profiles, std::span<const double> legs) {
   detail::validate_legs(legs);
   const std::vector<double> delta = detail::sched1_deliberation(profiles, legs);
-  detail::TimelineBuilder builder(profiles[0], "pr1", legs.size());
+  detail::TimelineBuilder builder(profiles[0], SchedulerId::pr1, legs.size());
   for (std::size_t i = 0; i < legs.size(); ++i) {
     builder.use_profile(profiles[i]);
     builder.add_leg(legs[i], delta[i]);

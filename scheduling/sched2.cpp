@@ -31,7 +31,7 @@ Schedule sched2(const PathProfile& profile, std::span<const double> legs, const 
   double d_s = 0;
   for (double d : legs) d_s += d;
   Schedule given = sched1(profile, legs);
-  given.scheduler = "pr2";
+  given.scheduler = SchedulerId::pr2;
   const std::vector<double> unit(k, 1.0);
   const Schedule per_unit = sched1(profile, unit);
   const double alpha = per_unit.predicted_completion / static_cast<double>(k);
@@ -40,7 +40,7 @@ Schedule sched2(const PathProfile& profile, std::span<const double> legs, const 
   if (!(t > 0) || given.predicted_completion <= t + alpha * improved_length) return given;
   // Pr-I of the expected improved tour: the unit-leg schedule scaled by L.
   const double leg_length = improved_length / static_cast<double>(k);
-  detail::TimelineBuilder builder(profile, "pr2");
+  detail::TimelineBuilder builder(profile, SchedulerId::pr2);
   builder.add_tour_improvement(t);
   for (const LegPlan& leg : per_unit.legs)
     builder.add_leg(leg_length, leg.deliberation * leg_length, true);

@@ -11,8 +11,9 @@
 #pragma once
 
 #include <cstddef>
-#include <string>
 #include <vector>
+
+#include "scheduling/scheduler_id.hpp"
 
 namespace courier::scheduling {
 
@@ -40,7 +41,9 @@ struct Slice {
 };
 
 struct Schedule {
-  std::string scheduler;
+  // The row of the scheduler table that made it (make_schedule stamps it);
+  // traits(scheduler).name is its name.
+  SchedulerId scheduler = SchedulerId::none;
   std::vector<LegPlan> legs;
   std::vector<Slice> processor;     // in time order, never overlapping
   double tour_improvement = 0;      // total seconds of tour improvement

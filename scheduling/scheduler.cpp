@@ -9,6 +9,7 @@
 #include "scheduling/pr3.hpp"
 #include "scheduling/sched1.hpp"
 #include "scheduling/sched2.hpp"
+#include "scheduling/scheduling_error.hpp"
 
 namespace courier::scheduling {
 
@@ -201,17 +202,22 @@ std::string scheduler_list() {
 SchedulerId register_scheduler(const SchedulerTraits& traits) {
   const std::string name(traits.name);
   if (!valid_name(name))
-    throw std::invalid_argument("scheduler name '" + name +
-                                "' must be letters, digits, '-', '_' or '.'");
+    throw SchedulingError(SchedulingError::Code::bad_argument,
+                          "scheduler name '" + name + "' must be letters, digits, '-', '_' or '.'");
   if (traits.help.find('\n') != std::string_view::npos)
-    throw std::invalid_argument("scheduler " + name + ": the help must be one line");
-  if (!traits.make) throw std::invalid_argument("scheduler " + name + " has no implementation");
+    throw SchedulingError(SchedulingError::Code::bad_argument,
+                          "scheduler " + name + ": the help must be one line");
+  if (!traits.make)
+    throw SchedulingError(SchedulingError::Code::bad_argument,
+                          "scheduler " + name + " has no implementation");
   Registry& r = registry();
   const std::unique_lock lock(r.mutex);
   bool taken = false;
   for (const SchedulerTraits& t : builtin()) taken = taken || t.name == name;
   for (const Registered& row : r.rows) taken = taken || row.name == name;
-  if (taken) throw std::invalid_argument("a scheduler named '" + name + "' exists already");
+  if (taken)
+    throw SchedulingError(SchedulingError::Code::bad_argument,
+                          "a scheduler named '" + name + "' exists already");
   Registered& row = r.rows.emplace_back(Registered{name, std::string(traits.help), traits});
   row.traits.name = row.name;
   row.traits.help = row.help;
@@ -230,18 +236,21 @@ Schedule make_schedule(std::string_view scheduler, const PathProfile& profile,
                        const PathProfile* given_order, std::span<const PathProfile> leg_profiles) {
   const SchedulerTraits* t = find_scheduler(scheduler);
   if (t == nullptr)
-    throw std::invalid_argument("unknown scheduler '" + std::string(scheduler) +
-                                "' (known: " + scheduler_list() + ")");
+    throw SchedulingError(
+        SchedulingError::Code::unknown_scheduler,
+        "unknown scheduler '" + std::string(scheduler) + "' (known: " + scheduler_list() + ")");
   if (t->needs_tour_profile && !tour)
-    throw std::invalid_argument("scheduler " + std::string(scheduler) +
-                                " needs a tour profile (tour_profile)");
+    throw SchedulingError(
+        SchedulingError::Code::needs_tour_profile,
+        "scheduler " + std::string(scheduler) + " needs a tour profile (tour_profile)");
   if (!leg_profiles.empty() && leg_profiles.size() != legs.size())
-    throw std::invalid_argument("make_schedule: one profile per leg, or none");
+    throw SchedulingError(SchedulingError::Code::bad_argument,
+                          "make_schedule: one profile per leg, or none");
   Schedule schedule = !leg_profiles.empty() && t->make_per_leg ? t->make_per_leg(leg_profiles, legs)
                       : given_order != nullptr && t->make_with_given_order
                           ? t->make_with_given_order(profile, *given_order, legs, tour)
                           : t->make(profile, legs, tour);
-  schedule.scheduler = std::string(t->name);  // the row's name, whatever the implementation says
+  schedule.scheduler = t->id;  // the row's, whatever the implementation says
   return schedule;
 }
 

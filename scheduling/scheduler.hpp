@@ -22,24 +22,10 @@
 
 #include "scheduling/path_profile.hpp"
 #include "scheduling/schedule.hpp"
+#include "scheduling/scheduler_id.hpp"
 #include "scheduling/tour_profile.hpp"
 
 namespace courier::scheduling {
-
-// The built-in rows; a registered scheduler gets a fresh id past them.
-enum class SchedulerId : int {
-  none,
-  plan_first,
-  greedy,
-  pr1,
-  pr2,
-  pr3,
-  pr1_cl,
-  pr2_cl,
-  pr3_cl,
-  pr1_dp,
-  pr1_voc
-};
 
 // How a closed-loop scheduler decides whether the search under way goes on
 // (sim/closed_loop.hpp): by the re-solved schedule's allotment, or at each

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "scheduling/scheduling_error.hpp"
+
 namespace courier::scheduling {
 namespace {
 
@@ -16,16 +18,18 @@ std::string num(double v) {
 
 void check_common(double optimal_length, double exchange_time) {
   if (!(std::isfinite(optimal_length) && optimal_length >= 0))
-    throw std::invalid_argument("optimal_length: must be a finite number >= 0, got " +
-                                num(optimal_length));
+    throw SchedulingError(
+        SchedulingError::Code::bad_argument,
+        "optimal_length: must be a finite number >= 0, got " + num(optimal_length));
   if (!(std::isfinite(exchange_time) && exchange_time > 0))
-    throw std::invalid_argument("exchange_time: must be a finite number > 0, got " +
-                                num(exchange_time));
+    throw SchedulingError(SchedulingError::Code::bad_argument,
+                          "exchange_time: must be a finite number > 0, got " + num(exchange_time));
 }
 
 void check_lambda(double lambda, const std::string& field) {
   if (!(std::isfinite(lambda) && lambda > 0))
-    throw std::invalid_argument(field + ": must be a finite number > 0, got " + num(lambda));
+    throw SchedulingError(SchedulingError::Code::bad_argument,
+                          field + ": must be a finite number > 0, got " + num(lambda));
 }
 
 }  // namespace
@@ -42,28 +46,34 @@ TourProfile::TourProfile(double optimal_length, std::vector<LambdaPoint> lambda_
       table_(std::move(lambda_table)),
       exchange_time_(exchange_time) {
   check_common(optimal_length, exchange_time);
-  if (table_.empty()) throw std::invalid_argument("lambda: the table is empty");
+  if (table_.empty())
+    throw SchedulingError(SchedulingError::Code::bad_argument, "lambda: the table is empty");
   for (std::size_t i = 0; i < table_.size(); ++i) {
     const std::string at = "lambda[" + std::to_string(i) + "]";
     check_lambda(table_[i].lambda, at + ".lambda");
     if (i > 0 && table_[i].n <= table_[i - 1].n)
-      throw std::invalid_argument(at + ".n: must be greater than the previous n (" +
-                                  std::to_string(table_[i - 1].n) + "), got " +
-                                  std::to_string(table_[i].n));
+      throw SchedulingError(SchedulingError::Code::bad_argument,
+                            at + ".n: must be greater than the previous n (" +
+                                std::to_string(table_[i - 1].n) + "), got " +
+                                std::to_string(table_[i].n));
   }
 }
 
 TourProfile TourProfile::with_optimal_lengths(std::vector<OptimalLengthPoint> table) const {
-  if (table.empty()) throw std::invalid_argument("optimal_length: the table is empty");
+  if (table.empty())
+    throw SchedulingError(SchedulingError::Code::bad_argument,
+                          "optimal_length: the table is empty");
   for (std::size_t i = 0; i < table.size(); ++i) {
     const std::string at = "optimal_length[" + std::to_string(i) + "]";
     if (!(std::isfinite(table[i].length) && table[i].length >= 0))
-      throw std::invalid_argument(at + ".length: must be a finite number >= 0, got " +
-                                  num(table[i].length));
+      throw SchedulingError(
+          SchedulingError::Code::bad_argument,
+          at + ".length: must be a finite number >= 0, got " + num(table[i].length));
     if (i > 0 && table[i].n <= table[i - 1].n)
-      throw std::invalid_argument(at + ".n: must be greater than the previous n (" +
-                                  std::to_string(table[i - 1].n) + "), got " +
-                                  std::to_string(table[i].n));
+      throw SchedulingError(SchedulingError::Code::bad_argument,
+                            at + ".n: must be greater than the previous n (" +
+                                std::to_string(table[i - 1].n) + "), got " +
+                                std::to_string(table[i].n));
   }
   TourProfile copy = *this;
   copy.optimal_table_ = std::move(table);
@@ -83,9 +93,9 @@ double TourProfile::optimal_length_for(std::size_t n, std::size_t whole) const {
     return optimal_length_ * std::sqrt(static_cast<double>(n) / static_cast<double>(whole));
   const auto& t = optimal_table_;
   if (n < t.front().n || n > t.back().n)
-    throw std::invalid_argument("no optimal_length for n = " + std::to_string(n) +
-                                ": calibrated for " + std::to_string(t.front().n) + ".." +
-                                std::to_string(t.back().n));
+    throw SchedulingError(SchedulingError::Code::uncalibrated,
+                          "no optimal_length for n = " + std::to_string(n) + ": calibrated for " +
+                              std::to_string(t.front().n) + ".." + std::to_string(t.back().n));
   std::size_t i = 0;
   while (t[i].n < n) ++i;
   if (t[i].n == n) return t[i].length;
@@ -96,9 +106,10 @@ double TourProfile::optimal_length_for(std::size_t n, std::size_t whole) const {
 double TourProfile::lambda_for(std::size_t n) const {
   if (table_.empty()) return lambda_;
   if (n < table_.front().n || n > table_.back().n)
-    throw std::invalid_argument("no lambda for n = " + std::to_string(n) + ": calibrated for " +
-                                std::to_string(table_.front().n) + ".." +
-                                std::to_string(table_.back().n));
+    throw SchedulingError(SchedulingError::Code::uncalibrated,
+                          "no lambda for n = " + std::to_string(n) + ": calibrated for " +
+                              std::to_string(table_.front().n) + ".." +
+                              std::to_string(table_.back().n));
   std::size_t i = 0;
   while (table_[i].n < n) ++i;
   if (table_[i].n == n) return table_[i].lambda;

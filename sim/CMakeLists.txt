@@ -30,6 +30,9 @@ courier_warnings(courier_world)
 # Schedule to it (sim/ may use scheduling/, never the reverse).
 add_library(courier_execution
   execution.cpp
+  robot_motion.cpp
+  leg_record.cpp
+  trace_event.cpp
   deliberation_plan.cpp
   closed_loop.cpp)
 add_library(courier::execution ALIAS courier_execution)

@@ -9,9 +9,7 @@
 namespace courier {
 
 DeliberationPlan deliberation_plan(const scheduling::Schedule& schedule) {
-  const scheduling::SchedulerTraits* traits = scheduling::find_scheduler(schedule.scheduler);
-  if (traits == nullptr)
-    throw std::logic_error("deliberation_plan: no scheduler named '" + schedule.scheduler + "'");
+  const scheduling::SchedulerTraits* traits = &scheduling::traits(schedule.scheduler);
   DeliberationPlan plan;
   plan.scheduler = schedule.scheduler;
   plan.tour_improvement = schedule.tour_improvement;

@@ -14,7 +14,6 @@
 
 namespace courier {
 
-// Precondition: schedule.scheduler names a row of the scheduler table.
 DeliberationPlan deliberation_plan(const scheduling::Schedule& schedule);
 
 // The profile of a leg of `distance` cells, where profiles are conditioned

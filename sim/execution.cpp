@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #include "planners/tour.hpp"
@@ -33,18 +34,6 @@ std::string cell_text(Cell c) {
 
 }  // namespace
 
-const char* to_string(EventKind kind) {
-  switch (kind) {
-    case EventKind::slice_end:
-      return "slice_end";
-    case EventKind::depart:
-      return "depart";
-    case EventKind::move:
-      return "move";
-  }
-  return "?";
-}
-
 Execution::Execution(const World& world, DeliberationPlan plan, ExecutionConfig config,
                      Replanner replanner, Rescheduler rescheduler)
     : world_(&world),
@@ -54,7 +43,7 @@ Execution::Execution(const World& world, DeliberationPlan plan, ExecutionConfig 
       rescheduler_(std::move(rescheduler)),
       env_(world.grid),
       order_(world.deliveries),
-      robot_(world.start) {
+      robot_(world.grid, world.start, config.speed, config.motion, config.navigator) {
   if (!(config_.speed > 0) || !(config_.expansion_cost > 0) || !(config_.exchange_cost > 0))
     throw std::invalid_argument("speed and planning costs must be positive");
   if (plan_.legs.size() != order_.size() || plan_.prefix > order_.size())
@@ -71,6 +60,22 @@ Execution::Execution(const World& world, DeliberationPlan plan, ExecutionConfig 
   set_legs(0, plan_.legs, 0);
   start_slice(0);
   try_depart();
+}
+
+// The kernel loop: one event, and the clock checked.
+bool Execution::step() {
+  const double before = sim_.now();
+  if (!sim_.step()) return false;
+  if (sim_.now() < before) violation("time went backwards");
+  return true;
+}
+
+void Execution::run() {
+  while (step()) {
+  }
+  if (!done())
+    violation("the run ended with " + std::to_string(order_.size() - delivered_) +
+              " deliveries left");
 }
 
 void Execution::set_legs(std::size_t first, const std::vector<LegAllotment>& allotments,
@@ -93,13 +98,11 @@ void Execution::set_legs(std::size_t first, const std::vector<LegAllotment>& all
 }
 
 void Execution::start_tour_improvement() {
-  processor_busy_ = true;
-  improving_ = true;
-  improvement_start_ = sim_.now();
+  processor_ = ProcessorImproving{.start = sim_.now(), .end = {}};
   std::uint64_t budget = units(plan_.tour_improvement, config_.exchange_cost);
   // Closed loop after a prefix: improve until the robot really stands at
   // l_prefix, plus the wait the plan chose there (to convergence, or cut on
-  // its arrival: move()).
+  // its arrival: end_improvement_on_arrival).
   if (rescheduler_ && plan_.prefix > 0)
     budget = units(legs_[plan_.prefix - 1].finished ? planned_wait() : kUntilComplete,
                    config_.exchange_cost);
@@ -114,6 +117,7 @@ double Execution::planned_wait() const {
 // from l_prefix through the deliveries after it, on Manhattan d_ij (the robot
 // need not return, and plans on distances it knows); its end is scheduled.
 void Execution::improve(std::uint64_t budget) {
+  ProcessorImproving& improving = std::get<ProcessorImproving>(processor_);
   const std::size_t first = plan_.prefix;
   const int n = static_cast<int>(order_.size() - first) + 1;
   const Cell origin = first == 0 ? world_->start : order_[first - 1];
@@ -127,16 +131,29 @@ void Execution::improve(std::uint64_t budget) {
   tour_exchanges_ = improver.work_done();
   std::vector<Cell> improved(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(first));
   for (int k = 1; k < n; ++k) improved.push_back(city(improver.best()[k]));
-  const double end =
-      improvement_start_ + static_cast<double>(tour_exchanges_) * config_.exchange_cost;
-  improvement_event_ =
+  const double end = improving.start + static_cast<double>(tour_exchanges_) * config_.exchange_cost;
+  improving.end =
       sim_.schedule_at(std::max(end, sim_.now()), static_cast<int>(EventKind::slice_end),
                        [this, improved](Simulation&) { finish_tour_improvement(improved); });
 }
 
+// Closed loop after a prefix: once the robot stands at l_prefix, tour
+// improvement ends after the wait the plan chose there (now, if none).
+void Execution::end_improvement_on_arrival() {
+  const auto* improving = std::get_if<ProcessorImproving>(&processor_);
+  if (improving == nullptr || !rescheduler_ || plan_.prefix == 0 ||
+      static_cast<std::size_t>(leg_) != plan_.prefix)
+    return;
+  const std::uint64_t budget =
+      units(sim_.now() + planned_wait() - improving->start, config_.exchange_cost);
+  if (budget >= tour_exchanges_) return;
+  sim_.cancel(improving->end);
+  improve(budget);
+}
+
 void Execution::finish_tour_improvement(std::vector<Cell> improved) {
-  processor_busy_ = false;
-  improving_ = false;
+  const double start = std::get<ProcessorImproving>(processor_).start;
+  processor_ = ProcessorIdle{};
   improvement_pending_ = false;
   order_ = std::move(improved);
   const std::size_t first = plan_.prefix;
@@ -156,24 +173,23 @@ void Execution::finish_tour_improvement(std::vector<Cell> improved) {
     std::copy(rest.begin(), rest.end(), plan_.legs.begin() + static_cast<std::ptrdiff_t>(first));
   }
   set_legs(first, rest, sim_.now());
-  TraceEntry typed;
-  if (const std::optional<double> predicted = reschedule())
-    typed.decision = true, typed.predicted_completion = *predicted;
-  typed.tour_improvement = true;
-  typed.exchanges = tour_exchanges_;
-  typed.slice_start = improvement_start_;
-  typed.used = sim_.now() - improvement_start_;
-  typed.leg = 0;  // tour improvement belongs to no leg
-  emit(EventKind::slice_end,
-       "tour improvement: " + std::to_string(tour_exchanges_) + " exchanges in " +
-           fmt_seconds(typed.used),
-       typed);
+  const std::optional<double> predicted = reschedule();
+  if (tracing()) {
+    const TourSliceEnd tour{.start = start,
+                            .used = sim_.now() - start,
+                            .exchanges = tour_exchanges_,
+                            .predicted_completion = predicted};
+    emit(0,  // tour improvement belongs to no leg
+         "tour improvement: " + std::to_string(tour_exchanges_) + " exchanges in " +
+             fmt_seconds(tour.used),
+         tour);
+  }
   start_slice(static_cast<int>(first));
   try_depart();
 }
 
 void Execution::start_slice(int i) {
-  if (i >= static_cast<int>(order_.size()) || processor_busy_ || i != next_slice_) return;
+  if (i >= static_cast<int>(order_.size()) || !processor_idle() || i != next_slice_) return;
   if (improvement_pending_ && static_cast<std::size_t>(i) == plan_.prefix) {
     start_tour_improvement();
     return;
@@ -187,100 +203,92 @@ void Execution::start_slice(int i) {
   // after D_{i-1}, as for after-arrival legs, must not cut it); with
   // carry-over also what earlier slices left, up to D_i (infinite after an
   // until-complete leg).
-  leg.realised_allotment = config_.carry_over && !rescheduler_
-                               ? std::max(allot.deliberation, deadline_[i] - start)
-                               : allot.deliberation;
+  leg.allotted = config_.carry_over && !rescheduler_
+                     ? std::max(allot.deliberation, deadline_[i] - start)
+                     : allot.deliberation;
   // The search runs its whole allotment now (the slice's end is then known);
   // a closed-loop decision mid-slice resizes it (resize_slice).
-  search_ = config_.planner(env_, leg.from, leg.to);
-  search_->step(units(leg.realised_allotment, config_.expansion_cost));
-  if (search_->outcome() == Outcome::exhausted || search_->outcome() == Outcome::invalid)
+  std::unique_ptr<PathSearch> search = config_.planner(env_, leg.from, leg.to);
+  search->step(units(leg.allotted, config_.expansion_cost));
+  if (search->outcome() == Outcome::exhausted || search->outcome() == Outcome::invalid)
     violation("leg " + std::to_string(i + 1) + ": A* found no path, though the world promises one");
-  leg.expansions = search_->work_done();
-  leg.path_complete = search_->outcome() == Outcome::complete;
+  leg.expansions = search->work_done();
+  leg.path_complete = search->outcome() == Outcome::complete;
   leg.deliberation_start = start;
   leg.deliberation_end = start + static_cast<double>(leg.expansions) * config_.expansion_cost;
-  processor_busy_ = true;
-  slicing_ = i;
-  slice_event_ = schedule_slice_end(i);
+  processor_ =
+      ProcessorSlicing{.leg = i, .search = std::move(search), .end = {}, .stopping = false};
+  slicing()->end = schedule_slice_end(i);
 }
 
 EventId Execution::schedule_slice_end(int i) {
   return sim_.schedule_at(legs_[i].deliberation_end, static_cast<int>(EventKind::slice_end),
-                          [this, i](Simulation&) {
-                            // Closed loop: a search its allotment stopped short
-                            // of a complete path is a decision point; the
-                            // decision may keep planning this leg.
-                            if (!search_->done() && !stopping_) {
-                              const std::uint64_t before = search_->work_done();
-                              reschedule(config_.monitoring_cost);
-                              if (sim_.pending(slice_event_)) {
-                                // Planning on, or stopping once the monitoring is paid.
-                                stopping_ = search_->work_done() == before;
-                                return;
-                              }
-                            }
-                            stopping_ = false;
-                            planned_[i] = search_->best_path();
-                            search_.reset();
-                            slicing_ = -1;
-                            end_slice(i);
-                          });
+                          [this, i](Simulation&) { on_slice_end(i); });
+}
+
+// Closed loop: a search its allotment stopped short of a complete path is a
+// decision point; the decision may keep planning this leg.
+void Execution::on_slice_end(int i) {
+  if (!slicing()->search->done() && !slicing()->stopping) {
+    const std::uint64_t before = slicing()->search->work_done();
+    reschedule(config_.monitoring_cost);
+    if (sim_.pending(slicing()->end)) {
+      // Planning on, or stopping once the monitoring is paid.
+      slicing()->stopping = slicing()->search->work_done() == before;
+      return;
+    }
+  }
+  planned_[i] = slicing()->search->best_path();
+  processor_ = ProcessorIdle{};
+  end_slice(i);
 }
 
 void Execution::resize_slice(double allotment, double overhead) {
-  LegRecord& leg = legs_[slicing_];
+  ProcessorSlicing& slice = *slicing();
+  LegRecord& leg = legs_[slice.leg];
   const double searched = sim_.now() - leg.deliberation_start - leg.monitoring;
   leg.monitoring += overhead;
   // Never fewer expansions than have begun by now: the one under way finishes.
   const double begun = std::ceil(searched / config_.expansion_cost - 1e-9);
   const std::uint64_t target =
       std::max(units(allotment, config_.expansion_cost), static_cast<std::uint64_t>(begun));
-  const std::uint64_t done = search_->work_done();
+  const std::uint64_t done = slice.search->work_done();
   // The processor gave it the expansion under way as well.
-  leg.realised_allotment =
-      std::max(allotment, static_cast<double>(target) * config_.expansion_cost);
-  if (overhead == 0 && (target == done || (target > done && search_->done()))) {
-    leg.realised_allotment =
-        std::max(allotment, static_cast<double>(done) * config_.expansion_cost);
+  leg.allotted = std::max(allotment, static_cast<double>(target) * config_.expansion_cost);
+  if (overhead == 0 && (target == done || (target > done && slice.search->done()))) {
+    leg.allotted = std::max(allotment, static_cast<double>(done) * config_.expansion_cost);
     return;  // ends as it would have
   }
-  if (target > done && !search_->done()) {
-    search_->step(target - done);
+  if (target > done && !slice.search->done()) {
+    slice.search->step(target - done);
   } else if (target < done) {  // the search ran further than it now may: redo it to `target`
-    search_ = config_.planner(env_, leg.from, leg.to);
-    search_->step(target);
+    slice.search = config_.planner(env_, leg.from, leg.to);
+    slice.search->step(target);
   }
-  leg.expansions = search_->work_done();
-  leg.path_complete = search_->outcome() == Outcome::complete;
+  leg.expansions = slice.search->work_done();
+  leg.path_complete = slice.search->outcome() == Outcome::complete;
   // (Not before now: `begun` may round a hair below it.)
   leg.deliberation_end =
       std::max(sim_.now(), leg.deliberation_start + leg.monitoring +
                                static_cast<double>(leg.expansions) * config_.expansion_cost);
-  sim_.cancel(slice_event_);
-  slice_event_ = schedule_slice_end(slicing_);
+  sim_.cancel(slice.end);
+  slice.end = schedule_slice_end(slice.leg);
 }
 
+// The decision point, built here alone: the clock, the travel ahead of the
+// robot, the open legs and, before a Pr-III improvement, the plan's window.
 DecisionPoint Execution::decision_point() const {
   DecisionPoint point;
   point.now = sim_.now();
   const auto k = static_cast<int>(order_.size());
   const int first_open = this->first_open();
   point.first_open = static_cast<std::size_t>(first_open);
-  if (slicing_ >= 0)
-    point.work_done = sim_.now() - legs_[slicing_].deliberation_start - legs_[slicing_].monitoring;
+  if (const ProcessorSlicing* slice = slicing())
+    point.work_done =
+        sim_.now() - legs_[slice->leg].deliberation_start - legs_[slice->leg].monitoring;
   // The leg the robot is on, from where it stands; then the planned legs after it.
-  if (leg_ >= 1 && legs_[leg_ - 1].started && !legs_[leg_ - 1].finished) {
-    const LegRecord& on = legs_[leg_ - 1];
-    DecisionPoint::Travel rest;
-    if (path_index_ + 1 < path_.size()) {
-      rest.planned_cells = static_cast<int>(path_.size() - 1 - path_index_);
-      rest.unplanned_distance = manhattan(path_.back(), on.to);
-    } else {
-      rest.unplanned_distance = manhattan(robot_, on.to);
-    }
-    point.ahead.push_back(rest);
-  }
+  if (leg_ >= 1 && legs_[leg_ - 1].started && !legs_[leg_ - 1].finished)
+    point.ahead.push_back(robot_.travel_left());
   for (int i = leg_; i < first_open && i < k; ++i) {
     const std::vector<Cell>& path = planned_[i];
     DecisionPoint::Travel travel;
@@ -323,37 +331,34 @@ std::optional<double> Execution::reschedule(double overhead) {
     plan_.legs[i].deliberation = decision.allotments[n];
     legs_[i].scheduled_allotment = decision.allotments[n];
   }
-  if (slicing_ >= 0 && !decision.allotments.empty())
+  if (slicing() != nullptr && !decision.allotments.empty())
     resize_slice(decision.allotments.front(), overhead);
   ++decisions_;
   return decision.predicted_completion;
 }
 
 void Execution::end_slice(int i) {
-  processor_busy_ = false;
   deliberated_[i] = true;
   next_slice_ = i + 1;
-  const LegRecord& leg = legs_[i];
-  // Both allotments: what the schedule gave and what the processor could give.
-  TraceEntry typed;
-  if (const std::optional<double> predicted = reschedule())
-    typed.decision = true, typed.predicted_completion = *predicted;
-  typed.leg = i + 1;
-  typed.planned_leg = i + 1;
-  typed.scheduled_allotment = leg.scheduled_allotment;
-  typed.realised_allotment = leg.realised_allotment;
-  typed.slice_start = leg.deliberation_start;
-  typed.used = leg.deliberation_end - leg.deliberation_start;
-  typed.expansions = leg.expansions;
-  typed.path_complete = leg.path_complete;
-  emit(EventKind::slice_end,
-       "leg " + std::to_string(i + 1) + " planned: " + std::to_string(typed.expansions) +
-           " expansions in " + fmt_seconds(typed.used) + " of " +
-           (std::isinf(typed.scheduled_allotment)
-                ? std::string("a plan until complete")
-                : fmt_seconds(typed.scheduled_allotment) + " scheduled") +
-           (typed.path_complete ? ", complete" : ", partial"),
-       typed);
+  const std::optional<double> predicted = reschedule();
+  if (tracing()) {
+    // Both allotments: what the schedule gave and what the processor could give.
+    const LegRecord& leg = legs_[i];
+    const PathSliceEnd slice{.start = leg.deliberation_start,
+                             .used = leg.realised_deliberation(),
+                             .scheduled = leg.scheduled_allotment,
+                             .allotted = leg.allotted,
+                             .expansions = leg.expansions,
+                             .path_complete = leg.path_complete,
+                             .predicted_completion = predicted};
+    emit(i + 1,
+         "leg " + std::to_string(i + 1) + " planned: " + std::to_string(slice.expansions) +
+             " expansions in " + fmt_seconds(slice.used) + " of " +
+             (std::isinf(slice.scheduled) ? std::string("a plan until complete")
+                                          : fmt_seconds(slice.scheduled) + " scheduled") +
+             (slice.path_complete ? ", complete" : ", partial"),
+         slice);
+  }
   start_slice(next_slice_);
   try_depart();
 }
@@ -373,90 +378,80 @@ void Execution::depart() {
   leg.started = true;
   if (leg.deliberation_end > leg.begin)
     violation("leg " + std::to_string(leg_) + " started before its deliberation ended");
-  path_ = planned_[leg_ - 1];
-  path_index_ = 0;
-  if (path_.empty() || path_.front() != robot_) path_.assign(1, robot_);
-  navigator_.reset();
-  TraceEntry typed;
-  typed.leg = leg_;
-  typed.path_cells = static_cast<int>(path_.size() - 1);
-  emit(EventKind::depart,
-       "leg " + std::to_string(leg_) + " to " + cell_text(leg.to) + ", " +
-           std::to_string(path_.size() - 1) + " planned cells",
-       typed);
+  robot_.begin_leg(planned_[leg_ - 1], leg.to);
+  if (tracing()) {
+    const int cells = static_cast<int>(robot_.path().size() - 1);
+    emit(leg_,
+         "leg " + std::to_string(leg_) + " to " + cell_text(leg.to) + ", " + std::to_string(cells) +
+             " planned cells",
+         Departure{.path_cells = cells,
+                   .to = leg.to,
+                   .distance = leg.distance,
+                   .predicted_begin = leg.predicted_begin,
+                   .predicted_end = leg.predicted_end,
+                   .path = robot_.path()});
+  }
   move();
 }
 
 // Moves the robot into its next cell (scheduled one cell's time ahead), or
 // finishes the leg when it stands on the goal.
 void Execution::move() {
-  LegRecord& leg = legs_[leg_ - 1];
-  if (robot_ == leg.to) {  // a leg of length 0
+  if (robot_.position() == legs_[leg_ - 1].to) {  // a leg of length 0
     arrive();
     start_slice(next_slice_);
     try_depart();
     return;
   }
-  Cell next;
-  double dt = 0;
-  bool planned = false;
-  if (path_index_ + 1 < path_.size()) {
-    next = path_[++path_index_];
-    dt = 1.0 / config_.speed;
-    planned = true;
-  } else {
-    if (!navigator_) navigator_.emplace(world_->grid, robot_, leg.to, config_.navigator);
-    const std::optional<Cell> step = navigator_->next();
-    if (!step) {
-      violation("leg " + std::to_string(leg_) + ": the fallback navigator is stuck at " +
-                cell_text(robot_));
-      moving_ = false;
-      return;
-    }
-    next = *step;
-    dt = config_.motion.unplanned_time(1, navigator_->wall_following() ? 1 : 0, config_.speed);
+  const std::optional<RobotMotion::Step> step = robot_.next_step();
+  if (!step) {
+    violation("leg " + std::to_string(leg_) + ": the fallback navigator is stuck at " +
+              cell_text(robot_.position()));
+    moving_ = false;
+    return;
   }
-  sim_.schedule_in(dt, static_cast<int>(EventKind::move), [this, next, planned](Simulation&) {
-    if (manhattan(robot_, next) != 1)
-      violation("the robot jumped from " + cell_text(robot_) + " to " + cell_text(next));
-    if (world_->grid.blocked(next))
-      violation("the robot entered the blocked cell " + cell_text(next));
-    robot_ = next;
-    LegRecord& current = legs_[leg_ - 1];
-    (planned ? current.planned_cells : current.fallback_cells) += 1;
-    TraceEntry typed;
-    typed.leg = leg_;
-    typed.along_plan = planned;
-    typed.arrival = robot_ == current.to;
-    if (typed.arrival) {
-      arrive();
-      end_improvement_on_arrival();
-      if (const std::optional<double> predicted = reschedule()) {
-        typed.decision = true, typed.predicted_completion = *predicted;
-        current.completion_predicted_at_end = *predicted;
-      }
-    }
-    emit(EventKind::move, planned ? "planned" : "fallback", typed);
-    if (!typed.arrival) {
-      move();
-      return;
-    }
-    start_slice(next_slice_);
-    try_depart();
-  });
+  sim_.schedule_in(step->seconds, static_cast<int>(EventKind::move),
+                   [this, to = step->to, along = step->along_plan](Simulation&) {
+                     on_move({.to = to, .seconds = 0, .along_plan = along});
+                   });
 }
 
-// Closed loop after a prefix: once the robot stands at l_prefix, tour
-// improvement ends after the wait the plan chose there (now, if none).
-void Execution::end_improvement_on_arrival() {
-  if (!improving_ || !rescheduler_ || plan_.prefix == 0 ||
-      static_cast<std::size_t>(leg_) != plan_.prefix)
+// The robot enters `step.to`: one cell of its leg, perhaps the last.
+void Execution::on_move(RobotMotion::Step step) {
+  if (manhattan(robot_.position(), step.to) != 1)
+    violation("the robot jumped from " + cell_text(robot_.position()) + " to " +
+              cell_text(step.to));
+  if (world_->grid.blocked(step.to))
+    violation("the robot entered the blocked cell " + cell_text(step.to));
+  robot_.move_to(step.to);
+  LegRecord& current = legs_[leg_ - 1];
+  (step.along_plan ? current.planned_cells : current.fallback_cells) += 1;
+  const bool arrival = robot_.position() == current.to;
+  std::optional<double> predicted;
+  if (arrival) {
+    arrive();
+    end_improvement_on_arrival();
+    predicted = reschedule();
+    if (predicted) current.completion_predicted_at_end = *predicted;
+  }
+  if (tracing()) {
+    Move traced{.along_plan = step.along_plan, .predicted_completion = predicted, .arrival = {}};
+    if (arrival)
+      traced.arrival = Arrival{.detail = "leg " + std::to_string(leg_) + " delivered: " +
+                                       std::to_string(current.planned_cells) + " planned and " +
+                                       std::to_string(current.fallback_cells) + " fallback cells",
+                             .begin = current.begin,
+                             .planned_cells = current.planned_cells,
+                             .fallback_cells = current.fallback_cells,
+                             .predicted_end = current.predicted_end};
+    emit(leg_, step.along_plan ? "planned" : "fallback", std::move(traced));
+  }
+  if (!arrival) {
+    move();
     return;
-  const std::uint64_t budget =
-      units(sim_.now() + planned_wait() - improvement_start_, config_.exchange_cost);
-  if (budget >= tour_exchanges_) return;
-  sim_.cancel(improvement_event_);
-  improve(budget);
+  }
+  start_slice(next_slice_);
+  try_depart();
 }
 
 // The robot stands on its leg's delivery: the leg is over.
@@ -469,36 +464,20 @@ void Execution::arrive() {
   if (visited_[k]) violation("delivery " + std::to_string(leg_) + " visited twice");
   visited_[k] = true;
   ++delivered_;
-  path_.clear();
+  robot_.end_leg();
 }
 
 void Execution::violation(std::string what) {
   violations_.push_back("t=" + std::to_string(sim_.now()) + ": " + std::move(what));
 }
 
-void Execution::emit(EventKind kind, const std::string& detail, TraceEntry entry) {
-  if (!trace_) return;
-  entry.number = sim_.executed();
-  entry.time = sim_.now();
-  entry.kind = kind;
-  entry.cell = robot_;
-  entry.detail = detail;
-  trace_(entry);
-}
-
-bool Execution::step() {
-  const double before = sim_.now();
-  if (!sim_.step()) return false;
-  if (sim_.now() < before) violation("time went backwards");
-  return true;
-}
-
-void Execution::run() {
-  while (step()) {
-  }
-  if (!done())
-    violation("the run ended with " + std::to_string(order_.size() - delivered_) +
-              " deliveries left");
+void Execution::emit(int leg, std::string detail, TracePayload payload) {
+  trace_(TraceEvent{.number = sim_.executed(),
+                    .time = sim_.now(),
+                    .leg = leg,
+                    .cell = robot_.position(),
+                    .detail = std::move(detail),
+                    .payload = std::move(payload)});
 }
 
 }  // namespace courier

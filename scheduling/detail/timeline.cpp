@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "scheduling/departure.hpp"
+#include "scheduling/scheduling_error.hpp"
 
 namespace courier::scheduling::detail {
 
@@ -18,11 +19,12 @@ std::vector<double> split_by_segment(const PathProfile& profile, double distance
 }
 
 void validate_legs(std::span<const double> legs) {
-  if (legs.empty()) throw std::invalid_argument("legs: need at least one leg");
+  if (legs.empty())
+    throw SchedulingError(SchedulingError::Code::bad_argument, "legs: need at least one leg");
   for (std::size_t i = 0; i < legs.size(); ++i)
     if (!(std::isfinite(legs[i]) && legs[i] >= 0))
-      throw std::invalid_argument("legs[" + std::to_string(i) +
-                                  "]: must be a finite distance >= 0");
+      throw SchedulingError(SchedulingError::Code::bad_argument,
+                            "legs[" + std::to_string(i) + "]: must be a finite distance >= 0");
 }
 
 void TimelineBuilder::processor_waits_for_robot() { processor_ = std::max(processor_, robot_); }

@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <span>
-#include <string>
 #include <vector>
 
 #include "scheduling/path_profile.hpp"
@@ -25,9 +24,9 @@ void validate_legs(std::span<const double> legs);
 
 class TimelineBuilder {
  public:
-  TimelineBuilder(const PathProfile& profile, std::string scheduler, std::size_t legs = 0)
+  TimelineBuilder(const PathProfile& profile, SchedulerId scheduler, std::size_t legs = 0)
       : profile_(&profile) {
-    schedule_.scheduler = std::move(scheduler);
+    schedule_.scheduler = scheduler;
     schedule_.legs.reserve(legs);
     schedule_.processor.reserve(legs + 1);
   }

@@ -2,7 +2,7 @@
 # gdb stops a run at a chosen event, and the pretty-printers show the state
 # the trace records for that event: `courier run --break-at-event N` under
 # tools/gdb/courier.gdb stops in courier_debug_break with event == N; the
-# robot's cell, the TraceEntry and the Simulation print as the --trace line
+# robot's cell, the TraceEvent and the Simulation print as the --trace line
 # of event N says, and the kernel's next pending EventKey prints, not
 # earlier than event N; the schedule prints as `courier plan --json` would count it.
 # courier.gdb turns `set print pretty` on, and on a copy of the binary without

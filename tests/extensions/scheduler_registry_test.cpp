@@ -24,7 +24,7 @@ Schedule half(const PathProfile& p, std::span<const double> legs,
               const std::optional<TourProfile>&) {
   std::vector<double> delta;
   for (double d : legs) delta.push_back(p.max_useful_deliberation(d) / 2);
-  return allotted_schedule(p, legs, delta, "ignored: the row's name wins");
+  return allotted_schedule(p, legs, delta);
 }
 
 SchedulerTraits row(std::string_view name) {
@@ -50,7 +50,7 @@ TEST_CASE("a registered scheduler is found, listed and scheduled like a built-in
   CHECK(scheduler_list().find(", half") != std::string::npos);
 
   const Schedule s = make_schedule("half", kPaper, kLegs, std::nullopt);
-  CHECK(s.scheduler == "half");
+  CHECK(s.scheduler == id);  // the row's id, whatever allotted_schedule said
   REQUIRE(s.legs.size() == 3);
   CHECK(s.legs[0].deliberation == doctest::Approx(2.5));  // tau_pt d / 2
   CHECK(s.legs[2].deliberation == doctest::Approx(1.75));

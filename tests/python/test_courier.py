@@ -214,3 +214,20 @@ def test_a_dict_scenarios_errors_name_the_key_path_not_lines_of_generated_yaml()
         courier.run({"world": {"map": "no-such.map"}, "deliveries": 2})
     assert str(caught.value).startswith("<dict>: world.map: no-such.map: no such map file")
     assert caught.value.line == 0
+
+
+def test_a_tour_model_that_does_not_cover_n_is_uncalibrated(tmp_path):
+    # scheduling/ finds it ("no lambda for n"), and reports it with its code
+    # (scheduling/scheduling_error.hpp): the same kind as the loader's own
+    # "no calibrated tour model" (tools/io/scheduling_failure.hpp).
+    scenario = tmp_path / "lambda.yaml"
+    scenario.write_text(
+        "scheduler: pr2\n"
+        "profile: {speed: 1.0, a: 1.0, b: 3.0, tau_pt: 0.5}\n"
+        "legs: [10, 4, 7]\n"
+        "tour_profile: {optimal_length: 15.0, lambda: [[20, 0.3], [30, 0.29]], exchange_time: 0.2}\n")
+    with pytest.raises(courier.InputError) as caught:
+        courier.plan(scenario)
+    assert caught.value.kind == "uncalibrated"
+    assert "no lambda for n" in str(caught.value)
+    assert str(caught.value) == cli_message("plan", scenario)

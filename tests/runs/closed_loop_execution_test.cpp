@@ -85,7 +85,7 @@ struct ClosedLoopRun {
   DeliberationPlan plan;  // the plan the execution started from
   ExecutionConfig config;
   std::unique_ptr<Execution> execution;  // with the recording rescheduler
-  std::vector<TraceEntry> trace;
+  std::vector<TraceEvent> trace;
   std::vector<std::vector<Cell>> departed_paths;  // per leg, the path it departed on
   std::vector<std::string> records;               // the --trace lines (JSON)
   std::vector<Recorded> decisions;
@@ -106,9 +106,8 @@ ExecutionConfig config_of(const Scenario& s) {
 
 std::vector<std::string> production_trace(PreparedRun& run) {
   std::vector<std::string> lines;
-  const Execution& e = *run.execution;
-  run.execution->set_trace([&](const TraceEntry& t) {
-    for (const Json& j : trace_records(t, e)) lines.push_back(j.dump());
+  run.execution->set_trace([&](const TraceEvent& t) {
+    for (const Json& j : trace_records(t)) lines.push_back(j.dump());
   });
   run.execution->run();
   return lines;
@@ -130,11 +129,11 @@ std::unique_ptr<ClosedLoopRun> simulate(const std::string& text) {
   r->execution = std::make_unique<Execution>(r->prepared->world, r->plan, r->config,
                                              replanner_for(s), recording);
   r->departed_paths.resize(r->prepared->world.deliveries.size());
-  r->execution->set_trace([r = r.get()](const TraceEntry& t) {
+  r->execution->set_trace([r = r.get()](const TraceEvent& t) {
     r->trace.push_back(t);
-    if (t.kind == EventKind::depart)
+    if (t.kind() == EventKind::depart)
       r->departed_paths[static_cast<std::size_t>(t.leg - 1)] = r->execution->planned_path();
-    for (const Json& j : trace_records(t, *r->execution)) r->records.push_back(j.dump());
+    for (const Json& j : trace_records(t)) r->records.push_back(j.dump());
   });
   r->execution->run();
   return r;
@@ -158,8 +157,8 @@ bool improves(const ClosedLoopRun& r) {
   return r.plan.tour_improvement > 0 && r.plan.legs.size() - r.plan.prefix > 1;
 }
 
-bool path_slice(const TraceEntry& t) {
-  return t.kind == EventKind::slice_end && !t.tour_improvement;
+bool path_slice(const TraceEvent& t) {
+  return t.kind() == EventKind::slice_end && !std::holds_alternative<TourSliceEnd>(t.payload);
 }
 
 // Expansions a fresh A* needs to complete leg `from` -> `to`.
@@ -199,19 +198,19 @@ TEST_CASE(
     double now = 0;
     std::uint64_t number = 0;
     std::size_t moves = 0;
-    std::optional<TraceEntry> improvement;
-    for (const TraceEntry& t : r.trace) {
+    std::optional<TraceEvent> improvement;
+    for (const TraceEvent& t : r.trace) {
       CHECK(t.time >= now);
       CHECK(t.number > number);
       now = t.time, number = t.number;
-      if (t.kind == EventKind::move) {
+      if (t.kind() == EventKind::move) {
         CHECK(manhattan(at, t.cell) == 1);
         CHECK(w.grid.free(t.cell));
         at = t.cell, ++moves;
       } else {
         CHECK(t.cell == at);
       }
-      if (t.kind == EventKind::slice_end && t.tour_improvement) {
+      if (t.kind() == EventKind::slice_end && std::holds_alternative<TourSliceEnd>(t.payload)) {
         CHECK_FALSE(improvement);
         improvement = t;
       }
@@ -240,7 +239,7 @@ TEST_CASE(
             doctest::Approx(static_cast<double>(leg.expansions) * cost + leg.monitoring)
                 .epsilon(1e-9));
       const std::uint64_t full = expansions_to_complete(env, leg.from, leg.to);
-      const double affordable = leg.realised_allotment / cost;
+      const double affordable = leg.allotted / cost;
       if (leg.path_complete) {
         CHECK(leg.expansions == full);
         CHECK(static_cast<double>(full) <= affordable * (1 + 1e-12) + 1e-6);
@@ -286,7 +285,7 @@ namespace {
 // departed on, then each planned leg it has not begun), and the open legs
 // (the prefix alone while tour improvement is pending).
 DecisionPoint reconstructed(const ClosedLoopRun& r, std::size_t j, const std::vector<bool>& own) {
-  const std::vector<TraceEntry>& trace = r.trace;
+  const std::vector<TraceEvent>& trace = r.trace;
   const World& w = r.prepared->world;
   const Recorded& d = r.decisions[j];
   // The events before it, and for a traced decision its own event (which
@@ -298,14 +297,15 @@ DecisionPoint reconstructed(const ClosedLoopRun& r, std::size_t j, const std::ve
   bool improved = false;
   Cell robot = w.start;
   for (std::size_t k = 0; k < seen; ++k) {
-    const TraceEntry& t = trace[k];
+    const TraceEvent& t = trace[k];
     if (path_slice(t)) ++slices;
-    if (t.kind == EventKind::slice_end && t.tour_improvement) improved = true;
-    if (t.kind == EventKind::depart) ++departs, along = 0;
-    if (t.kind == EventKind::move) {
+    if (t.kind() == EventKind::slice_end && std::holds_alternative<TourSliceEnd>(t.payload))
+      improved = true;
+    if (t.kind() == EventKind::depart) ++departs, along = 0;
+    if (t.kind() == EventKind::move) {
       robot = t.cell;
-      along += t.along_plan ? 1 : 0;
-      arrivals += t.arrival ? 1 : 0;
+      along += std::get<Move>(t.payload).along_plan ? 1 : 0;
+      arrivals += t.arrival() != nullptr ? 1 : 0;
     }
   }
   const std::size_t k = w.deliveries.size();
@@ -316,8 +316,9 @@ DecisionPoint reconstructed(const ClosedLoopRun& r, std::size_t j, const std::ve
   // The slice under way: the next leg's, once it has begun.
   if (slices < k) {
     double start = -1;
-    for (const TraceEntry& t : trace)
-      if (path_slice(t) && t.planned_leg == static_cast<int>(slices) + 1) start = t.slice_start;
+    for (const TraceEvent& t : trace)
+      if (path_slice(t) && t.leg == static_cast<int>(slices) + 1)
+        start = std::get<PathSliceEnd>(t.payload).start;
     int inside = 0;  // decisions inside this slice before this one, untraced
     for (std::size_t i = 0; i < j; ++i)
       inside += r.decisions[i].point.first_open == slices && !own[i] ? 1 : 0;
@@ -366,11 +367,13 @@ std::vector<bool> decision_events(const ClosedLoopRun& r) {
   std::size_t slices = 0, arrivals = 0;
   bool improved = false;
   for (std::size_t i = 0; i < r.trace.size(); ++i) {
-    const TraceEntry& t = r.trace[i];
+    const TraceEvent& t = r.trace[i];
     if (path_slice(t)) ++slices;
-    if (t.kind == EventKind::move && t.arrival) ++arrivals;
-    if (t.kind == EventKind::slice_end && t.tour_improvement) improved = true;
-    const bool point = t.kind == EventKind::slice_end || (t.kind == EventKind::move && t.arrival);
+    if (t.kind() == EventKind::move && t.arrival() != nullptr) ++arrivals;
+    if (t.kind() == EventKind::slice_end && std::holds_alternative<TourSliceEnd>(t.payload))
+      improved = true;
+    const bool point =
+        t.kind() == EventKind::slice_end || (t.kind() == EventKind::move && t.arrival() != nullptr);
     const bool pending = improves(r) && !improved;
     decides[i] = point && arrivals < k && !(pending && slices >= r.plan.prefix);
   }
@@ -403,12 +406,12 @@ TEST_CASE(
     // its JSON lines (an arrival's move line is followed by its arrival line).
     std::size_t line = 0;
     for (std::size_t i = 0; i < r.trace.size(); ++i) {
-      const TraceEntry& t = r.trace[i];
+      const TraceEvent& t = r.trace[i];
       CAPTURE(i);
-      CHECK(t.decision == traced[i]);
+      CHECK(t.predicted_completion().has_value() == traced[i]);
       REQUIRE(line < r.records.size());
       CHECK((r.records[line].find("\"predicted_completion\"") != std::string::npos) == traced[i]);
-      line += t.kind == EventKind::move && t.arrival ? 2 : 1;
+      line += t.kind() == EventKind::move && t.arrival() != nullptr ? 2 : 1;
     }
     CHECK(line == r.records.size());
     // Every decision the rescheduler took, traced or inside a slice.
@@ -420,7 +423,7 @@ TEST_CASE(
       if (own[j]) {
         // The traced prediction is this decision's, exactly.
         ++matched, ++traced_count;
-        CHECK(r.trace[d.position].predicted_completion == d.decision.predicted_completion);
+        CHECK(r.trace[d.position].predicted_completion() == d.decision.predicted_completion);
       } else {
         // Inside a slice: its allotment ran out short of a complete path.
         ++untraced;
@@ -463,11 +466,12 @@ TEST_CASE(
     }
     CHECK(matched == static_cast<std::size_t>(std::count(traced.begin(), traced.end(), true)));
     // An arrival's decision is the leg record's.
-    for (const TraceEntry& t : r.trace)
-      if (t.kind == EventKind::move && t.arrival && t.decision)
+    for (const TraceEvent& t : r.trace)
+      if (t.kind() == EventKind::move && t.arrival() != nullptr &&
+          t.predicted_completion().has_value())
         CHECK(
             r.execution->legs()[static_cast<std::size_t>(t.leg - 1)].completion_predicted_at_end ==
-            t.predicted_completion);
+            t.predicted_completion());
   });
   // The runs reach every kind of decision point.
   MESSAGE(traced_count, " decisions traced, ", untraced, " inside a slice (untraced), ", monitored,

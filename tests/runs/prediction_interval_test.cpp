@@ -170,7 +170,7 @@ TEST_CASE("the draws' expected wait: E[max(plan end, arrival)] exceeds the max o
   // so the robot waits 5 s half the time: 2.5 s expected.
   const auto profile = scheduling::PathProfile::piecewise({{0, 1}, {1, 0.5}});
   scheduling::Schedule schedule;
-  schedule.scheduler = "pr1";
+  schedule.scheduler = scheduling::SchedulerId::pr1;
   schedule.legs = {{10, 0, {}, 0, 10}, {10, 10, {}, 10, 10 + 10 * profile.per_cell_travel(1)}};
   schedule.processor = {{scheduling::SliceKind::path, 1, 0, 10}};
   schedule.predicted_completion = schedule.legs[1].end;
@@ -196,7 +196,7 @@ TEST_CASE("an expected improved tour is drawn as a real one: its length spread, 
   // schedule predicts 20 s. Legs travel exactly as expected (multiplier 1).
   const auto profile = scheduling::PathProfile::piecewise({{0, 1}, {1, 0.5}});
   scheduling::Schedule schedule;
-  schedule.scheduler = "pr2";
+  schedule.scheduler = scheduling::SchedulerId::pr2;
   schedule.legs = {{10, 0, {}, 0, 10, true}, {10, 0, {}, 10, 20, true}};
   schedule.predicted_completion = 20;
   LegSpread spread;
@@ -224,7 +224,7 @@ TEST_CASE("an expected improved tour is drawn as a real one: its length spread, 
   // Legs known in advance (pr1's) are neither resized nor scaled by the
   // tour model's residual.
   for (auto& leg : schedule.legs) leg.expected = false;
-  schedule.scheduler = "pr1";
+  schedule.scheduler = scheduling::SchedulerId::pr1;
   const auto given = completion_draws(schedule, &spread, 1, profile, {}, false, residuals);
   REQUIRE(given);
   CHECK(given->interval == completion_draws(schedule, &spread, 1, profile)->interval);

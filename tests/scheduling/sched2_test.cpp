@@ -116,7 +116,7 @@ TEST_CASE("Sched-2 plans the given tour (delta' = 0) when improving cannot pay")
   // Exchanges so slow that the best wait is not worth it.
   const Schedule b = sched2(p, legs, TourProfile(20.0, 0.29, 1000.0));
   CHECK(b.tour_improvement == 0);
-  CHECK(b.scheduler == "pr2");
+  CHECK(b.scheduler == SchedulerId::pr2);
   CHECK_FALSE(b.legs[0].expected);
 }
 

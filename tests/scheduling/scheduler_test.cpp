@@ -49,7 +49,7 @@ Schedule literal_ocr_sched1(const PathProfile& p, const std::vector<double>& leg
     for (std::size_t i = 0; i < j; ++i) delta[i] = 0;
   }
   Schedule s;
-  s.scheduler = "ocr-sched1";
+  s.scheduler = SchedulerId::pr1;  // the OCR reading of Sched-1, a pr1 schedule
   double robot = wait, processor = 0;
   for (std::size_t i = 0; i < k; ++i) {
     if (delta[i] > 0) s.processor.push_back({SliceKind::path, i, processor, processor + delta[i]});
@@ -151,7 +151,8 @@ TEST_CASE("make_schedule dispatches by name and refuses unknown names and a miss
   for (const SchedulerTraits& row : schedulers()) {
     const std::string_view name = row.name;
     const Schedule s = make_schedule(name, kPaper, kLegs, tour);
-    CHECK(s.scheduler == name);
+    CHECK(s.scheduler == row.id);
+    CHECK(traits(s.scheduler).name == name);
     CHECK_FALSE(check_feasible(s, kPaper).has_value());
   }
   CHECK(make_schedule("pr1", kPaper, kLegs, std::nullopt).predicted_completion ==

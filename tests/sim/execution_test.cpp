@@ -133,7 +133,7 @@ struct Run {
   sch::Schedule schedule;
   DeliberationPlan plan;
   ExecutionConfig config;
-  std::vector<TraceEntry> trace;
+  std::vector<TraceEvent> trace;
   std::unique_ptr<Execution> execution;
   // Closed loop: every intermediate schedule, checked (problems described).
   int decisions = 0;
@@ -176,7 +176,7 @@ std::unique_ptr<Run> simulate(const World& w, const Setup& setup) {
       return sched1_rescheduler(profile, speed)(point);
     };
   run->execution = std::make_unique<Execution>(w, run->plan, run->config, replanner, rescheduler);
-  run->execution->set_trace([r = run.get()](const TraceEntry& e) { r->trace.push_back(e); });
+  run->execution->set_trace([r = run.get()](const TraceEvent& e) { r->trace.push_back(e); });
   run->execution->run();
   return run;
 }
@@ -241,8 +241,8 @@ std::optional<Interval> improvement_interval(const Run& r) {
   Interval t;
   t.start = r.plan.prefix == 0 ? 0.0 : e.legs()[r.plan.prefix - 1].deliberation_end;
   int found = 0;
-  for (const TraceEntry& entry : r.trace)
-    if (entry.kind == EventKind::slice_end && entry.detail.rfind("tour improvement", 0) == 0)
+  for (const TraceEvent& entry : r.trace)
+    if (entry.kind() == EventKind::slice_end && entry.detail.rfind("tour improvement", 0) == 0)
       t.end = entry.time, ++found;
   CHECK(found == 1);
   return t;
@@ -251,8 +251,8 @@ std::optional<Interval> improvement_interval(const Run& r) {
 // The moves of leg i (0-based) in the trace, as cells entered.
 std::vector<Cell> trace_moves(const Run& r, std::size_t i) {
   std::vector<Cell> cells;
-  for (const TraceEntry& e : r.trace)
-    if (e.kind == EventKind::move && e.leg == static_cast<int>(i) + 1) cells.push_back(e.cell);
+  for (const TraceEvent& e : r.trace)
+    if (e.kind() == EventKind::move && e.leg == static_cast<int>(i) + 1) cells.push_back(e.cell);
   return cells;
 }
 
@@ -297,11 +297,11 @@ TEST_CASE(
     double now = 0;
     std::uint64_t number = 0;
     std::size_t moves = 0;
-    for (const TraceEntry& t : r.trace) {
+    for (const TraceEvent& t : r.trace) {
       CHECK(t.time >= now);
       CHECK(t.number > number);
       now = t.time, number = t.number;
-      if (t.kind == EventKind::move) {
+      if (t.kind() == EventKind::move) {
         CHECK(manhattan(at, t.cell) == 1);
         CHECK(w.grid.free(t.cell));
         at = t.cell;
@@ -381,7 +381,7 @@ TEST_CASE(
             doctest::Approx(static_cast<double>(leg.expansions) * cost).epsilon(1e-12));
       // min(allotment, time to complete), in whole expansions.
       const std::uint64_t full = expansions_to_complete(env, leg.from, leg.to);
-      const double affordable = leg.realised_allotment / cost;
+      const double affordable = leg.allotted / cost;
       if (leg.path_complete) {
         CHECK(leg.expansions == full);
         CHECK(static_cast<double>(full) <= affordable * (1 + 1e-12) + 1e-6);
@@ -416,14 +416,13 @@ TEST_CASE(
       if (improvement && i == r.plan.prefix) deadline = improvement->end;
       deadline += leg.scheduled_allotment;
       if (!r.setup.carry_over) {
-        CHECK(leg.realised_allotment == leg.scheduled_allotment);
+        CHECK(leg.allotted == leg.scheduled_allotment);
       } else {
-        CHECK(leg.realised_allotment >= leg.scheduled_allotment);
+        CHECK(leg.allotted >= leg.scheduled_allotment);
         if (std::isfinite(deadline))
-          CHECK(
-              leg.realised_allotment ==
-              doctest::Approx(std::max(leg.scheduled_allotment, deadline - leg.deliberation_start))
-                  .epsilon(1e-9));
+          CHECK(leg.allotted == doctest::Approx(std::max(leg.scheduled_allotment,
+                                                         deadline - leg.deliberation_start))
+                                    .epsilon(1e-9));
       }
     }
     // Legs the schedule planned for the given tour keep its allotments;
@@ -565,10 +564,10 @@ TEST_CASE("two executions of the same inputs produce identical traces and leg re
       const auto b = simulate(in.world, setup);
       REQUIRE(a->trace.size() == b->trace.size());
       for (std::size_t k = 0; k < a->trace.size(); ++k) {
-        const TraceEntry &x = a->trace[k], &y = b->trace[k];
+        const TraceEvent &x = a->trace[k], &y = b->trace[k];
         CHECK(x.number == y.number);
         CHECK(x.time == y.time);
-        CHECK(x.kind == y.kind);
+        CHECK(x.kind() == y.kind());
         CHECK(x.leg == y.leg);
         CHECK(x.cell == y.cell);
         CHECK(x.detail == y.detail);
@@ -615,7 +614,6 @@ ExecutionConfig slow_config() {
 
 DeliberationPlan hand_plan(std::vector<double> allotments, bool after_arrival = false) {
   DeliberationPlan p;
-  p.scheduler = "hand";
   for (double a : allotments) p.legs.push_back({a, 0, 0, after_arrival});
   return p;
 }
@@ -657,14 +655,14 @@ TEST_CASE(
   // Leg 2: its slice starts at 2 with 10 s, completes after 4 expansions
   // [2, 4]; the robot departs at its arrival, 8, and drives 3 planned cells: 11.
   const World w = corridor();
-  std::vector<TraceEntry> trace;
+  std::vector<TraceEvent> trace;
   Execution e(w, hand_plan({2.0, 10.0}), slow_config());
-  e.set_trace([&](const TraceEntry& t) { trace.push_back(t); });
+  e.set_trace([&](const TraceEvent& t) { trace.push_back(t); });
   e.run();
   check_legs(e, {{0, 2, 4, false, 4, 1, 2, 8}, {2, 4, 4, true, 3, 0, 8, 11}});
   std::vector<double> times;
   std::vector<EventKind> kinds;
-  for (const TraceEntry& t : trace) times.push_back(t.time), kinds.push_back(t.kind);
+  for (const TraceEvent& t : trace) times.push_back(t.time), kinds.push_back(t.kind());
   using K = EventKind;
   CHECK(times == std::vector<double>{2, 2, 3, 4, 4, 5, 6, 8, 8, 9, 10, 11});
   CHECK(kinds == std::vector<K>{K::slice_end, K::depart, K::move, K::slice_end, K::move, K::move,
@@ -686,14 +684,14 @@ TEST_CASE(
     Execution e(w, hand_plan({5.0, 1.0}), config);
     e.run();
     check_legs(e, {{0, 3, 6, true, 5, 0, 3, 8}, {3, 4, 2, false, 2, 1, 8, 12}});
-    CHECK(e.legs()[1].realised_allotment == 1.0);
+    CHECK(e.legs()[1].allotted == 1.0);
   }
   config.carry_over = true;
   {
     Execution e(w, hand_plan({5.0, 1.0}), config);
     e.run();
     check_legs(e, {{0, 3, 6, true, 5, 0, 3, 8}, {3, 5, 4, true, 3, 0, 8, 11}});
-    CHECK(e.legs()[1].realised_allotment == 3.0);
+    CHECK(e.legs()[1].allotted == 3.0);
   }
 }
 
@@ -742,8 +740,8 @@ TEST_CASE(
   {
     std::vector<double> times;
     Execution e(w, hand_plan({0.0}), slow_config());
-    e.set_trace([&](const TraceEntry& t) {
-      if (t.kind == EventKind::move) times.push_back(t.time);
+    e.set_trace([&](const TraceEvent& t) {
+      if (t.kind() == EventKind::move) times.push_back(t.time);
     });
     e.run();
     check_legs(e, {{0, 0, 0, false, 0, 7, 0, 24}});
@@ -801,7 +799,7 @@ TEST_CASE(
     Execution e(w, hand_plan({kUntilComplete, 1.0}), slow_config());
     e.run();
     check_legs(e, {{0, 3, 6, true, 5, 0, 3, 8}, {3, 4, 2, false, 2, 1, 8, 12}});
-    CHECK(e.legs()[1].realised_allotment == 1.0);
+    CHECK(e.legs()[1].allotted == 1.0);
   }
   {  // after arrival: each slice gets its 1.5 s (3 expansions) whatever the clock says.
     // Leg 1 [0, 1.5], 3 cells planned 1.5 -> 4.5, 2 unplanned -> 8.5.
@@ -810,7 +808,7 @@ TEST_CASE(
     Execution e(w, hand_plan({1.5, 1.5}, true), slow_config());
     e.run();
     check_legs(e, {{0, 1.5, 3, false, 3, 2, 1.5, 8.5}, {8.5, 10, 3, false, 3, 0, 10, 13}});
-    CHECK(e.legs()[1].realised_allotment == 1.5);
+    CHECK(e.legs()[1].allotted == 1.5);
   }
 }
 

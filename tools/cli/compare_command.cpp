@@ -283,10 +283,13 @@ struct SimulatedTimeline {
 SimulatedTimeline simulate_timeline(PreparedRun& run) {
   SimulatedTimeline timeline;
   std::vector<std::optional<double>> planned(run.execution->legs().size());
-  run.execution->set_trace([&](const TraceEntry& t) {
-    if (t.kind == EventKind::slice_end)
-      timeline.slices.push_back({t.slice_start, t.time, t.tour_improvement, t.leg});
-    if (t.kind == EventKind::move && t.along_plan && t.leg >= 1)
+  run.execution->set_trace([&](const TraceEvent& t) {
+    if (const auto* path = std::get_if<PathSliceEnd>(&t.payload))
+      timeline.slices.push_back({path->start, t.time, false, t.leg});
+    if (const auto* tour = std::get_if<TourSliceEnd>(&t.payload))
+      timeline.slices.push_back({tour->start, t.time, true, t.leg});
+    const auto* move = std::get_if<Move>(&t.payload);
+    if (move != nullptr && move->along_plan && t.leg >= 1)
       planned[static_cast<std::size_t>(t.leg - 1)] = t.time;
   });
   run.execution->run();

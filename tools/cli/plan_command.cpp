@@ -9,6 +9,7 @@
 #include <optional>
 #include <ostream>
 
+#include "scheduling/scheduler.hpp"
 #include "sim/input_error.hpp"
 #include "tools/cli/batch_flags.hpp"
 #include "tools/cli/commands.hpp"
@@ -70,8 +71,8 @@ std::string gantt(const scheduling::Schedule& s, int width) {
 // too, or as integers when every leg's is one (grid legs).
 void print_plan(std::ostream& out, const Prediction& p, const std::string& profile, int width) {
   const scheduling::Schedule& s = p.schedule;
-  out << fmt::format("scheduler {}: predicted completion {:.2f} s{}, profile {}\n", s.scheduler,
-                     s.predicted_completion,
+  out << fmt::format("scheduler {}: predicted completion {:.2f} s{}, profile {}\n",
+                     scheduling::traits(s.scheduler).name, s.predicted_completion,
                      p.interval
                          ? fmt::format(" (90%: {:.2f}-{:.2f})", (*p.interval)[0], (*p.interval)[1])
                          : std::string(),

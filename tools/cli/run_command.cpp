@@ -3,6 +3,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "scheduling/scheduler.hpp"
 #include "sim/input_error.hpp"
 #include "tools/cli/batch_flags.hpp"
 #include "tools/cli/commands.hpp"
@@ -33,7 +34,7 @@ struct RunOptions {
   DebugBreakAt break_at;
 };
 
-std::string trace_line(const TraceEntry& t) { return trace_event(t).dump(); }
+std::string trace_line(const TraceEvent& t) { return trace_records(t).front().dump(); }
 
 }  // namespace
 
@@ -71,7 +72,8 @@ void add_run_command(CLI::App& app, Streams io) {
     log_info(
         "scenario {} (seed {}): scheduler {} predicts completion at {:.2f} s; simulating {} "
         "legs",
-        prepared->scenario.name, prepared->scenario.seed, prepared->schedule.scheduler,
+        prepared->scenario.name, prepared->scenario.seed,
+        scheduling::traits(prepared->schedule.scheduler).name,
         prepared->schedule.predicted_completion, prepared->schedule.legs.size());
     std::ostringstream trace;
     TraceSink sink;
@@ -80,16 +82,16 @@ void add_run_command(CLI::App& app, Streams io) {
       const Json header = trace_header(*prepared);
       if (!o->trace.empty()) trace << dump_checked(header, o->scenario) << '\n';
       if (!o->html.empty()) page.emplace(header);
-      sink = [&trace, &page, tracing = !o->trace.empty(), &e = *prepared->execution,
-              &file = o->scenario](const TraceEntry& t) {
-        for (const Json& record : trace_records(t, e)) {
+      sink = [&trace, &page, tracing = !o->trace.empty(),
+              &file = o->scenario](const TraceEvent& t) {
+        for (const Json& record : trace_records(t)) {
           if (tracing) trace << dump_checked(record, file) << '\n';
           if (page) page->add(record);
         }
       };
     }
     if (log_enabled(LogLevel::debug))  // every kernel event, after its trace line
-      sink = [inner = std::move(sink)](const TraceEntry& t) {
+      sink = [inner = std::move(sink)](const TraceEvent& t) {
         if (inner) inner(t);
         log_debug("event {}", trace_line(t));
       };

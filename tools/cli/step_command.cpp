@@ -16,7 +16,7 @@
 // Event lines read: number, time, kind, leg, robot cell, detail, e.g.
 //      1      5.700 slice_end leg  1 (35,13) leg 1 planned: expansions=19 partial
 //     22     38.700 move      leg  1 (51,16) fallback, arrival
-// `leg` is the event's leg (TraceEntry::leg); a move that completes a leg
+// `leg` is the event's leg (TraceEvent::leg); a move that completes a leg
 // says ", arrival" after its detail.
 //
 // Trap: the kernel only moves forward, so `until T` with T before now runs
@@ -39,6 +39,7 @@
 #include <utility>
 #include <vector>
 
+#include "scheduling/scheduler.hpp"
 #include "sim/ascii_render.hpp"
 #include "sim/input_error.hpp"
 #include "tools/cli/batch_flags.hpp"
@@ -64,21 +65,34 @@ struct StepOptions {
   std::string commands;
 };
 
-struct Event {
-  std::uint64_t number = 0;
-  double time = 0;
-  EventKind kind = EventKind::move;
-  int leg = 0;
-  Cell cell;
-  std::string detail;
-  bool arrival = false;  // this event completed a leg
+// An event the stepper ran: the execution's record of it, and whether it
+// completed a leg (a leg of length 0 ends with its departure).
+struct Stepped {
+  TraceEvent event;
+  bool arrival = false;
 };
 
 std::string cell_text(Cell c) { return fmt::format("({},{})", c.x, c.y); }
 
-std::string event_line(const Event& e) {
-  return fmt::format("{:>6} {:>10.3f} {:<9} leg {:>2} {} {}{}", e.number, e.time, to_string(e.kind),
-                     e.leg, cell_text(e.cell), e.detail, e.arrival ? ", arrival" : "");
+std::string event_line(const Stepped& s) {
+  const TraceEvent& e = s.event;
+  return fmt::format("{:>6} {:>10.3f} {:<9} leg {:>2} {} {}{}", e.number, e.time,
+                     to_string(e.kind()), e.leg, cell_text(e.cell), e.detail,
+                     s.arrival ? ", arrival" : "");
+}
+
+// A record for a kernel event that traced none (a monitoring point that
+// let its slice go on): only its kind, from the kernel's key.
+TracePayload untraced_payload(EventKind kind) {
+  switch (kind) {
+    case EventKind::slice_end:
+      return PathSliceEnd{};
+    case EventKind::depart:
+      return Departure{};
+    case EventKind::move:
+      return Move{};
+  }
+  return Move{};
 }
 
 std::string events_text(std::uint64_t n) { return fmt::format("{} event{}", n, n == 1 ? "" : "s"); }
@@ -183,7 +197,7 @@ class LineSource {
 class Stepper {
  public:
   Stepper(std::unique_ptr<PreparedRun> run, Streams io) : run_(std::move(run)), io_(io) {
-    exec().set_trace([this](const TraceEntry& t) { traced_.push_back(t); });
+    exec().set_trace([this](const TraceEvent& t) { traced_.push_back(t); });
   }
 
   void banner() {
@@ -192,7 +206,8 @@ class Stepper {
         "scenario {} (seed {}): {} x {} world, {} deliveries, scheduler {}, predicted completion "
         "{:.2f}; 'help' lists the commands\n",
         run_->scenario.name, run_->scenario.seed, w.grid.width(), w.grid.height(),
-        w.deliveries.size(), run_->schedule.scheduler, run_->schedule.predicted_completion);
+        w.deliveries.size(), scheduling::traits(run_->schedule.scheduler).name,
+        run_->schedule.predicted_completion);
   }
 
   // Runs one command line; false when it asks to quit. A bad command leaves
@@ -278,31 +293,27 @@ class Stepper {
   }
 
   // Runs one kernel event and describes it; nothing once the run is over.
-  std::optional<Event> step_one() {
+  std::optional<Stepped> step_one() {
     const auto key = exec().simulation().peek();
     const int finished_before = legs_finished();
     const std::size_t violations_before = exec().violations().size();
     traced_.clear();
     if (!key || !exec().step()) return std::nullopt;
-    Event e;
+    Stepped e;
     if (!traced_.empty()) {
       // The execution's own record of the event, typed; `detail` is only shown.
-      const TraceEntry& t = traced_.back();
-      e.number = t.number;
-      e.time = t.time;
-      e.kind = t.kind;
-      e.leg = t.leg;
-      e.cell = t.cell;
-      e.detail = t.detail;
-      if (t.tour_improvement) tour_done_ = true;
+      e.event = traced_.back();
+      if (std::holds_alternative<TourSliceEnd>(e.event.payload)) tour_done_ = true;
       // Legs are planned in order: leg k's slice ending means k slices done.
-      if (t.planned_leg > 0) slices_done_ = static_cast<std::size_t>(t.planned_leg);
+      if (std::holds_alternative<PathSliceEnd>(e.event.payload))
+        slices_done_ = static_cast<std::size_t>(e.event.leg);
     } else {  // every event traces one entry; the kernel's key stands in otherwise
-      e.number = exec().simulation().executed();
-      e.time = key->time;
-      e.kind = static_cast<EventKind>(key->kind);
-      e.leg = exec().current_leg();
-      e.cell = exec().robot();
+      e.event = TraceEvent{.number = exec().simulation().executed(),
+                           .time = key->time,
+                           .leg = exec().current_leg(),
+                           .cell = exec().robot(),
+                           .detail = {},
+                           .payload = untraced_payload(static_cast<EventKind>(key->kind))};
     }
     e.arrival = legs_finished() > finished_before;
     report_violations(violations_before);
@@ -348,7 +359,7 @@ class Stepper {
   void until(double t) {
     if (over_already()) return;
     std::uint64_t count = 0;
-    std::optional<Event> last;
+    std::optional<Stepped> last;
     for (;;) {
       const auto next_time = exec().simulation().next_time();
       if (!next_time || *next_time > t) break;
@@ -380,7 +391,7 @@ class Stepper {
     std::uint64_t count = 0;
     while (const auto e = step_one()) {
       ++count;
-      if (arrival ? e->arrival : e->kind == wanted) {
+      if (arrival ? e->arrival : e->event.kind() == wanted) {
         io_.out << fmt::format("ran {}; stopped after:\n{}\n", events_text(count), event_line(*e));
         finish_if_over();
         return;
@@ -435,18 +446,17 @@ class Stepper {
       else
         out += "waiting to depart (deliberation done)\n";
       const bool deliberated = slices_done_ > i;
-      out += fmt::format("deliberation: scheduled {}, realised {}, {} expansions, path {}\n",
-                         std::isinf(leg.scheduled_allotment)
-                             ? std::string("until complete")
-                             : fmt::format("{:.2f}", leg.scheduled_allotment),
-                         deliberated ? fmt::format("{:.2f} (t = {:.2f} .. {:.2f})",
-                                                   leg.deliberation_end - leg.deliberation_start,
-                                                   leg.deliberation_start, leg.deliberation_end)
-                                     : std::string("-"),
-                         deliberated ? std::to_string(leg.expansions) : std::string("-"),
-                         !deliberated        ? "-"
-                         : leg.path_complete ? "complete"
-                                             : "partial");
+      out += fmt::format(
+          "deliberation: scheduled {}, realised {}, {} expansions, path {}\n",
+          std::isinf(leg.scheduled_allotment) ? std::string("until complete")
+                                              : fmt::format("{:.2f}", leg.scheduled_allotment),
+          deliberated ? fmt::format("{:.2f} (t = {:.2f} .. {:.2f})", leg.realised_deliberation(),
+                                    leg.deliberation_start, leg.deliberation_end)
+                      : std::string("-"),
+          deliberated ? std::to_string(leg.expansions) : std::string("-"),
+          !deliberated        ? "-"
+          : leg.path_complete ? "complete"
+                              : "partial");
       out += fmt::format(
           "travel: {} planned cells, {} fallback cells; predicted begin {:.2f} end {:.2f}; "
           "simulated begin {} end {}\n",
@@ -495,8 +505,9 @@ class Stepper {
   void schedule() {
     const Execution& e = exec();
     const scheduling::Schedule& s = run_->schedule;
-    std::string out = fmt::format("scheduler {}: predicted completion {:.2f}; now t = {:.2f}\n",
-                                  s.scheduler, s.predicted_completion, e.now());
+    std::string out =
+        fmt::format("scheduler {}: predicted completion {:.2f}; now t = {:.2f}\n",
+                    scheduling::traits(s.scheduler).name, s.predicted_completion, e.now());
     if (s.tour_improvement > 0)
       out +=
           fmt::format("tour improvement {:.2f} s scheduled{}\n", s.tour_improvement,
@@ -516,7 +527,7 @@ class Stepper {
           std::isinf(leg.scheduled_allotment) ? std::string("full")
                                               : fmt::format("{:.2f}", leg.scheduled_allotment),
           leg.predicted_begin, leg.predicted_end,
-          seconds_or_dash(slices_done_ > i, leg.deliberation_end - leg.deliberation_start),
+          seconds_or_dash(slices_done_ > i, leg.realised_deliberation()),
           seconds_or_dash(leg.started, leg.begin), seconds_or_dash(leg.finished, leg.end));
     }
     out +=
@@ -529,7 +540,7 @@ class Stepper {
   Streams io_;
   std::string last_error_;          // of the last command; empty if it was good
   bool report_errors_ = true;       // print "error: ..." (a terminal session)
-  std::vector<TraceEntry> traced_;  // entries of the event being run
+  std::vector<TraceEvent> traced_;  // entries of the event being run
   std::size_t slices_done_ = 0;     // path-planning slices ended (legs are taken in order)
   bool tour_done_ = false;
   bool finished_ = false;

@@ -13,7 +13,7 @@ scheduling::Schedule steepest_schedule(const scheduling::PathProfile& profile,
   const double x1 = profile.segments() > 0 ? profile.breakpoints()[1].x : 0.0;
   std::vector<double> deliberation;
   for (const double d : legs) deliberation.push_back(d * x1);
-  return scheduling::allotted_schedule(profile, legs, deliberation, "steepest");
+  return scheduling::allotted_schedule(profile, legs, deliberation);
 }
 
 void register_steepest_scheduler() {

@@ -13,6 +13,7 @@ add_library(courier_experiments
   profile_calibration.cpp
   auto_profile.cpp
   opened_scenario.cpp
+  trial_record.cpp
   comparison.cpp
   comparison_sweep.cpp
   comparison_page.cpp

@@ -65,81 +65,74 @@ Scenario trial_scenario(const ComparisonSetup& setup, std::size_t trial,
 
 namespace {
 
-// Numbers per scheduler in a trial record: completions, interval,
-// deliberation and halfway (8), the leg classes' two bounds, per class its
-// legs' count, predicted travel, simulated travel and absolute error, then
-// the TrialMetrics beyond planning used (4).
-constexpr std::size_t kClassFields = 2 + 4 * kLegClasses;
-constexpr std::size_t kFields = 8 + kClassFields + 4;
-
 // What a run did with its deliberation, and how well it foresaw the rest at
 // the halfway arrival (the end of leg ceil(k / 2)).
-struct Deliberation {
-  double scheduled = 0;  // seconds the up-front schedule set aside for path planning
-  double used = 0;       // seconds path planning took
-  double remaining_predicted = 0, remaining = 0;  // from the halfway arrival to the end
-};
-
-Deliberation deliberation_of(const PreparedRun& run) {
-  Deliberation d;
-  for (const scheduling::LegPlan& leg : run.schedule.legs) d.scheduled += leg.deliberation;
+void add_deliberation(const PreparedRun& run, TrialRecord& r) {
+  for (const scheduling::LegPlan& leg : run.schedule.legs) r.scheduled += leg.deliberation;
   const std::vector<LegRecord>& legs = run.execution->legs();
-  for (const LegRecord& leg : legs) d.used += leg.deliberation_end - leg.deliberation_start;
-  if (legs.empty()) return d;
+  for (const LegRecord& leg : legs) r.planning_used += leg.realised_deliberation();
+  if (legs.empty()) return;
   const LegRecord& half = legs[(legs.size() - 1) / 2];
   const double end = run.execution->simulated_completion();
-  d.remaining = end - half.end;
+  r.halfway_simulated = end - half.end;
   // Closed loop: what the decision there predicted; open loop: the plan's
   // own remaining time after that leg.
-  d.remaining_predicted = half.completion_predicted_at_end
-                              ? *half.completion_predicted_at_end - half.end
-                              : legs.back().predicted_end - half.predicted_end;
-  return d;
+  r.halfway_predicted = half.completion_predicted_at_end
+                            ? *half.completion_predicted_at_end - half.end
+                            : legs.back().predicted_end - half.predicted_end;
 }
 
 // The legs' travel, predicted against simulated, by class of d: the
 // calibration's tertiles (the spread's class bounds); nothing without them.
-std::vector<double> leg_classes_of(const PreparedRun& run) {
-  std::vector<double> f(2 + 4 * kLegClasses, 0.0);
+void add_leg_classes(const PreparedRun& run, TrialRecord& r) {
   // One table for every scheduler: the given-order legs' classes.
   const LegSpread* spread = scenario_spread(run.scenario, scheduling::ProfileVariant::given_order);
-  if (spread == nullptr || spread->class_bounds.size() != kLegClasses - 1) return f;
-  f[0] = spread->class_bounds[0];
-  f[1] = spread->class_bounds[1];
+  if (spread == nullptr || spread->class_bounds.size() != kLegClasses - 1) return;
+  std::copy(spread->class_bounds.begin(), spread->class_bounds.end(), r.class_bounds.begin());
   for (const LegRecord& leg : run.execution->legs()) {
-    const std::size_t c = spread->class_of(leg.distance);
     const double predicted = leg.predicted_end - leg.predicted_begin,
                  simulated = leg.end - leg.begin;
-    double* cls = &f[2 + 4 * c];
-    cls[0] += 1;
-    cls[1] += predicted;
-    cls[2] += simulated;
-    cls[3] += std::abs(predicted - simulated);
+    LegClassSums& c = r.classes[spread->class_of(leg.distance)];
+    c.legs += 1;
+    c.predicted += predicted;
+    c.simulated += simulated;
+    c.absolute += std::abs(predicted - simulated);
   }
-  return f;
 }
 
-// Expansions, fallback cells and the tour's length as given and as driven
-// (planning_used is the record's deliberation).
-std::array<double, 4> metrics_of(const PreparedRun& run) {
-  std::array<double, 4> m{};
+// Expansions, fallback cells and the tour's length as given and as driven.
+void add_metrics(const PreparedRun& run, TrialRecord& r) {
   for (const LegRecord& leg : run.execution->legs()) {
-    m[0] += static_cast<double>(leg.expansions);
-    m[1] += leg.fallback_cells;
-    m[3] += leg.distance;
+    r.expansions += static_cast<double>(leg.expansions);
+    r.fallback_cells += leg.fallback_cells;
+    r.tour_driven += leg.distance;
   }
   Cell at = run.world.start;
   for (const Cell& next : run.world.deliveries) {
-    m[2] += manhattan(at, next);
+    r.tour_given += manhattan(at, next);
     at = next;
   }
-  return m;
+}
+
+TrialRecord trial_record(const PreparedRun& run) {
+  TrialRecord r;
+  r.predicted = run.schedule.predicted_completion;
+  r.simulated = run.execution->simulated_completion();
+  // No measured spread (an inline or paper profile): a degenerate interval.
+  const std::array<double, 2> interval =
+      run.interval.value_or(std::array{r.predicted, r.predicted});
+  r.predicted_low = interval[0];
+  r.predicted_high = interval[1];
+  add_deliberation(run, r);
+  add_leg_classes(run, r);
+  add_metrics(run, r);
+  return r;
 }
 
 }  // namespace
 
 std::string run_trial(const ComparisonSetup& setup, std::size_t trial) {
-  std::string record;
+  std::vector<TrialRecord> records;
   // One world for all the schedulers of a trial: it depends on the scenario
   // and the trial's seed, never on the scheduler.
   std::optional<World> world;
@@ -152,17 +145,9 @@ std::string run_trial(const ComparisonSetup& setup, std::size_t trial) {
       throw std::runtime_error(
           fmt::format("trial {} ({}): the simulation violated its invariants: {}", trial,
                       spec.label(), run->execution->violations().front()));
-    // No measured spread (an inline or paper profile): a degenerate interval.
-    const double predicted = run->schedule.predicted_completion;
-    const std::array<double, 2> interval = run->interval.value_or(std::array{predicted, predicted});
-    const Deliberation d = deliberation_of(*run);
-    record += fmt::format("{}{} {} {} {} {} {} {} {}", record.empty() ? "" : " ", predicted,
-                          run->execution->simulated_completion(), interval[0], interval[1],
-                          d.scheduled, d.used, d.remaining_predicted, d.remaining);
-    for (const double x : leg_classes_of(*run)) record += fmt::format(" {}", x);
-    for (const double x : metrics_of(*run)) record += fmt::format(" {}", x);
+    records.push_back(trial_record(*run));
   }
-  return record;
+  return trial_records_text(records);
 }
 
 std::vector<SchedulerPair> default_pairs(const std::vector<SchedulerSpec>& schedulers) {
@@ -287,6 +272,92 @@ PairedComparison paired(const ComparisonSetup& setup, const ComparisonResult& r,
 
 }  // namespace
 
+namespace {
+
+// Mean, spread, bias, errors, skill, the interval's coverage and R^2 of the
+// predicted completions against the simulated ones, trial by trial.
+void add_prediction_quality(const std::vector<TrialRecord>& trials,
+                            const std::vector<double>& predicted,
+                            const std::vector<double>& simulated, SchedulerSummary& m) {
+  m.simulated = mean_of(simulated);
+  m.simulated_sd = standard_deviation(simulated);
+  m.predicted = mean_of(predicted);
+  std::vector<double> error;
+  double absolute = 0;
+  for (std::size_t t = 0; t < simulated.size(); ++t) {
+    error.push_back(predicted[t] - simulated[t]);
+    absolute += std::abs(error.back());
+  }
+  m.bias = mean_of(error);
+  m.mean_absolute_error = error.empty() ? 0 : absolute / static_cast<double>(error.size());
+  m.bias_fraction = m.simulated.value > 0 ? m.bias.value / m.simulated.value : 0;
+  m.mae_fraction = m.simulated.value > 0 ? m.mean_absolute_error / m.simulated.value : 0;
+  // Per trial: the relative error (and that of predicting the mean), the
+  // interval's coverage, R^2.
+  const std::size_t n = trials.size();
+  double relative = 0, relative_to_mean = 0, covered = 0, with_interval = 0, sse = 0, sst = 0;
+  for (const TrialRecord& trial : trials) {
+    const double sim = trial.simulated;
+    relative += sim > 0 ? std::abs(trial.predicted - sim) / sim : 0;
+    relative_to_mean += sim > 0 ? std::abs(m.simulated.value - sim) / sim : 0;
+    sse += (trial.predicted - sim) * (trial.predicted - sim);
+    sst += (sim - m.simulated.value) * (sim - m.simulated.value);
+    if (trial.predicted_high > trial.predicted_low) {
+      with_interval += 1;
+      covered += trial.predicted_low <= sim && sim <= trial.predicted_high ? 1 : 0;
+    }
+  }
+  m.trial_mae_fraction = n ? relative / static_cast<double>(n) : 0;
+  m.r_squared = sst > 0 ? 1 - sse / sst : 0;
+  if (relative_to_mean > 0) m.skill = relative / relative_to_mean;
+  if (with_interval == static_cast<double>(n) && n > 0) m.coverage = covered / with_interval;
+}
+
+// Pooled over the trials: the deliberation left unused, the error from the
+// halfway arrival on, and the legs' travel error per class of d.
+void add_pooled_errors(const std::vector<TrialRecord>& trials, SchedulerSummary& m) {
+  double scheduled = 0, used = 0, halfway_abs = 0, halfway_signed = 0;
+  int halfway_n = 0;
+  std::array<double, kLegClasses - 1> bounds{};
+  std::array<LegClassSums, kLegClasses> sums{};
+  for (const TrialRecord& trial : trials) {
+    scheduled += trial.scheduled;
+    used += trial.planning_used;
+    if (bounds.back() == 0) bounds = trial.class_bounds;
+    for (std::size_t c = 0; c < kLegClasses; ++c) {
+      sums[c].legs += trial.classes[c].legs;
+      sums[c].predicted += trial.classes[c].predicted;
+      sums[c].simulated += trial.classes[c].simulated;
+      sums[c].absolute += trial.classes[c].absolute;
+    }
+    if (trial.halfway_simulated > 0) {
+      const double error = trial.halfway_predicted - trial.halfway_simulated;
+      halfway_abs += std::abs(error) / trial.halfway_simulated;
+      halfway_signed += error / trial.halfway_simulated;
+      ++halfway_n;
+    }
+  }
+  if (scheduled > 0) m.unused_fraction = std::max(0.0, 1 - used / scheduled);
+  if (halfway_n > 0) {
+    m.halfway_error = halfway_abs / halfway_n;
+    m.halfway_bias = halfway_signed / halfway_n;
+  }
+  if (bounds.back() > 0)
+    for (std::size_t c = 0; c < kLegClasses; ++c) {
+      LegClassError e;
+      e.from = c == 0 ? 0 : bounds[c - 1];
+      e.to = c + 1 < kLegClasses ? bounds[c] : 0;
+      e.legs = static_cast<std::size_t>(sums[c].legs);
+      if (sums[c].simulated > 0) {
+        e.bias = (sums[c].predicted - sums[c].simulated) / sums[c].simulated;
+        e.absolute = sums[c].absolute / sums[c].simulated;
+      }
+      m.leg_classes.push_back(e);
+    }
+}
+
+}  // namespace
+
 ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::string>& records) {
   const std::size_t k = setup.schedulers.size();
   ComparisonResult r;
@@ -294,88 +365,22 @@ ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::
   r.simulated.assign(k, {});
   r.low.assign(k, {});
   r.high.assign(k, {});
-  r.metrics.assign(k, {});
-  std::vector<double> scheduled(k, 0.0), used(k, 0.0), halfway_abs(k, 0.0), halfway_signed(k, 0.0);
-  std::vector<int> halfway_n(k, 0);
-  std::vector<std::array<double, 2>> class_bounds(k, {0.0, 0.0});
-  std::vector<std::array<double, 4 * kLegClasses>> class_sums(k);
-  for (auto& sums : class_sums) sums.fill(0.0);
-  for (const std::string& record : records) {
-    const std::vector<double> v = parse_numbers(record);
-    if (v.size() != kFields * k)
-      throw std::invalid_argument("trial record of wrong size: " + record);
+  r.records.assign(k, {});
+  for (const std::string& text : records) {
+    const std::vector<TrialRecord> trial = parse_trial_records(text, k);
     for (std::size_t s = 0; s < k; ++s) {
-      const double* f = &v[kFields * s];
-      r.predicted[s].push_back(f[0]);
-      r.simulated[s].push_back(f[1]);
-      r.low[s].push_back(f[2]);
-      r.high[s].push_back(f[3]);
-      scheduled[s] += f[4];
-      used[s] += f[5];
-      if (class_bounds[s][1] == 0) class_bounds[s] = {f[8], f[9]};
-      for (std::size_t j = 0; j < 4 * kLegClasses; ++j) class_sums[s][j] += f[10 + j];
-      const double* m = f + 8 + kClassFields;
-      r.metrics[s].push_back({f[5], m[0], m[1], m[2], m[3]});
-      if (f[7] > 0) {
-        halfway_abs[s] += std::abs(f[6] - f[7]) / f[7];
-        halfway_signed[s] += (f[6] - f[7]) / f[7];
-        ++halfway_n[s];
-      }
+      r.predicted[s].push_back(trial[s].predicted);
+      r.simulated[s].push_back(trial[s].simulated);
+      r.low[s].push_back(trial[s].predicted_low);
+      r.high[s].push_back(trial[s].predicted_high);
+      r.records[s].push_back(trial[s]);
     }
   }
   for (std::size_t s = 0; s < k; ++s) {
     SchedulerSummary m;
     m.label = setup.schedulers[s].label();
-    m.simulated = mean_of(r.simulated[s]);
-    m.simulated_sd = standard_deviation(r.simulated[s]);
-    m.predicted = mean_of(r.predicted[s]);
-    std::vector<double> error;
-    double absolute = 0;
-    for (std::size_t t = 0; t < r.simulated[s].size(); ++t) {
-      error.push_back(r.predicted[s][t] - r.simulated[s][t]);
-      absolute += std::abs(error.back());
-    }
-    m.bias = mean_of(error);
-    m.mean_absolute_error = error.empty() ? 0 : absolute / static_cast<double>(error.size());
-    m.bias_fraction = m.simulated.value > 0 ? m.bias.value / m.simulated.value : 0;
-    m.mae_fraction = m.simulated.value > 0 ? m.mean_absolute_error / m.simulated.value : 0;
-    // Per trial: the relative error (and that of predicting the mean), the
-    // interval's coverage, R^2.
-    const std::size_t n = r.simulated[s].size();
-    double relative = 0, relative_to_mean = 0, covered = 0, with_interval = 0, sse = 0, sst = 0;
-    for (std::size_t t = 0; t < n; ++t) {
-      const double sim = r.simulated[s][t];
-      relative += sim > 0 ? std::abs(r.predicted[s][t] - sim) / sim : 0;
-      relative_to_mean += sim > 0 ? std::abs(m.simulated.value - sim) / sim : 0;
-      sse += (r.predicted[s][t] - sim) * (r.predicted[s][t] - sim);
-      sst += (sim - m.simulated.value) * (sim - m.simulated.value);
-      if (r.high[s][t] > r.low[s][t]) {
-        with_interval += 1;
-        covered += r.low[s][t] <= sim && sim <= r.high[s][t] ? 1 : 0;
-      }
-    }
-    m.trial_mae_fraction = n ? relative / static_cast<double>(n) : 0;
-    m.r_squared = sst > 0 ? 1 - sse / sst : 0;
-    if (relative_to_mean > 0) m.skill = relative / relative_to_mean;
-    if (with_interval == static_cast<double>(n) && n > 0) m.coverage = covered / with_interval;
-    if (scheduled[s] > 0) m.unused_fraction = std::max(0.0, 1 - used[s] / scheduled[s]);
-    if (halfway_n[s] > 0) {
-      m.halfway_error = halfway_abs[s] / halfway_n[s];
-      m.halfway_bias = halfway_signed[s] / halfway_n[s];
-    }
-    if (class_bounds[s][1] > 0)
-      for (std::size_t c = 0; c < kLegClasses; ++c) {
-        const double* sums = &class_sums[s][4 * c];
-        LegClassError e;
-        e.from = c == 0 ? 0 : class_bounds[s][c - 1];
-        e.to = c + 1 < kLegClasses ? class_bounds[s][c] : 0;
-        e.legs = static_cast<std::size_t>(sums[0]);
-        if (sums[2] > 0) {
-          e.bias = (sums[1] - sums[2]) / sums[2];
-          e.absolute = sums[3] / sums[2];
-        }
-        m.leg_classes.push_back(e);
-      }
+    add_prediction_quality(r.records[s], r.predicted[s], r.simulated[s], m);
+    add_pooled_errors(r.records[s], m);
     r.summaries.push_back(m);
   }
   for (const SchedulerPair& p : setup.pairs ? *setup.pairs : default_pairs(setup.schedulers))
@@ -394,8 +399,15 @@ std::string csv_field(std::string text) {
 
 }  // namespace
 
+std::string comparison_csv_columns() {
+  std::string columns = "trial,scenario,seed,scheduler";
+  for (const TrialField& f : trial_record_fields())
+    if (f.csv) columns += "," + std::string(f.name);
+  return columns + ",profile";
+}
+
 std::string comparison_csv(const ComparisonSetup& setup, const ComparisonResult& result) {
-  std::string csv = std::string(kComparisonCsvColumns) + '\n';
+  std::string csv = comparison_csv_columns() + '\n';
   const std::size_t trials = result.simulated.empty() ? 0 : result.simulated.front().size();
   for (std::size_t t = 0; t < trials; ++t) {
     const Scenario& s = setup.templates[t / static_cast<std::size_t>(setup.trials)];
@@ -404,12 +416,10 @@ std::string comparison_csv(const ComparisonSetup& setup, const ComparisonResult&
     const std::string profile =
         at < setup.profile_sources.size() ? csv_field(setup.profile_sources[at]) : "";
     for (std::size_t k = 0; k < setup.schedulers.size(); ++k) {
-      const TrialMetrics& m = result.metrics[k][t];
-      csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", t, name,
-                         trial_seed(setup, t), setup.schedulers[k].label(), result.predicted[k][t],
-                         result.simulated[k][t], result.low[k][t], result.high[k][t],
-                         m.planning_used, m.expansions, m.fallback_cells, m.tour_given,
-                         m.tour_driven, setup.schedulers[k].paper_profile ? "paper" : profile);
+      csv += fmt::format("{},{},{},{}", t, name, trial_seed(setup, t), setup.schedulers[k].label());
+      for (const TrialField& f : trial_record_fields())
+        if (f.csv) csv += fmt::format(",{}", f.value(result.records[k][t]));
+      csv += fmt::format(",{}\n", setup.schedulers[k].paper_profile ? "paper" : profile);
     }
   }
   return csv;

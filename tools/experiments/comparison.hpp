@@ -20,6 +20,7 @@
 
 #include "scheduling/scheduler.hpp"
 #include "tools/experiments/estimate.hpp"
+#include "tools/experiments/trial_record.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace courier {
@@ -69,15 +70,9 @@ std::size_t trial_count(const ComparisonSetup& setup);
 std::uint64_t trial_seed(const ComparisonSetup& setup, std::size_t trial);
 // The scenario of `trial` as `spec` runs it.
 Scenario trial_scenario(const ComparisonSetup& setup, std::size_t trial, const SchedulerSpec& spec);
-// Record, for each scheduler in order: predicted and simulated completion,
-// the interval's ends, the scheduled and the used path-planning seconds, the
-// predicted and simulated time from the halfway arrival to the end, the
-// legs' predicted and simulated travel per class of d, and the trial's
-// TrialMetrics.
+// The trial's TrialRecord for each scheduler in order, as text
+// (trial_records_text).
 std::string run_trial(const ComparisonSetup& setup, std::size_t trial);
-
-// Legs are classed by d at the calibration's tertiles (its spread's bounds).
-inline constexpr std::size_t kLegClasses = 3;
 
 // The error of the legs' predicted travel in one class of d, pooled over
 // trials: sum(predicted - simulated) / sum(simulated) and sum|...| / sum(simulated).
@@ -132,20 +127,10 @@ struct PairedComparison {
   bool no_worse() const { return difference.value - difference.half_width <= 0; }
 };
 
-// What a trial did under one scheduler, beyond its completion.
-struct TrialMetrics {
-  double planning_used = 0;   // seconds path planning took
-  double expansions = 0;      // A* node expansions, every leg
-  double fallback_cells = 0;  // cells moved by the fallback navigator
-  // Manhattan length of the tour from the start through every delivery:
-  // in the order given, and in the order driven (after any improvement).
-  double tour_given = 0, tour_driven = 0;
-};
-
 struct ComparisonResult {
   std::vector<std::vector<double>> predicted, simulated;  // [scheduler][trial]
   std::vector<std::vector<double>> low, high;             // the 90% interval (low == high: none)
-  std::vector<std::vector<TrialMetrics>> metrics;         // [scheduler][trial]
+  std::vector<std::vector<TrialRecord>> records;          // [scheduler][trial], all of it
   std::vector<SchedulerSummary> summaries;
   std::vector<PairedComparison> pairs;
 };
@@ -161,14 +146,20 @@ std::vector<SchedulerPair> default_pairs(const std::vector<SchedulerSpec>& sched
 // setup's pairs (default_pairs without them).
 ComparisonResult summarise(const ComparisonSetup& setup, const std::vector<std::string>& records);
 
-// The CSV's columns (its header line, without the newline). New columns are
-// appended, so readers by position keep working.
+// The CSV's columns (its header line, without the newline): the trial,
+// then the trial record's fields marked for the CSV (trial_record.hpp),
+// then the profile; comparison_csv writes them from the table, and a test
+// holds them to this line. New columns are appended, so readers by
+// position keep working.
 inline constexpr std::string_view kComparisonCsvColumns =
     "trial,scenario,seed,scheduler,predicted,simulated,predicted_low,predicted_high,"
     "planning_used,expansions,fallback_cells,tour_given,tour_driven,profile";
 
-// kComparisonCsvColumns, then one row per trial and scheduler (without a
-// measured spread, low = high = predicted).
+// The CSV's header line as the table makes it (kComparisonCsvColumns).
+std::string comparison_csv_columns();
+
+// The header, then one row per trial and scheduler (without a measured
+// spread, low = high = predicted).
 std::string comparison_csv(const ComparisonSetup& setup, const ComparisonResult& result);
 
 }  // namespace courier

@@ -136,16 +136,30 @@ class SimulationPrinter:
         return text
 
 
-class TraceEntryPrinter:
+# TraceEvent's payload alternatives (sim/trace_event.hpp), by variant index.
+_PAYLOAD_KINDS = ("slice_end", "slice_end", "depart", "move")
+
+
+class TraceEventPrinter:
     def __init__(self, value):
         self.value = value
 
     def to_string(self):
         v = self.value
-        kind = str(v["kind"]).split("::")[-1]
+        index = int(v["payload"]["_M_index"])
+        kind = _PAYLOAD_KINDS[index] if index < len(_PAYLOAD_KINDS) else "?"
         return 'event %d: t=%s %s leg %d robot %s "%s"' % (
             int(v["number"]), _num(v["time"]), kind, int(v["leg"]), cell_text(v["cell"]),
             _string(v["detail"]))
+
+
+def _scheduler(id_value):
+    """A SchedulerId (scheduling/scheduler_id.hpp) as the table names it: the
+    built-in rows' enumerators with '-' for '_'; a registered row by number."""
+    text = str(id_value).split("::")[-1]
+    if text.lstrip("-").isdigit() or "(" in text:
+        return "scheduler #%d" % int(id_value)
+    return text.replace("_", "-")
 
 
 def _allotment(seconds):
@@ -176,7 +190,7 @@ class LegRecordPrinter:
         return ("leg %s -> %s d=%d allotment %s/%s deliberation [%s, %s] expansions=%d %s, "
                 "cells planned=%d fallback=%d, predicted [%s, %s] simulated [%s, %s] %s") % (
             cell_text(v["from"]), cell_text(v["to"]), int(v["distance"]),
-            _allotment(v["scheduled_allotment"]), _allotment(v["realised_allotment"]),
+            _allotment(v["scheduled_allotment"]), _allotment(v["allotted"]),
             _num(v["deliberation_start"]), _num(v["deliberation_end"]), int(v["expansions"]),
             "complete" if bool(v["path_complete"]) else "partial",
             int(v["planned_cells"]), int(v["fallback_cells"]),
@@ -191,7 +205,7 @@ class DeliberationPlanPrinter:
     def to_string(self):
         v = self.value
         return "%s: %d legs, tour improvement %s (prefix %d), predicted completion %s" % (
-            _string(v["scheduler"]), len(_vector_items(v["legs"])), _num(v["tour_improvement"]),
+            _scheduler(v["scheduler"]), len(_vector_items(v["legs"])), _num(v["tour_improvement"]),
             int(v["prefix"]), _num(v["predicted_completion"]))
 
     def children(self):
@@ -229,7 +243,7 @@ class SchedulePrinter:
     def to_string(self):
         v = self.value
         return "%s: %d legs, %d slices, tour improvement %s (prefix %d), predicted completion %s" % (
-            _string(v["scheduler"]), len(_vector_items(v["legs"])),
+            _scheduler(v["scheduler"]), len(_vector_items(v["legs"])),
             len(_vector_items(v["processor"])), _num(v["tour_improvement"]), int(v["prefix"]),
             _num(v["predicted_completion"]))
 
@@ -279,7 +293,7 @@ def build_pretty_printer():
     pp.add_printer("EventKey", "^courier::EventKey$", EventKeyPrinter)
     pp.add_printer("EventRecord", "^courier::EventRecord$", EventRecordPrinter)
     pp.add_printer("Simulation", "^courier::Simulation$", SimulationPrinter)
-    pp.add_printer("TraceEntry", "^courier::TraceEntry$", TraceEntryPrinter)
+    pp.add_printer("TraceEvent", "^courier::TraceEvent$", TraceEventPrinter)
     pp.add_printer("LegAllotment", "^courier::LegAllotment$", LegAllotmentPrinter)
     pp.add_printer("LegRecord", "^courier::LegRecord$", LegRecordPrinter)
     pp.add_printer("DeliberationPlan", "^courier::DeliberationPlan$", DeliberationPlanPrinter)

@@ -22,12 +22,14 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "scheduling/allotment.hpp"
@@ -169,31 +171,139 @@ struct Run {
   std::vector<std::string> violations;
 };
 
-template <class T, class F>
-py::array_t<T> column(const std::vector<LegRecord>& legs, F field) {
-  py::array_t<T> a(static_cast<py::ssize_t>(legs.size()));
-  auto m = a.template mutable_unchecked<1>();
-  for (std::size_t i = 0; i < legs.size(); ++i) m(static_cast<py::ssize_t>(i)) = field(legs[i]);
-  return a;
+// NumPy columns walked from a record's field tables (sim/record_field.hpp),
+// one row per record: a number or allotment as float64 (NaN where a row
+// lacks the field), an integer as int32, a count as uint64 and a flag as
+// bool (0 and false where it lacks it), text as str; a cell as NAME_x and
+// NAME_y (the trace's robot as x and y); paths are left out.
+class Columns {
+ public:
+  explicit Columns(std::size_t rows) : rows_(rows) {}
+
+  template <class Record>
+  void add(FieldTable<Record> table, const Record& record, std::size_t row) {
+    for (const RecordField<Record>& field : table) {
+      if (field.type == FieldType::path) continue;
+      const FieldValue value = field.get(record);
+      if (const Cell* c = std::get_if<Cell>(&value)) {
+        const std::string name(field.name);
+        const bool robot = name == "robot";
+        at(robot ? "x" : name + "_x", FieldType::integer)[row] = c->x;
+        at(robot ? "y" : name + "_y", FieldType::integer)[row] = c->y;
+      } else {
+        at(std::string(field.name), field.type)[row] = value;
+      }
+    }
+  }
+  // Declares a table's columns, in its order, before any row has them.
+  template <class Record>
+  void declare(FieldTable<Record> table) {
+    for (const RecordField<Record>& field : table) {
+      if (field.type == FieldType::path) continue;
+      const std::string name(field.name);
+      if (field.type == FieldType::cell) {
+        at(name == "robot" ? "x" : name + "_x", FieldType::integer);
+        at(name == "robot" ? "y" : name + "_y", FieldType::integer);
+      } else {
+        at(name, field.type);
+      }
+    }
+  }
+
+  py::dict dict() const {
+    py::dict out;
+    for (const Column& c : columns_) out[py::str(c.name)] = array(c);
+    return out;
+  }
+
+ private:
+  struct Column {
+    std::string name;
+    FieldType type;
+    std::vector<FieldValue> values;
+  };
+
+  std::vector<FieldValue>& at(const std::string& name, FieldType type) {
+    for (Column& c : columns_)
+      if (c.name == name) return c.values;
+    return columns_.push_back({name, type, std::vector<FieldValue>(rows_)}), columns_.back().values;
+  }
+
+  template <class T>
+  static py::array_t<T> numbers(const std::vector<FieldValue>& values, T missing) {
+    py::array_t<T> a(static_cast<py::ssize_t>(values.size()));
+    auto m = a.template mutable_unchecked<1>();
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const T* v = std::get_if<T>(&values[i]);
+      m(static_cast<py::ssize_t>(i)) = v != nullptr ? *v : missing;
+    }
+    return a;
+  }
+
+  static py::object array(const Column& c) {
+    switch (c.type) {
+      case FieldType::flag:
+        return numbers<bool>(c.values, false);
+      case FieldType::integer:
+      case FieldType::cell:
+        return numbers<int>(c.values, 0);
+      case FieldType::count:
+        return numbers<std::uint64_t>(c.values, 0);
+      case FieldType::number:
+      case FieldType::allotment:
+        return numbers<double>(c.values, std::numeric_limits<double>::quiet_NaN());
+      case FieldType::text:
+      case FieldType::path:
+        break;
+    }
+    py::list texts;
+    for (const FieldValue& v : c.values)
+      texts.append(std::holds_alternative<std::string>(v) ? std::get<std::string>(v) : "");
+    return py::module_::import("numpy").attr("array")(texts);
+  }
+
+  std::size_t rows_;
+  std::vector<Column> columns_;
+};
+
+// The trace's columns: the common fields, then every kind's (sim/trace_event.hpp).
+py::dict trace_columns(const std::vector<TraceEvent>& events) {
+  Columns columns(events.size());
+  columns.declare(trace_event_fields());
+  columns.declare(path_slice_end_fields());
+  columns.declare(tour_slice_end_fields());
+  columns.declare(departure_fields());
+  columns.declare(move_fields());
+  columns.declare(arrival_fields());
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const TraceEvent& t = events[i];
+    columns.add(trace_event_fields(), t, i);
+    if (const auto* p = std::get_if<PathSliceEnd>(&t.payload))
+      columns.add(path_slice_end_fields(), *p, i);
+    if (const auto* p = std::get_if<TourSliceEnd>(&t.payload))
+      columns.add(tour_slice_end_fields(), *p, i);
+    if (const auto* p = std::get_if<Departure>(&t.payload)) columns.add(departure_fields(), *p, i);
+    if (const auto* p = std::get_if<Move>(&t.payload)) columns.add(move_fields(), *p, i);
+    if (const Arrival* a = t.arrival()) columns.add(arrival_fields(), *a, i);
+  }
+  return columns.dict();
 }
 
-template <class T, class F>
-py::array_t<T> trace_column(const std::vector<TraceEntry>& entries, F field) {
-  py::array_t<T> a(static_cast<py::ssize_t>(entries.size()));
-  auto m = a.template mutable_unchecked<1>();
-  for (std::size_t i = 0; i < entries.size(); ++i)
-    m(static_cast<py::ssize_t>(i)) = field(entries[i]);
-  return a;
+py::dict leg_columns(const std::vector<LegRecord>& legs) {
+  Columns columns(legs.size());
+  columns.declare(leg_record_fields());
+  for (std::size_t i = 0; i < legs.size(); ++i) columns.add(leg_record_fields(), legs[i], i);
+  return columns.dict();
 }
 
 Run simulate(const Scenario& scenario) {
   std::unique_ptr<PreparedRun> prepared;
-  std::vector<TraceEntry> entries;
+  std::vector<TraceEvent> events;
   std::string text;
   {
     const py::gil_scoped_release unlocked;
     prepared = prepare_run(scenario);
-    prepared->execution->set_trace([&entries](const TraceEntry& t) { entries.push_back(t); });
+    prepared->execution->set_trace([&events](const TraceEvent& t) { events.push_back(t); });
     prepared->execution->run();
     text = dump_checked(run_json(*prepared), prepared->scenario.file);
   }
@@ -204,38 +314,8 @@ Run simulate(const Scenario& scenario) {
   r.predicted_completion = prepared->schedule.predicted_completion;
   r.simulated_completion = e.simulated_completion();
   r.violations = e.violations();
-  const std::vector<LegRecord>& legs = e.legs();
-  r.legs["distance"] = column<int>(legs, [](const LegRecord& l) { return l.distance; });
-  r.legs["scheduled_deliberation"] =
-      column<double>(legs, [](const LegRecord& l) { return l.scheduled_allotment; });
-  r.legs["realised_deliberation"] = column<double>(
-      legs, [](const LegRecord& l) { return l.deliberation_end - l.deliberation_start; });
-  r.legs["expansions"] =
-      column<std::uint64_t>(legs, [](const LegRecord& l) { return l.expansions; });
-  r.legs["path_complete"] = column<bool>(legs, [](const LegRecord& l) { return l.path_complete; });
-  r.legs["planned_cells"] = column<int>(legs, [](const LegRecord& l) { return l.planned_cells; });
-  r.legs["fallback_cells"] = column<int>(legs, [](const LegRecord& l) { return l.fallback_cells; });
-  r.legs["predicted_begin"] =
-      column<double>(legs, [](const LegRecord& l) { return l.predicted_begin; });
-  r.legs["predicted_end"] =
-      column<double>(legs, [](const LegRecord& l) { return l.predicted_end; });
-  r.legs["begin"] = column<double>(legs, [](const LegRecord& l) { return l.begin; });
-  r.legs["end"] = column<double>(legs, [](const LegRecord& l) { return l.end; });
-  r.trace["event"] =
-      trace_column<std::uint64_t>(entries, [](const TraceEntry& t) { return t.number; });
-  r.trace["time"] = trace_column<double>(entries, [](const TraceEntry& t) { return t.time; });
-  r.trace["kind"] = py::module_::import("numpy").attr("array")([&] {
-    py::list kinds;
-    for (const TraceEntry& t : entries) kinds.append(to_string(t.kind));
-    return kinds;
-  }());
-  r.trace["leg"] = trace_column<int>(entries, [](const TraceEntry& t) { return t.leg; });
-  r.trace["x"] = trace_column<int>(entries, [](const TraceEntry& t) { return t.cell.x; });
-  r.trace["y"] = trace_column<int>(entries, [](const TraceEntry& t) { return t.cell.y; });
-  r.trace["expansions"] =
-      trace_column<std::uint64_t>(entries, [](const TraceEntry& t) { return t.expansions; });
-  r.trace["along_plan"] =
-      trace_column<bool>(entries, [](const TraceEntry& t) { return t.along_plan; });
+  r.legs = leg_columns(e.legs());
+  r.trace = trace_columns(events);
   return r;
 }
 
@@ -357,7 +437,7 @@ void register_python_scheduler(const std::string& name, py::function function,
                                     ": expected a sequence of deliberation seconds, one per leg");
       }
     }
-    return scheduling::allotted_schedule(profile, legs, deliberation, name);
+    return scheduling::allotted_schedule(profile, legs, deliberation);
   };
   try {
     scheduling::register_scheduler(row);
@@ -491,11 +571,13 @@ PYBIND11_MODULE(courier, m) {
       .def_readonly("predicted_completion", &Run::predicted_completion)
       .def_readonly("simulated_completion", &Run::simulated_completion)
       .def_readonly("legs", &Run::legs,
-                    "Per leg: distance, scheduled_deliberation, realised_deliberation, expansions, "
-                    "path_complete, planned_cells, fallback_cells, predicted_begin, "
-                    "predicted_end, begin, end")
+                    "Per leg, the fields of run --json's simulation.legs (sim/leg_record.hpp): "
+                    "from_x, from_y, to_x, to_y, distance, scheduled_deliberation, "
+                    "realised_deliberation, expansions, ...")
       .def_readonly("trace", &Run::trace,
-                    "Per kernel event: event, time, kind, leg, x, y, expansions, along_plan")
+                    "Per kernel event, the fields of its --trace record (sim/trace_event.hpp): "
+                    "event, time, kind, leg, x, y, detail, then each kind's (expansions, "
+                    "along_plan, ...; NaN, 0, false or '' where the event's kind lacks one)")
       .def_readonly("violations", &Run::violations);
 
   m.def(

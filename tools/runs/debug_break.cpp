@@ -58,13 +58,13 @@ DebugBreak::DebugBreak(DebugBreakAt at, const Execution& execution,
     : at_(at), execution_(&execution), schedule_(schedule) {}
 
 TraceSink DebugBreak::wrap(TraceSink sink) {
-  return [this, sink = std::move(sink)](const TraceEntry& entry) {
+  return [this, sink = std::move(sink)](const TraceEvent& entry) {
     if (sink) sink(entry);
     on_event(entry);
   };
 }
 
-void DebugBreak::on_event(const TraceEntry& entry) {
+void DebugBreak::on_event(const TraceEvent& entry) {
   ++events_seen_;
   last_time_ = entry.time;
   const bool at_event = at_.event && !event_reached_ && entry.number == *at_.event;

@@ -24,19 +24,20 @@
 #include "scheduling/schedule.hpp"
 #include "sim/event_queue.hpp"
 #include "sim/execution.hpp"
+#include "sim/trace_event.hpp"
 
 namespace courier {
 
 // What gdb sees at the stop: `p *context`, `p *context->execution`, ...
 struct DebugContext {
-  const TraceEntry* entry = nullptr;               // the event that just ran
+  const TraceEvent* entry = nullptr;               // the event that just ran
   const Execution* execution = nullptr;            // robot, legs, kernel (sim_)
   const scheduling::Schedule* schedule = nullptr;  // the prediction, if known
   std::optional<EventKey> next;                    // the next pending event, if any
 };
 
 struct DebugBreakAt {
-  std::optional<std::uint64_t> event;  // event number, from 1 (TraceEntry::number)
+  std::optional<std::uint64_t> event;  // event number, from 1 (TraceEvent::number)
   std::optional<double> time;          // the first event at a simulated time >= this
   bool any() const { return event.has_value() || time.has_value(); }
 };
@@ -44,7 +45,7 @@ struct DebugBreakAt {
 // Adds --break-at-event N and --break-at-time T to a subcommand (run, step).
 void add_debug_break_options(CLI::App& command, DebugBreakAt& at);
 
-using TraceSink = std::function<void(const TraceEntry&)>;
+using TraceSink = std::function<void(const TraceEvent&)>;
 
 class DebugBreak {
  public:
@@ -63,7 +64,7 @@ class DebugBreak {
   std::string unreached() const;
 
  private:
-  void on_event(const TraceEntry& entry);
+  void on_event(const TraceEvent& entry);
 
   DebugBreakAt at_;
   const Execution* execution_;

@@ -1,26 +1,29 @@
 #include "tools/runs/leg_table.hpp"
 
-#include <fmt/format.h>
-
-#include <cmath>
+#include "tools/io/record_writer.hpp"
 
 namespace courier {
 
+// The leg record's fields in table order (sim/leg_record.hpp), a cell as
+// NAME_x,NAME_y.
 std::string leg_table_csv(const PreparedRun& run) {
-  std::string out =
-      "leg,from_x,from_y,to_x,to_y,distance,scheduled_deliberation,realised_deliberation,"
-      "expansions,path_complete,planned_cells,fallback_cells,predicted_begin,predicted_end,begin,"
-      "end\n";
+  std::string out = "leg";
+  for (const RecordField<LegRecord>& field : leg_record_fields()) {
+    const std::string name(field.name);
+    out += field.type == FieldType::cell ? "," + name + "_x," + name + "_y" : "," + name;
+  }
+  out += '\n';
   int i = 1;
   for (const LegRecord& leg : run.execution->legs()) {
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", i++, leg.from.x,
-                       leg.from.y, leg.to.x, leg.to.y, leg.distance,
-                       std::isinf(leg.scheduled_allotment)
-                           ? std::string("until complete")
-                           : fmt::format("{}", leg.scheduled_allotment),
-                       leg.deliberation_end - leg.deliberation_start, leg.expansions,
-                       leg.path_complete ? 1 : 0, leg.planned_cells, leg.fallback_cells,
-                       leg.predicted_begin, leg.predicted_end, leg.begin, leg.end);
+    out += std::to_string(i++);
+    for (const RecordField<LegRecord>& field : leg_record_fields()) {
+      const FieldValue value = field.get(leg);
+      if (const Cell* c = std::get_if<Cell>(&value))
+        out += "," + std::to_string(c->x) + "," + std::to_string(c->y);
+      else
+        out += "," + field_csv(value, field.type);
+    }
+    out += '\n';
   }
   return out;
 }

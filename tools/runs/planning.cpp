@@ -11,6 +11,7 @@
 #include "sim/closed_loop.hpp"
 #include "sim/deliberation_plan.hpp"
 #include "sim/input_error.hpp"
+#include "tools/io/scheduling_failure.hpp"
 #include "tools/runs/prediction_interval.hpp"
 #include "tools/scenario/default_profile.hpp"
 
@@ -273,6 +274,8 @@ scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& leg
   try {
     schedule =
         scheduling::make_schedule(s.scheduler, *profile, legs, tour, &*given_order, leg_profiles);
+  } catch (const scheduling::SchedulingError& e) {
+    throw input_error(s.file, e);
   } catch (const std::invalid_argument& e) {
     throw InputError(s.file, 0, 0, e.what());
   }
@@ -439,7 +442,8 @@ Json schedule_json(const scheduling::Schedule& s,
     j["end"] = slice.end;
     processor.push_back(j);
   }
-  Json j{{"scheduler", s.scheduler}, {"predicted_completion", s.predicted_completion}};
+  Json j{{"scheduler", std::string(scheduling::traits(s.scheduler).name)},
+         {"predicted_completion", s.predicted_completion}};
   if (interval) j["prediction_interval"] = Json::array({(*interval)[0], (*interval)[1]});
   j["tour_improvement"] = {{"time", s.tour_improvement}};
   j["prefix"] = s.prefix;

@@ -83,9 +83,9 @@ std::optional<CompletionDraws> completion_draws(
     bool expected_use, std::span<const double> tour_residuals) {
   if (spread == nullptr || spread->empty() || schedule.legs.empty()) return std::nullopt;
   if (!leg_profiles.empty() && leg_profiles.size() != schedule.legs.size()) return std::nullopt;
-  const scheduling::SchedulerTraits* traits = scheduling::find_scheduler(schedule.scheduler);
-  const bool on_arrival = traits != nullptr && traits->departs_after_arrival;
-  const bool everything_first = traits != nullptr && traits->plans_everything_first;
+  const scheduling::SchedulerTraits& traits = scheduling::traits(schedule.scheduler);
+  const bool on_arrival = traits.departs_after_arrival;
+  const bool everything_first = traits.plans_everything_first;
   const std::vector<scheduling::LegPlan>& legs = schedule.legs;
   const std::size_t k = legs.size();
   // Path planning starts where the schedule's first path slice does (after

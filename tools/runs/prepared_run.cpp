@@ -11,6 +11,7 @@
 #include "sim/landmarks.hpp"
 #include "tools/io/json.hpp"
 #include "tools/io/log.hpp"
+#include "tools/io/record_writer.hpp"
 #include "tools/runs/planning.hpp"
 #include "tools/runs/prediction_interval.hpp"
 #include "tools/scenario/profile_used.hpp"
@@ -64,9 +65,10 @@ double relative_error(double predicted, double simulated) {
 }  // namespace
 
 std::optional<double> predicted_after_improvement(const PreparedRun& run) {
-  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(run.schedule.scheduler);
   const Execution& e = *run.execution;
-  if (t == nullptr || !t->needs_tour_profile || !e.done() || e.legs().empty()) return std::nullopt;
+  if (!scheduling::traits(run.schedule.scheduler).needs_tour_profile || !e.done() ||
+      e.legs().empty())
+    return std::nullopt;
   return e.legs().back().predicted_end;
 }
 
@@ -81,21 +83,9 @@ Json run_json(const PreparedRun& run) {
   Json j = schedule_json(run.schedule, run.interval);
   Json legs = Json::array();
   for (const LegRecord& leg : e.legs()) {
-    legs.push_back({{"from", to_json(leg.from)},
-                    {"to", to_json(leg.to)},
-                    {"distance", leg.distance},
-                    {"scheduled_deliberation", std::isinf(leg.scheduled_allotment)
-                                                   ? Json("until complete")
-                                                   : Json(leg.scheduled_allotment)},
-                    {"realised_deliberation", leg.deliberation_end - leg.deliberation_start},
-                    {"expansions", leg.expansions},
-                    {"path_complete", leg.path_complete},
-                    {"planned_cells", leg.planned_cells},
-                    {"fallback_cells", leg.fallback_cells},
-                    {"predicted_begin", leg.predicted_begin},
-                    {"predicted_end", leg.predicted_end},
-                    {"begin", leg.begin},
-                    {"end", leg.end}});
+    Json record;
+    append_fields(record, leg_record_fields(), leg);
+    legs.push_back(std::move(record));
   }
   j["profile"] = to_json(profile_used(run.scenario));
   j["simulation"] = {{"scenario", run.scenario.name},        {"seed", run.scenario.seed},
@@ -124,7 +114,8 @@ std::string run_summary(const PreparedRun& run, const RunProgress& progress) {
       s.seed, w.grid.width(), w.grid.height(),
       s.world->map_file.empty() ? fmt::format(", obstacle density {}", s.world->obstacle_density)
                                 : " from " + s.world->map_file,
-      w.deliveries.size(), run.schedule.scheduler, to_string(profile_used(s)));
+      w.deliveries.size(), scheduling::traits(run.schedule.scheduler).name,
+      to_string(profile_used(s)));
   if (run.schedule.tour_improvement > 0)
     out += fmt::format("tour improvement: {:.4g} s scheduled, {}\n", run.schedule.tour_improvement,
                        tour_improved ? fmt::format("{} exchanges", e.tour_exchanges())
@@ -141,7 +132,7 @@ std::string run_summary(const PreparedRun& run, const RunProgress& progress) {
   for (std::size_t i = 0; i < e.legs().size(); ++i) {
     const LegRecord& leg = e.legs()[i];
     const bool deliberated = i < slices_ended;
-    const double used = leg.deliberation_end - leg.deliberation_start;
+    const double used = leg.realised_deliberation();
     out += fmt::format(
         "{:>4} {:>10} {:>13} {:>8} {:>11} {:>7}{} {:>8} {:>9.2f} {:>9.2f} {:>9} {:>9}\n", i + 1,
         leg.distance,

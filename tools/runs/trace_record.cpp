@@ -1,25 +1,14 @@
 #include "tools/runs/trace_record.hpp"
 
-#include <cmath>
+#include <type_traits>
+#include <variant>
 
+#include "scheduling/scheduler.hpp"
+#include "tools/io/record_writer.hpp"
 #include "tools/runs/planning.hpp"
 #include "tools/scenario/profile_used.hpp"
 
 namespace courier {
-namespace {
-
-// A leg's allotment as in run --json: seconds, or "until complete".
-Json allotment(double seconds) {
-  return std::isinf(seconds) ? Json("until complete") : Json(seconds);
-}
-
-Json path_json(const std::vector<Cell>& path) {
-  Json cells = Json::array();
-  for (const Cell& c : path) cells.push_back(to_json(c));
-  return cells;
-}
-
-}  // namespace
 
 Json grid_rows(const Grid& grid) {
   Json rows = Json::array();
@@ -41,7 +30,7 @@ Json trace_header(const PreparedRun& run) {
           {"version", 1},
           {"scenario", s.name},
           {"seed", s.seed},
-          {"scheduler", run.schedule.scheduler},
+          {"scheduler", std::string(scheduling::traits(run.schedule.scheduler).name)},
           {"profile", to_json(profile_used(s))},
           {"width", w.grid.width()},
           {"height", w.grid.height()},
@@ -55,62 +44,33 @@ Json trace_header(const PreparedRun& run) {
           {"grid", grid_rows(w.grid)}};
 }
 
-Json trace_event(const TraceEntry& t) {
-  Json j{{"event", t.number}, {"time", t.time},           {"kind", to_string(t.kind)},
-         {"leg", t.leg},      {"robot", to_json(t.cell)}, {"detail", t.detail}};
-  switch (t.kind) {
-    case EventKind::slice_end:
-      j["slice"] = t.tour_improvement ? "tour" : "path";
-      j["start"] = t.slice_start;
-      j["used"] = t.used;
-      if (t.tour_improvement) {
-        j["exchanges"] = t.exchanges;
-      } else {
-        j["scheduled"] = allotment(t.scheduled_allotment);
-        j["allotted"] = allotment(t.realised_allotment);
-        j["expansions"] = t.expansions;
-        j["path_complete"] = t.path_complete;
-      }
-      break;
-    case EventKind::depart:
-      j["path_cells"] = t.path_cells;
-      break;
-    case EventKind::move:
-      j["along_plan"] = t.along_plan;
-      break;
-  }
-  // Closed loop: a decision was taken here; the completion predicted from here.
-  if (t.decision) j["predicted_completion"] = t.predicted_completion;
-  return j;
-}
-
-std::vector<Json> trace_records(const TraceEntry& t, const Execution& execution) {
-  std::vector<Json> records{trace_event(t)};
-  const auto& legs = execution.legs();
-  const bool has_leg = t.leg >= 1 && static_cast<std::size_t>(t.leg) <= legs.size();
-  if (t.kind == EventKind::depart && has_leg) {
-    const LegRecord& leg = legs[static_cast<std::size_t>(t.leg - 1)];
-    Json& depart = records.front();
-    depart["to"] = to_json(leg.to);
-    depart["distance"] = leg.distance;
-    depart["predicted_begin"] = leg.predicted_begin;
-    depart["predicted_end"] = leg.predicted_end;
-    depart["path"] = path_json(execution.planned_path());
-  }
-  if (t.kind == EventKind::move && t.arrival && has_leg) {
-    const LegRecord& leg = legs[static_cast<std::size_t>(t.leg - 1)];
-    records.push_back({{"event", t.number},
-                       {"time", t.time},
-                       {"kind", "arrival"},
-                       {"leg", t.leg},
-                       {"robot", to_json(t.cell)},
-                       {"detail", "leg " + std::to_string(t.leg) + " delivered: " +
-                                      std::to_string(leg.planned_cells) + " planned and " +
-                                      std::to_string(leg.fallback_cells) + " fallback cells"},
-                       {"begin", leg.begin},
-                       {"planned_cells", leg.planned_cells},
-                       {"fallback_cells", leg.fallback_cells},
-                       {"predicted_end", leg.predicted_end}});
+std::vector<Json> trace_records(const TraceEvent& t) {
+  Json event;
+  append_fields(event, trace_event_fields(), t);
+  std::visit(
+      [&event](const auto& payload) {
+        using P = std::decay_t<decltype(payload)>;
+        if constexpr (std::is_same_v<P, PathSliceEnd>)
+          append_fields(event, path_slice_end_fields(), payload);
+        else if constexpr (std::is_same_v<P, TourSliceEnd>)
+          append_fields(event, tour_slice_end_fields(), payload);
+        else if constexpr (std::is_same_v<P, Departure>)
+          append_fields(event, departure_fields(), payload);
+        else
+          append_fields(event, move_fields(), payload);
+      },
+      t.payload);
+  std::vector<Json> records{std::move(event)};
+  if (const Arrival* arrival = t.arrival()) {
+    // The common fields of the move, as an arrival with its own detail.
+    Json record;
+    for (const RecordField<TraceEvent>& field : trace_event_fields())
+      record[std::string(field.name)] = field.name == "kind" ? Json("arrival")
+                                        : field.name == "detail"
+                                            ? Json(arrival->detail)
+                                            : field_json(field.get(t), field.type);
+    append_fields(record, arrival_fields(), *arrival);
+    records.push_back(std::move(record));
   }
   return records;
 }

@@ -10,13 +10,15 @@
 //   events    slice_end (a slice of path planning or tour improvement ended),
 //             depart, move; a move that reaches its leg's delivery is
 //             followed by an `arrival` record with the same event number
-//             (the arrival is part of that kernel event).
+//             (the arrival is part of that kernel event). Each record is its
+//             event's fields (sim/trace_event.hpp's tables): the common ones,
+//             then its kind's.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "sim/execution.hpp"
+#include "sim/trace_event.hpp"
 #include "tools/io/json.hpp"
 #include "tools/runs/prepared_run.hpp"
 
@@ -25,14 +27,9 @@ namespace courier {
 // The first line: the run before its first event.
 Json trace_header(const PreparedRun& run);
 
-// The event's own record, from the entry alone (also the debug log's line).
-Json trace_event(const TraceEntry& entry);
-
-// Every record of one event: trace_event with what the execution knows of it
-// (a departure's planned path and prediction), then the arrival record when
-// the event ended a leg. Call it from the trace sink, while `execution` is
-// at that event.
-std::vector<Json> trace_records(const TraceEntry& entry, const Execution& execution);
+// Every record of one event: the event's own, then the arrival record when
+// the event ended a leg.
+std::vector<Json> trace_records(const TraceEvent& event);
 
 // The world as the header's grid rows: '.' free, '@' blocked.
 Json grid_rows(const Grid& grid);

@@ -266,9 +266,9 @@ class EventChecks {
         at_(world.start),
         moves_(world.deliveries.size() + 1, 0) {}
 
-  void operator()(const TraceEntry& t) {
+  void operator()(const TraceEvent& t) {
     if (record_)
-      trace_ += fmt::format("{} {} {} {} {},{} {}\n", t.number, num(t.time), to_string(t.kind),
+      trace_ += fmt::format("{} {} {} {} {},{} {}\n", t.number, num(t.time), to_string(t.kind()),
                             t.leg, t.cell.x, t.cell.y, t.detail);
     check_time(t);
     check_move(t);
@@ -280,20 +280,20 @@ class EventChecks {
   std::string take_trace() { return std::move(trace_); }
 
  private:
-  void check_time(const TraceEntry& t) {
+  void check_time(const TraceEvent& t) {
     if (t.time < last_time_)
       fail_("time", fmt::format("event {} at {} < {}", t.number, t.time, last_time_));
     last_time_ = t.time;
   }
 
-  void check_move(const TraceEntry& t) {
-    if (t.kind == EventKind::move) {
+  void check_move(const TraceEvent& t) {
+    if (t.kind() == EventKind::move) {
       if (manhattan(at_, t.cell) != 1 || !grid_->free(t.cell))
         fail_("moves",
               fmt::format("move from ({},{}) to ({},{})", at_.x, at_.y, t.cell.x, t.cell.y));
       if (t.leg >= 1 && static_cast<std::size_t>(t.leg) < moves_.size()) ++moves_[t.leg];
     } else if (t.cell != at_) {
-      fail_("moves", fmt::format("a {} event moved the robot", to_string(t.kind)));
+      fail_("moves", fmt::format("a {} event moved the robot", to_string(t.kind())));
     }
   }
 
@@ -457,16 +457,16 @@ void check_processor(const PreparedRun& run, const Findings& fail) {
   double busy = improving, previous_end = 0;
   for (std::size_t i = 0; i < legs.size(); ++i) {
     const LegRecord& leg = legs[i];
-    const double used = leg.deliberation_end - leg.deliberation_start;
+    const double used = leg.realised_deliberation();
     if (leg.deliberation_start < previous_end * (1 - 1e-12) - 1e-12 || used < 0)
       fail("processor", fmt::format("leg {} slice [{}, {}] overlaps", i + 1, leg.deliberation_start,
                                     leg.deliberation_end));
-    if (used > leg.realised_allotment * (1 + 1e-9) + 1e-12 ||
-        leg.realised_allotment <
+    if (used > leg.allotted * (1 + 1e-9) + 1e-12 ||
+        leg.allotted <
             std::min(leg.scheduled_allotment, std::numeric_limits<double>::max()) * (1 - 1e-12) -
                 1e-12)
       fail("processor", fmt::format("leg {}: used {} of realised {} (scheduled {})", i + 1, used,
-                                    leg.realised_allotment, leg.scheduled_allotment));
+                                    leg.allotted, leg.scheduled_allotment));
     if (!close(used, static_cast<double>(leg.expansions) * run.scenario.expansion_cost))
       fail("processor", fmt::format("leg {}: {} s for {} expansions", i + 1, used, leg.expansions));
     if (leg.deliberation_end > leg.begin)
@@ -572,7 +572,7 @@ RunResult run_one(Case& c, const scheduling::SchedulerTraits& scheduler, bool re
   if (!run) return r;
   Execution& e = *run->execution;
   EventChecks events(run->world, record, fail);
-  e.set_trace([&events](const TraceEntry& t) { events(t); });
+  e.set_trace([&events](const TraceEvent& t) { events(t); });
   if (!execute(e, fail)) return r;
   r.trace = events.take_trace();
   if (record) r.json = run_json(*run).dump();

@@ -583,31 +583,37 @@ TEST_CASE("tour shows the gap to TSPLIB's published optimum, and only for TSPLIB
 
 namespace {
 
-// "%.2f" of x, as run's and plan's text print times.
-std::string two_decimals(double x) {
+// "%.1f" of x, as run's and plan's text print the completion and its interval.
+std::string one_decimal(double x) {
   char text[64];
-  std::snprintf(text, sizeof text, "%.2f", x);
+  std::snprintf(text, sizeof text, "%.1f", x);
   return text;
 }
 
+std::string interval_text(const nlohmann::json& j) {
+  return "(90%: " + one_decimal(j["prediction_interval"][0]) + "-" +
+         one_decimal(j["prediction_interval"][1]) + ")";
+}
+
 }  // namespace
+
+// ---- page: the interval and the prediction each figure is, in run's and plan's text ----
 
 TEST_CASE("run's and plan's text give the prediction's 90% interval as --json has it") {
   const Result run_json = run_courier({"run", kDefault, "--json"});
   REQUIRE(run_json.status == 0);
   const auto j = nlohmann::json::parse(run_json.out);
   REQUIRE(j.contains("prediction_interval"));
-  const std::string interval = "(90%: " + two_decimals(j["prediction_interval"][0]) + "-" +
-                               two_decimals(j["prediction_interval"][1]) + ")";
   const Result run = run_courier({"run", kDefault});
   REQUIRE(run.status == 0);
-  CHECK(run.out.find("completion: predicted " + two_decimals(j["predicted_completion"]) + " s " +
-                     interval + ", simulated ") != std::string::npos);
   const double simulated = j["simulated_completion"];
   const bool inside =
       simulated >= j["prediction_interval"][0] && simulated <= j["prediction_interval"][1];
-  CHECK(run.out.find(inside ? "(inside the 90% interval)" : "(outside the 90% interval)") !=
-        std::string::npos);
+  CHECK(run.out.find("completion: predicted " + one_decimal(j["predicted_completion"]) + " s " +
+                     interval_text(j) + ", simulated " + one_decimal(simulated) +
+                     " s: " + (inside ? "inside" : "outside") +
+                     " the 90% interval; prediction error ") != std::string::npos);
+  CHECK(run.out.find("predicted begin and end: up front, pr1's schedule") != std::string::npos);
 
   const Result plan_json = run_courier({"plan", kDefault, "--json"});
   const auto p = nlohmann::json::parse(plan_json.out);
@@ -615,14 +621,62 @@ TEST_CASE("run's and plan's text give the prediction's 90% interval as --json ha
   const Result plan = run_courier({"plan", kDefault});
   REQUIRE(plan.status == 0);
   CHECK(plan.out.rfind("scheduler pr1: predicted completion " +
-                           two_decimals(p["predicted_completion"]) + " s " + interval +
+                           one_decimal(p["predicted_completion"]) + " s " + interval_text(p) +
                            ", profile built-in\n",
                        0) == 0);
-  // An inline profile measured no spread: no interval.
+  // A profile written in the scenario measured no spread: it says so.
   const Result abstract =
       run_courier({"plan", std::string(COURIER_SOURCE_DIR) + "/scenarios/examples/abstract.yaml"});
-  CHECK(abstract.out.rfind("scheduler pr1: predicted completion 26.00 s, profile scenario\n", 0) ==
-        0);
+  CHECK(abstract.out.rfind("scheduler pr1: predicted completion 26.0 s (no interval: the profile "
+                           "measured no spread of legs), profile scenario\n",
+                           0) == 0);
+  const Result inline_run = run_courier(
+      {"run", std::string(COURIER_SOURCE_DIR) + "/scenarios/examples/paper-profile.yaml"});
+  REQUIRE(inline_run.status == 0);
+  CHECK(
+      inline_run.out.find(" s (no interval: the profile measured no spread of legs), simulated ") !=
+      std::string::npos);
+}
+
+TEST_CASE("a run's text says which prediction each figure is: up front, after improvement") {
+  const std::string pr2 =
+      std::string(COURIER_SOURCE_DIR) + "/scenarios/examples/tour-improvement.yaml";
+  const Result json = run_courier({"run", pr2, "--json"});
+  REQUIRE(json.status == 0);
+  const auto j = nlohmann::json::parse(json.out);
+  REQUIRE(j.contains("predicted_after_improvement"));
+  const Result text = run_courier({"run", pr2});
+  REQUIRE(text.status == 0);
+  CHECK(text.out.find("completion: predicted up front " + one_decimal(j["predicted_completion"]) +
+                      " s " + interval_text(j) + ", after tour improvement " +
+                      one_decimal(j["predicted_after_improvement"]) + " s, simulated " +
+                      one_decimal(j["simulated_completion"]) + " s: ") != std::string::npos);
+  CHECK(text.out.find("(predicted - simulated) / simulated, up front\n") != std::string::npos);
+  // The table's predicted columns are the re-planned schedule: its last end is the figure after
+  // improvement, and the legend line says so.
+  CHECK(j["simulation"]["legs"].back()["predicted_end"] == j["predicted_after_improvement"]);
+  CHECK(text.out.find("predicted begin and end: after tour improvement, Sched-1 re-planned on "
+                      "the improved tour") != std::string::npos);
+  const Result plan = run_courier({"plan", pr2});
+  CHECK(plan.out.find("up front: '(expected)' legs are the expected improved tour's") !=
+        std::string::npos);
+}
+
+TEST_CASE("a closed loop's text calls its allotments the latest decision's, counting them") {
+  const courier::testing::ScratchDir dir{"courier_cli_test"};
+  const std::string trace = dir.file("cl.jsonl").string();
+  const Result text = run_courier({"run", kDefault, "--scheduler", "pr1-cl", "--trace", trace});
+  REQUIRE(text.status == 0);
+  int decisions = 0;
+  std::istringstream lines(read_file(trace));
+  for (std::string line; std::getline(lines, line);)
+    decisions += nlohmann::json::parse(line).contains("predicted_completion") ? 1 : 0;
+  CHECK(decisions > 0);
+  // Every traced decision counts, and so do those that let a slice plan on (no event of their own).
+  const std::string said = "scheduled: the closed loop's latest allotment (";
+  const auto at = text.out.find(said);
+  REQUIRE(at != std::string::npos);
+  CHECK(std::stoi(text.out.substr(at + said.size())) >= decisions);
 }
 
 TEST_CASE("run, plan and the trace record the profile used: built-in, scenario, file or auto") {

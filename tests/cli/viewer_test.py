@@ -11,7 +11,21 @@
 2. A screenshot of P at that time is not blank: it has the picture's colours,
    the robot's red, the blocked cells' grey and the planned moves' blue among
    them (the PNG is decoded here with zlib).
-3. `courier compare --html C`: the page's script has filled the summary table
+3. One story per prediction, on a pr1 run (scenarios/default.yaml) and a pr2
+   run (scenarios/examples/tour-improvement.yaml): the Gantt chart's
+   predicted robot row (the bars the page drew, which it lists in the
+   canvas's data-bars) has the leg table's legs with the table's predicted
+   begin and end to the displayed precision, each leg's predicted planning
+   ends by its predicted begin, every bar carries its leg number (drawn on
+   every bar wide enough to hold it), and pr2's up-front legs are a row of
+   their own. The header gives the 90% interval of a trace that records it
+   (plan.prediction_interval), to one decimal as `run --json` has it.
+4. A 512 x 512 map world (Moving AI 32room_000, three deliveries, a profile
+   written in the scenario: no calibration) opens with the whole map in view
+   and "follow the robot" off, and its header says there is no interval.
+5. `courier view A.jsonl B.jsonl`: one page with both runs (two maps, two
+   Gantt charts, two leg tables) on one time axis.
+6. `courier compare --html C`: the page's script has filled the summary table
    (one row per scheduler) and merged identical schedulers into one series.
 
 Exit status 77 (CTest's SKIP) with a clear message when Chromium is absent
@@ -21,6 +35,7 @@ there (tools/reproduce-results writes docs/results/viewer.png so).
 
 Usage: viewer_test.py COURIER SOURCE_DIR [--screenshot OUT.png]
 """
+import html
 import json
 import os
 import re
@@ -98,6 +113,79 @@ def png_pixels(path):
     return width, height, pixels
 
 
+def element(dom, ident):
+    """The text of the element with id `ident` in a dumped DOM (no nested tags), or None."""
+    m = re.search(r'id="%s"[^>]*>([^<]*)<' % re.escape(ident), dom)
+    return html.unescape(m.group(1)) if m else None
+
+
+def text_of(dom, ident):
+    """All the text inside the element with id `ident` (nested tags dropped)."""
+    m = re.search(r'<(\w+)[^>]*id="%s"[^>]*>' % re.escape(ident), dom)
+    if not m:
+        return None
+    depth, at, tag = 1, m.end(), m.group(1)
+    pattern = re.compile(r"<(/?)%s\b[^>]*>" % tag)
+    while depth:
+        n = pattern.search(dom, at)
+        if not n:
+            return None
+        depth += -1 if n.group(1) else 1
+        at = n.end()
+    return html.unescape(re.sub(r"<[^>]*>", "", dom[m.end():n.start()]))
+
+
+def attribute(dom, ident, name):
+    m = re.search(r'<[^>]*id="%s"[^>]*>' % re.escape(ident), dom)
+    a = m and re.search(r'\b%s="([^"]*)"' % re.escape(name), m.group(0))
+    return html.unescape(a.group(1)) if a else None
+
+
+def table_rows(dom, ident):
+    """The cells of each body row of the table with id `ident`."""
+    body = dom.split('id="%s"' % ident, 1)[1].split("<tbody>", 1)[1].split("</tbody>", 1)[0]
+    return [[html.unescape(c) for c in re.findall(r"<td[^>]*>([^<]*)</td>", row)]
+            for row in re.findall(r"<tr[^>]*>(.*?)</tr>", body)]
+
+
+def check_story(dom, suffix, story, failures, what):
+    """The predicted robot row of the Gantt chart is the leg table's prediction; every bar labelled."""
+    bars = json.loads(attribute(dom, "gantt" + suffix, "data-bars") or "[]")
+    rows = table_rows(dom, "legs" + suffix)
+    if not bars or not rows:
+        failures.append("%s: no Gantt bars (%d) or no leg table rows (%d)" % (what, len(bars), len(rows)))
+        return
+    travel = [(str(b["leg"]), b["begin"], b["end"]) for b in bars
+              if b["row"] == "robot, " + story and b["kind"] == "travel"]
+    table = [(r[0], r[8], r[9]) for r in rows]
+    if travel != table:
+        failures.append("%s: the Gantt's 'robot, %s' row %s is not the leg table's prediction %s"
+                        % (what, story, travel, table))
+    planning = {b["leg"]: float(b["end"]) for b in bars
+                if b["row"] == "processor, " + story and b["kind"] == "path"}
+    if sorted(planning) != list(range(1, len(rows) + 1)):
+        failures.append("%s: the predicted processor row plans legs %s" % (what, sorted(planning)))
+    for leg, begin, _ in table:
+        if planning.get(int(leg), 0) > float(begin) + 0.01:
+            failures.append("%s: leg %s's predicted planning ends at %.2f, after its predicted begin %s"
+                            % (what, leg, planning[int(leg)], begin))
+    unlabelled = [b for b in bars if not b["label"]]
+    hidden = [b for b in bars if not b["shown"] and b["px"] >= 16]
+    if unlabelled or hidden:
+        failures.append("%s: bars without a leg label %s, labels not drawn on bars of 16 px or more %s"
+                        % (what, unlabelled[:3], hidden[:3]))
+
+
+def with_interval(trace, interval, out):
+    """The trace with plan.prediction_interval in its header (as `run --json` has it)."""
+    with open(trace) as f:
+        lines = f.read().splitlines()
+    header = json.loads(lines[0])
+    header["plan"]["prediction_interval"] = interval
+    with open(out, "w") as f:
+        f.write("\n".join([json.dumps(header)] + lines[1:]) + "\n")
+
+
 def shown_cell(dom):
     m = re.search(r'id="robot-cell"[^>]*>([^<]*)<', dom)
     return m.group(1) if m else None
@@ -106,7 +194,7 @@ def shown_cell(dom):
 def main():
     if len(sys.argv) not in (3, 5):
         sys.exit(__doc__)
-    courier, source = sys.argv[1], sys.argv[2]
+    courier, source = sys.argv[1], os.path.abspath(sys.argv[2])
     keep = sys.argv[4] if len(sys.argv) == 5 and sys.argv[3] == "--screenshot" else None
     browser = chromium()
     if not browser:
@@ -175,6 +263,60 @@ def main():
                 failures.append("no %s drawn (colour %s: %d pixels)" % (name, rgb, colours.get(rgb, 0)))
         if keep:
             shutil.copyfile(shot, keep)
+
+        # 3. One story per prediction, pr1 and pr2; the interval in the header.
+        cases = (("pr1", os.path.join(source, "scenarios/default.yaml"), "up front"),
+                 ("pr2", os.path.join(source, "scenarios/examples/tour-improvement.yaml"), "after improvement"))
+        traces = {}
+        for name, scenario, story in cases:
+            trace_file = os.path.join(work, name + ".jsonl")
+            run = subprocess.run([courier, "run", scenario, "--json", "--trace", trace_file],
+                                 check=True, capture_output=True, text=True)
+            interval = json.loads(run.stdout)["prediction_interval"]
+            traces[name] = os.path.join(work, name + "-interval.jsonl")
+            with_interval(trace_file, interval, traces[name])
+            view = os.path.join(work, name + ".html")
+            subprocess.run([courier, "view", traces[name], "--out", view], check=True, capture_output=True)
+            dom = browse(browser, work, "file://" + view, "--dump-dom")
+            check_story(dom, "", story, failures, name)
+            want = "(90%%: %.1f-%.1f)" % tuple(interval)
+            if element(dom, "interval") != want:
+                failures.append("%s: the header's interval reads %r, not %r" % (name, element(dom, "interval"), want))
+            if name == "pr2":
+                bars = json.loads(attribute(dom, "gantt", "data-bars"))
+                upfront = [b for b in bars if b["row"] == "robot, up front" and b["kind"] == "travel"]
+                if len(upfront) != 12:
+                    failures.append("pr2: %d up-front legs in a row of their own, not 12" % len(upfront))
+                if "after tour improvement" not in (text_of(dom, "prediction") or ""):
+                    failures.append("pr2: the header does not give the prediction after tour improvement")
+
+        # 4. A 512-wide map opens whole, not followed; no interval for a profile written in the scenario.
+        rooms = os.path.join(work, "rooms.yaml")
+        with open(rooms, "w") as f:
+            f.write("world: {map: %s}\ndeliveries: 3\nseed: 2\n"
+                    "profile: {speed: 1.0, a: 1.044, b: 2.93, tau_pt: 0.942}\n"
+                    % os.path.join(source, "tests/data/movingai/room/32room_000.map"))
+        rooms_page = os.path.join(work, "rooms.html")
+        subprocess.run([courier, "run", rooms, "--html", rooms_page], check=True, capture_output=True)
+        dom = browse(browser, work, "file://" + rooms_page, "--dump-dom", "--window-size=1280,1000")
+        if attribute(dom, "map", "data-whole") != "true" or attribute(dom, "map", "data-follow") != "false":
+            failures.append("512-wide map on open: whole in view %s, follow %s"
+                            % (attribute(dom, "map", "data-whole"), attribute(dom, "map", "data-follow")))
+        if not (element(dom, "interval") or "").startswith("(no interval"):
+            failures.append("inline profile: the header's interval reads %r" % element(dom, "interval"))
+
+        # 5. Two runs on one page.
+        both = os.path.join(work, "both.html")
+        subprocess.run([courier, "view", traces["pr1"], traces["pr2"], "--out", both], check=True,
+                       capture_output=True)
+        dom = browse(browser, work, "file://" + both, "--dump-dom")
+        check_story(dom, "", "up front", failures, "two runs, the first")
+        check_story(dom, "-2", "after improvement", failures, "two runs, the second")
+        for ident in ("map", "map-2", "subtitle-2"):
+            if 'id="%s"' % ident not in dom:
+                failures.append("two runs: no #%s" % ident)
+        if 'data-ready="1"' not in dom:
+            failures.append("two runs: the page's script did not finish")
 
         compare = os.path.join(work, "compare.html")
         subprocess.run([courier, "compare", "--trials", "4", "--schedulers", "plan-first,greedy,pr1",

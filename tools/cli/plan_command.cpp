@@ -70,12 +70,17 @@ std::string gantt(const scheduling::Schedule& s, int width) {
 // too, or as integers when every leg's is one (grid legs).
 void print_plan(std::ostream& out, const Prediction& p, const std::string& profile, int width) {
   const scheduling::Schedule& s = p.schedule;
-  out << fmt::format("scheduler {}: predicted completion {:.2f} s{}, profile {}\n", s.scheduler,
+  out << fmt::format("scheduler {}: predicted completion {:.1f} s {}, profile {}\n", s.scheduler,
                      s.predicted_completion,
                      p.interval
-                         ? fmt::format(" (90%: {:.2f}-{:.2f})", (*p.interval)[0], (*p.interval)[1])
-                         : std::string(),
+                         ? fmt::format("(90%: {:.1f}-{:.1f})", (*p.interval)[0], (*p.interval)[1])
+                         : std::string("(no interval: the profile measured no spread of legs)"),
                      profile);
+  // The legs of an expected improved tour are Sched-2's (Pr-III's after its
+  // prefix): what `run` re-plans with Sched-1 once the tour is improved.
+  if (std::any_of(s.legs.begin(), s.legs.end(), [](const auto& leg) { return leg.expected; }))
+    out << "up front: '(expected)' legs are the expected improved tour's, equal in length; once "
+           "the tour is improved, run re-plans them with Sched-1 on the improved tour's legs\n";
   if (s.tour_improvement > 0)
     out << fmt::format("tour improvement {:.2f} s before path planning\n", s.tour_improvement);
   if (s.prefix > 0)

@@ -1,10 +1,12 @@
-// courier view TRACE.jsonl --out FILE.html: the replay page of a trace
-// written by `courier run --trace` (the same page `run --html` writes).
+// courier view TRACE.jsonl... --out FILE.html: the replay page of a trace
+// written by `courier run --trace` (the same page `run --html` writes), or
+// of several on one page with one clock and one time axis.
 #include <memory>
 #include <optional>
 #include <ostream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "sim/input_error.hpp"
 #include "tools/cli/commands.hpp"
@@ -19,7 +21,7 @@ namespace {
 constexpr std::size_t kMaxTraceBytes = std::size_t{1} << 32;
 
 struct ViewOptions {
-  std::string trace;
+  std::vector<std::string> traces;
   std::string out;
 };
 
@@ -31,9 +33,9 @@ std::string not_a_trace(const std::string& path, const std::string& why) {
          (yaml ? "; for a scenario's page run `courier run " + path + " --html PAGE.html`" : "");
 }
 
-// The page of a trace file: each line a record, the first the header. Bad
+// The run of a trace file: each line a record, the first the header. Bad
 // lines are InputErrors naming the file and line.
-std::string page_of(const std::string& path) {
+ReplayPage run_of(const std::string& path) {
   const std::string text = read_text_file(path, "trace file", kMaxTraceBytes);
   std::optional<ReplayPage> page;
   int line = 0;
@@ -72,7 +74,7 @@ std::string page_of(const std::string& path) {
     }
   }
   if (!page) throw InputError(path, 0, 0, "the trace is empty");
-  return page->html();
+  return std::move(*page);
 }
 
 }  // namespace
@@ -82,14 +84,21 @@ void add_view_command(CLI::App& app, Streams io) {
   CLI::App* cmd = app.add_subcommand(
       "view",
       "Write the replay page of a trace (courier run --trace FILE.jsonl): one self-contained HTML "
-      "file to open in a browser");
-  cmd->add_option("trace", o->trace, "Trace file written by courier run --trace")
+      "file to open in a browser; of several traces, one page with one clock and time axis");
+  cmd->add_option("traces", o->traces,
+                  "Trace files written by courier run --trace (two: two runs side by side, e.g. "
+                  "two schedulers on the same seed)")
       ->required()
-      ->type_name("FILE");
+      ->type_name("FILE")
+      ->default_str("");
   cmd->add_option("--out", o->out, "The page to write (HTML)")->required()->type_name("FILE");
   cmd->callback([o, io] {
     check_output_path(o->out, "--out");
-    write_file_atomically(o->out, page_of(o->trace));
+    std::vector<ReplayPage> runs;
+    for (const std::string& trace : o->traces) runs.push_back(run_of(trace));
+    std::vector<const ReplayPage*> pages;
+    for (const ReplayPage& run : runs) pages.push_back(&run);
+    write_file_atomically(o->out, replay_html(pages));
     io.out << "wrote " << o->out << '\n';
   });
 }

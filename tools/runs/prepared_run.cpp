@@ -111,6 +111,77 @@ Json run_json(const PreparedRun& run) {
   return j;
 }
 
+namespace {
+
+bool improves_tour(const PreparedRun& run) {
+  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(run.schedule.scheduler);
+  return t != nullptr && t->needs_tour_profile;
+}
+
+// Which prediction the table's columns show: the scheduler's schedule up
+// front, or Sched-1's re-planned on the improved tour (pr2, pr3); a closed
+// loop's allotments as last decided; and what a gap between legs is.
+std::string prediction_legend(const PreparedRun& run, bool tour_improved) {
+  const Execution& e = *run.execution;
+  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(run.schedule.scheduler);
+  std::string out =
+      improves_tour(run) && tour_improved
+          ? "predicted begin and end: after tour improvement, Sched-1 re-planned on "
+            "the improved tour (the up-front schedule's legs: courier plan)"
+          : fmt::format("predicted begin and end: up front, {}'s schedule", run.schedule.scheduler);
+  bool waits = false;
+  for (std::size_t i = 1; i < e.legs().size(); ++i)
+    waits = waits || e.legs()[i].predicted_begin > e.legs()[i - 1].predicted_end + 1e-9;
+  if (waits) {
+    out += "; where a leg begins after the previous one ends, the robot waits for its plan";
+    if (run.interval && !improves_tour(run))
+      out += " (as long as the measured spread of legs expects)";
+  }
+  out += '\n';
+  if (t != nullptr && t->closed_loop())
+    out += fmt::format(
+        "scheduled: the closed loop's latest allotment ({} decision{}, each deciding again the "
+        "legs not yet planned)\n",
+        e.decisions(), e.decisions() == 1 ? "" : "s");
+  return out;
+}
+
+// "(90%: LOW-HIGH)", or why there is none.
+std::string interval_text(const PreparedRun& run) {
+  return run.interval ? fmt::format("(90%: {:.1f}-{:.1f})", (*run.interval)[0], (*run.interval)[1])
+                      : std::string("(no interval: the profile measured no spread of legs)");
+}
+
+// The predicted completion with its interval and, once the run is over, the
+// simulated one against both: a miss of the point prediction that lies
+// inside the interval is no failure, and the line says which it is.
+std::string completion_line(const PreparedRun& run) {
+  const Execution& e = *run.execution;
+  const double predicted = run.schedule.predicted_completion;
+  const bool improves = improves_tour(run);
+  std::string out = fmt::format("completion: predicted {}{:.1f} s {}", improves ? "up front " : "",
+                                predicted, interval_text(run));
+  if (!e.done()) {
+    const auto done = std::count_if(e.legs().begin(), e.legs().end(),
+                                    [](const LegRecord& l) { return l.finished; });
+    return out + fmt::format("; simulated not known yet (t = {:.2f} s, {} of {} legs done)\n",
+                             e.now(), done, e.legs().size());
+  }
+  if (const std::optional<double> after = predicted_after_improvement(run))
+    out += fmt::format(", after tour improvement {:.1f} s", *after);
+  const double simulated = e.simulated_completion();
+  out += fmt::format(", simulated {:.1f} s", simulated);
+  if (run.interval)
+    out += simulated >= (*run.interval)[0] && simulated <= (*run.interval)[1]
+               ? ": inside the 90% interval"
+               : ": outside the 90% interval";
+  return out + fmt::format("; prediction error {:+.1f}% (predicted - simulated) / simulated{}\n",
+                           100 * relative_error(predicted, simulated),
+                           improves ? ", up front" : "");
+}
+
+}  // namespace
+
 std::string run_summary(const PreparedRun& run, const RunProgress& progress) {
   const Execution& e = *run.execution;
   const Scenario& s = run.scenario;
@@ -126,7 +197,7 @@ std::string run_summary(const PreparedRun& run, const RunProgress& progress) {
                                 : " from " + s.world->map_file,
       w.deliveries.size(), run.schedule.scheduler, to_string(profile_used(s)));
   if (run.schedule.tour_improvement > 0)
-    out += fmt::format("tour improvement: {:.4g} s scheduled, {}\n", run.schedule.tour_improvement,
+    out += fmt::format("tour improvement: {:.1f} s scheduled, {}\n", run.schedule.tour_improvement,
                        tour_improved ? fmt::format("{} exchanges", e.tour_exchanges())
                                      : std::string("not ended yet"));
   const std::string dash = "-";
@@ -159,34 +230,12 @@ std::string run_summary(const PreparedRun& run, const RunProgress& progress) {
   }
   out += "('*': path planned to completion; 'full': planned until complete";
   out += over ? ")\n" : "; '-': not happened yet)\n";
+  out += prediction_legend(run, tour_improved);
   out += fmt::format(
       "totals{}: deliberation {:.2f} s, {} planned cells, {} fallback cells, {} event{}\n",
       over ? "" : " so far", deliberation, planned, fallback, e.simulation().executed(),
       e.simulation().executed() == 1 ? "" : "s");
-  const double predicted = run.schedule.predicted_completion;
-  // The central 90% interval of the completion, where the spread of legs was measured.
-  const std::string interval =
-      run.interval ? fmt::format(" (90%: {:.2f}-{:.2f})", (*run.interval)[0], (*run.interval)[1])
-                   : std::string();
-  if (!over) {
-    const auto done = std::count_if(e.legs().begin(), e.legs().end(),
-                                    [](const LegRecord& l) { return l.finished; });
-    out += fmt::format(
-        "completion: predicted {:.2f} s{}; simulated not known yet (t = {:.2f} s, {} of {} legs "
-        "done)\n",
-        predicted, interval, e.now(), done, e.legs().size());
-  } else {
-    const double simulated = e.simulated_completion();
-    const std::string inside =
-        run.interval ? (simulated >= (*run.interval)[0] && simulated <= (*run.interval)[1]
-                            ? " (inside the 90% interval)"
-                            : " (outside the 90% interval)")
-                     : "";
-    out += fmt::format(
-        "completion: predicted {:.2f} s{}, simulated {:.2f} s{}; prediction error {:+.1f}% "
-        "(predicted - simulated) / simulated\n",
-        predicted, interval, simulated, inside, 100 * relative_error(predicted, simulated));
-  }
+  out += completion_line(run);
   for (const std::string& v : e.violations()) out += "INVARIANT VIOLATED: " + v + "\n";
   return out;
 }

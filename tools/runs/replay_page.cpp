@@ -88,6 +88,9 @@ ReplayPage::ReplayPage(const Json& header) : header_(header) {
     number(leg, "begin");
     number(leg, "end");
   }
+  if (const auto it = plan.find("prediction_interval"); it != plan.end())
+    if (!it->is_array() || it->size() != 2 || !(*it)[0].is_number() || !(*it)[1].is_number())
+      bad("'plan.prediction_interval' must be [low, high] in seconds");
   const Json& rows = field(header, "grid");
   if (!rows.is_array() || static_cast<long long>(rows.size()) != height)
     bad("'grid' must have " + std::to_string(height) + " rows");
@@ -107,6 +110,7 @@ ReplayPage::ReplayPage(const Json& header) : header_(header) {
   moves_ = {{"t", Json::array()},    {"x", Json::array()},   {"y", Json::array()},
             {"plan", Json::array()}, {"leg", Json::array()}, {"event", Json::array()}};
   events_ = Json::array();
+  decisions_ = Json::array();
 }
 
 void ReplayPage::add(const Json& r) {
@@ -119,6 +123,11 @@ void ReplayPage::add(const Json& r) {
   if (event < last_event_ || time < end_) bad("records must be in the order of their events");
   last_event_ = event;
   end_ = time;
+  // A closed loop decided here (an arrival's move or a slice's end).
+  if (const auto it = r.find("predicted_completion"); it != r.end()) {
+    if (!it->is_number()) bad("'predicted_completion' must be a number");
+    decisions_.push_back({{"time", time}, {"predicted", *it}});
+  }
   if (kind == "move") {
     if (!field(r, "along_plan").is_boolean()) bad("'along_plan' must be true or false");
     moves_["t"].push_back(time);
@@ -152,13 +161,21 @@ void ReplayPage::add(const Json& r) {
   events_.push_back(r);
 }
 
+Json ReplayPage::data() const {
+  return {{"header", header_}, {"grid", base64(grid_)},   {"moves", moves_},
+          {"events", events_}, {"decisions", decisions_}, {"end", end_}};
+}
+
 std::string ReplayPage::html() const {
-  const Json data{{"header", header_},
-                  {"grid", base64(grid_)},
-                  {"moves", moves_},
-                  {"events", events_},
-                  {"end", end_}};
-  const std::string text = dump_for_html(data);
+  const ReplayPage* self = this;
+  return replay_html({&self, 1});
+}
+
+std::string replay_html(std::span<const ReplayPage* const> runs) {
+  if (runs.empty()) throw std::invalid_argument("a replay page needs at least one run");
+  Json list = Json::array();
+  for (const ReplayPage* run : runs) list.push_back(run->data());
+  const std::string text = dump_for_html(Json{{"runs", std::move(list)}});
   std::string page(detail::replay_page_template());
   const std::size_t at = page.find(kPlaceholder);
   if (at == std::string::npos) throw std::logic_error("the replay page template has no data slot");

@@ -19,7 +19,8 @@
    ends by its predicted begin, every bar carries its leg number (drawn on
    every bar wide enough to hold it), and pr2's up-front legs are a row of
    their own. The header gives the 90% interval of a trace that records it
-   (plan.prediction_interval), to one decimal as `run --json` has it.
+   (plan.prediction_interval), to one decimal as `run --json` has it, and the
+   map file of a trace header that names it (`map`).
 4. A 512 x 512 map world (Moving AI 32room_000, three deliveries, a profile
    written in the scenario: no calibration) opens with the whole map in view
    and "follow the robot" off, and its header says there is no interval.
@@ -176,12 +177,14 @@ def check_story(dom, suffix, story, failures, what):
                         % (what, unlabelled[:3], hidden[:3]))
 
 
-def with_interval(trace, interval, out):
-    """The trace with plan.prediction_interval in its header (as `run --json` has it)."""
+def with_interval(trace, interval, out, map_file=None):
+    """The trace with plan.prediction_interval in its header (as `run --json` has it), and `map`."""
     with open(trace) as f:
         lines = f.read().splitlines()
     header = json.loads(lines[0])
     header["plan"]["prediction_interval"] = interval
+    if map_file:
+        header["map"] = map_file
     with open(out, "w") as f:
         f.write("\n".join([json.dumps(header)] + lines[1:]) + "\n")
 
@@ -274,7 +277,7 @@ def main():
                                  check=True, capture_output=True, text=True)
             interval = json.loads(run.stdout)["prediction_interval"]
             traces[name] = os.path.join(work, name + "-interval.jsonl")
-            with_interval(trace_file, interval, traces[name])
+            with_interval(trace_file, interval, traces[name], "maps/%s.map" % name)
             view = os.path.join(work, name + ".html")
             subprocess.run([courier, "view", traces[name], "--out", view], check=True, capture_output=True)
             dom = browse(browser, work, "file://" + view, "--dump-dom")
@@ -282,6 +285,8 @@ def main():
             want = "(90%%: %.1f-%.1f)" % tuple(interval)
             if element(dom, "interval") != want:
                 failures.append("%s: the header's interval reads %r, not %r" % (name, element(dom, "interval"), want))
+            if "world from maps/%s.map," % name not in (element(dom, "subtitle") or ""):
+                failures.append("%s: the header does not name the map file: %r" % (name, element(dom, "subtitle")))
             if name == "pr2":
                 bars = json.loads(attribute(dom, "gantt", "data-bars"))
                 upfront = [b for b in bars if b["row"] == "robot, up front" and b["kind"] == "travel"]

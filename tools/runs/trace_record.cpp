@@ -1,5 +1,6 @@
 #include "tools/runs/trace_record.hpp"
 
+#include <filesystem>
 #include <type_traits>
 #include <variant>
 
@@ -26,7 +27,7 @@ Json trace_header(const PreparedRun& run) {
   const World& w = run.world;
   Json deliveries = Json::array();
   for (const Cell& c : w.deliveries) deliveries.push_back(to_json(c));
-  return {{"format", "courier trace"},
+  Json header{{"format", "courier trace"},
           {"version", 1},
           {"scenario", s.name},
           {"seed", s.seed},
@@ -40,8 +41,13 @@ Json trace_header(const PreparedRun& run) {
           {"expansion_cost", s.expansion_cost},
           {"exchange_cost", s.exchange_cost},
           {"carry_over", s.carry_over},
-          {"plan", schedule_json(run.schedule)},
+          {"plan", schedule_json(run.schedule, run.interval)},
           {"grid", grid_rows(w.grid)}};
+  // The map's file name only (not its folder), so that a trace reads the
+  // same wherever the scenario was run.
+  if (s.world && !s.world->map_file.empty())
+    header["map"] = std::filesystem::path(s.world->map_file).filename().string();
+  return header;
 }
 
 std::vector<Json> trace_records(const TraceEvent& t) {

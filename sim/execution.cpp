@@ -438,12 +438,12 @@ void Execution::on_move(RobotMotion::Step step) {
     Move traced{.along_plan = step.along_plan, .predicted_completion = predicted, .arrival = {}};
     if (arrival)
       traced.arrival = Arrival{.detail = "leg " + std::to_string(leg_) + " delivered: " +
-                                       std::to_string(current.planned_cells) + " planned and " +
-                                       std::to_string(current.fallback_cells) + " fallback cells",
-                             .begin = current.begin,
-                             .planned_cells = current.planned_cells,
-                             .fallback_cells = current.fallback_cells,
-                             .predicted_end = current.predicted_end};
+                                         std::to_string(current.planned_cells) + " planned and " +
+                                         std::to_string(current.fallback_cells) + " fallback cells",
+                               .begin = current.begin,
+                               .planned_cells = current.planned_cells,
+                               .fallback_cells = current.fallback_cells,
+                               .predicted_end = current.predicted_end};
     emit(leg_, step.along_plan ? "planned" : "fallback", std::move(traced));
   }
   if (!arrival) {

@@ -33,11 +33,11 @@ cat > "$work/commands.gdb" <<GDB
 show print pretty
 run
 printf "BREAK event=%d\n", event
-p context->execution->robot_
+p context->execution->robot_.position_
 p *context->entry
 p context->execution->sim_
 p *context->schedule
-p context->execution->path_
+p context->execution->robot_.path_
 p context->next
 kill
 GDB

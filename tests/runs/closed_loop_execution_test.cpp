@@ -231,7 +231,7 @@ TEST_CASE(
       CHECK(leg.to == e.tour()[i]);
       CHECK((leg.started && leg.finished));
       if (improvement && i == r.plan.prefix) {
-        CHECK(improvement->slice_start == processor);
+        CHECK(std::get<TourSliceEnd>(improvement->payload).start == processor);
         processor = improvement->time;
       }
       CHECK(leg.deliberation_start == processor);

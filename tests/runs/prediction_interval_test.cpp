@@ -340,7 +340,7 @@ LegSpread two_legs() {
 // 20 s, the processor from time 0.
 scheduling::Schedule until_complete(const char* scheduler) {
   scheduling::Schedule s;
-  s.scheduler = scheduler;
+  s.scheduler = scheduling::find_scheduler(scheduler)->id;
   s.legs = {{10, 20, {}, 20, 30, false, true}, {20, 40, {}, 70, 90, false, true}};
   s.processor = {{scheduling::SliceKind::path, 0, 0, 20}, {scheduling::SliceKind::path, 1, 30, 70}};
   s.predicted_completion = 90;

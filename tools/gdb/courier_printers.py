@@ -260,12 +260,30 @@ class ExecutionPrinter:
         v = self.value
         return "Execution: t=%s leg %d of %d, robot %s, delivered %d, %d violations" % (
             _num(v["sim_"]["now_"]), int(v["leg_"]), len(_vector_items(v["order_"])),
-            cell_text(v["robot_"]), int(v["delivered_"]), len(_vector_items(v["violations_"])))
+            cell_text(v["robot_"]["position_"]), int(v["delivered_"]),
+            len(_vector_items(v["violations_"])))
 
     def children(self):
-        for name in ("robot_", "leg_", "moving_", "sim_", "path_", "path_index_", "legs_",
-                     "plan_", "order_", "violations_"):
+        for name in ("robot_", "leg_", "moving_", "sim_", "processor_", "legs_", "plan_",
+                     "order_", "violations_"):
             yield name, self.value[name]
+
+
+class RobotMotionPrinter:
+    """sim/robot_motion.hpp: where the robot stands, its goal, and how far
+    along the planned path of the leg under way it is."""
+
+    def __init__(self, value):
+        self.value = value
+
+    def to_string(self):
+        v = self.value
+        return "robot %s -> %s, cell %d of the planned path's %d" % (
+            cell_text(v["position_"]), cell_text(v["goal_"]), int(v["path_index_"]),
+            len(_vector_items(v["path_"])))
+
+    def children(self):
+        yield "path_", self.value["path_"]
 
 
 class DebugContextPrinter:
@@ -294,6 +312,7 @@ def build_pretty_printer():
     pp.add_printer("EventRecord", "^courier::EventRecord$", EventRecordPrinter)
     pp.add_printer("Simulation", "^courier::Simulation$", SimulationPrinter)
     pp.add_printer("TraceEvent", "^courier::TraceEvent$", TraceEventPrinter)
+    pp.add_printer("RobotMotion", "^courier::RobotMotion$", RobotMotionPrinter)
     pp.add_printer("LegAllotment", "^courier::LegAllotment$", LegAllotmentPrinter)
     pp.add_printer("LegRecord", "^courier::LegRecord$", LegRecordPrinter)
     pp.add_printer("DeliberationPlan", "^courier::DeliberationPlan$", DeliberationPlanPrinter)

@@ -849,3 +849,20 @@ TEST_CASE("a Moving AI map is a scenario wherever one is: its world, 12 deliveri
   CHECK(gone.err.find(missing) != std::string::npos);
   CHECK(gone.out.empty());
 }
+
+// ---- the workbench's small points (issue 24, item 8) ----
+
+TEST_CASE("the stepper's state calls a path that reaches its goal so, as path does") {
+  // Leg 2 of the default run: its search stopped before proving its path
+  // shortest, yet the robot follows it to the delivery with no fallback.
+  const auto j = nlohmann::json::parse(run_courier({"run", kDefault, "--json"}).out);
+  const auto& leg = j["simulation"]["legs"][1];
+  REQUIRE(leg["path_complete"] == false);
+  REQUIRE(leg["fallback_cells"] == 0);
+  const TempFile commands("step 30\nstate\n", "commands.txt");
+  const Result r = run_courier({"step", kDefault, "--commands", commands.str()});
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("leg 2 of 12:") != std::string::npos);
+  CHECK(r.out.find("expansions, path to the goal (not proven shortest)\n") != std::string::npos);
+  CHECK(r.out.find("path partial") == std::string::npos);
+}

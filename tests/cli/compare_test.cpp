@@ -7,6 +7,9 @@
 #include <unistd.h>
 
 #include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -22,9 +25,11 @@
 #include "cli_support.hpp"
 #include "tools/cli/app.hpp"
 #include "tools/experiments/comparison.hpp"
+#include "tools/experiments/comparison_breakdown.hpp"
 #include "tools/experiments/comparison_sweep.hpp"
 #include "tools/scenario/default_profile.hpp"
 #include "tools/scenario/profile_yaml.hpp"
+#include "tools/scenario/scenario.hpp"
 
 namespace {
 
@@ -761,4 +766,199 @@ TEST_CASE("the CSV's profile column names the auto calibration's cache entry") {
   CHECK(profile.size() == 5 + 32);
   CHECK(std::filesystem::exists(cache + "/" + profile.substr(5) + ".yaml"));
   CHECK(rows.at("pr1:paper").at(0).at(13) == "paper");
+}
+
+// ---- the researcher's workbench: plots, the breakdown per scenario, .scen deliveries ----
+
+namespace {
+
+// The rows of an inline gnuplot data block `$name << EOD ... EOD` in a script.
+std::vector<std::vector<double>> data_rows(const std::string& script, const std::string& name) {
+  std::vector<std::vector<double>> rows;
+  const std::size_t at = script.find("$" + name + " << EOD\n");
+  REQUIRE(at != std::string::npos);
+  std::istringstream in(script.substr(script.find('\n', at) + 1));
+  for (std::string line; std::getline(in, line) && line != "EOD";) {
+    std::istringstream numbers(line);
+    std::vector<double> row;
+    for (double v = 0; numbers >> v;) row.push_back(v);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::size_t count_of(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "compare's plots: interval bars per trial, identical schedulers one series, box plots "
+    "and CDFs of the CSV's completions") {
+  Scratch s;
+  const Result r = run_courier({"compare", "--trials", "4", "--seed", "3", "--schedulers",
+                                "plan-first,greedy,pr1,pr2", "--csv", s / "t.csv", "--plots",
+                                s / "plots", "--threads", "1", "--no-progress"});
+  REQUIRE(r.status == 0);
+  auto rows = rows_by_scheduler(read_file(s / "t.csv"));
+  const std::string scatter = read_file(s / "plots/predicted-vs-simulated.gp");
+  // plan-first and greedy simulate the same on every trial: one series, named for both.
+  CHECK(scatter.find("plan-first = greedy (bias") != std::string::npos);
+  CHECK(count_of(scatter, " << EOD\n") == 3);
+  // pr1's series: each trial's simulated, predicted and 90% interval, as the CSV has them.
+  const auto pr1 = data_rows(scatter, "s1");
+  REQUIRE(pr1.size() == 4);
+  for (std::size_t t = 0; t < 4; ++t) {
+    CAPTURE(t);
+    for (std::size_t c = 0; c < 4; ++c)
+      CHECK(pr1[t][c] == doctest::Approx(std::stod(rows["pr1"][t][std::array{5, 4, 6, 7}[c]])));
+    CHECK(pr1[t][2] < pr1[t][3]);  // the built-in profile measured a spread
+  }
+  CHECK(count_of(scatter, "with yerrorbars") == 3);  // every series has a measured spread
+  // Distinct markers for distinct series.
+  std::vector<std::string> markers;
+  for (std::size_t at = scatter.find("with points pt "); at != std::string::npos;
+       at = scatter.find("with points pt ", at + 1))
+    markers.push_back(scatter.substr(at + 15, scatter.find(' ', at + 15) - at - 15));
+  REQUIRE(markers.size() == 3);
+  CHECK(markers[0] != markers[1]);
+  CHECK(markers[1] != markers[2]);
+  CHECK(markers[0] != markers[2]);
+  // The box plot's and the CDF's data are each series' simulated completions.
+  const std::string box = read_file(s / "plots/completion-boxplot.gp");
+  const std::string cdf = read_file(s / "plots/completion-cdf.gp");
+  CHECK(box.find("'plan-first = greedy' 1") != std::string::npos);
+  const auto pr2_box = data_rows(box, "b2");
+  const auto pr2_cdf = data_rows(cdf, "c2");
+  std::vector<double> pr2;
+  for (const auto& row : rows["pr2"]) pr2.push_back(std::stod(row[5]));
+  std::sort(pr2.begin(), pr2.end());
+  REQUIRE(pr2_box.size() == 4);
+  REQUIRE(pr2_cdf.size() == 5);  // from 0 at the first completion, then a step per trial
+  CHECK(pr2_cdf[0][1] == 0);
+  for (std::size_t t = 0; t < 4; ++t) {
+    CHECK(pr2_cdf[t + 1][0] == doctest::Approx(pr2[t]));
+    CHECK(pr2_cdf[t + 1][1] == doctest::Approx((t + 1) / 4.0));
+    CHECK(std::count_if(pr2_box.begin(), pr2_box.end(),
+                        [&](const auto& b) { return b[0] == doctest::Approx(pr2[t]); }) >= 1);
+  }
+  for (const char* name : {"completion-boxplot.svg", "completion-cdf.svg", "schedule.svg"})
+    CHECK(read_file(s / (std::string("plots/") + name)).find("</svg>") != std::string::npos);
+}
+
+TEST_CASE("--plot-trial and --plot-scheduler choose schedule.svg's run; out of range is refused") {
+  Scratch s;
+  const std::vector<std::string> base{"compare", "--trials",     "3",       "--seed",
+                                      "7",       "--schedulers", "pr1,pr2", "--threads",
+                                      "1",       "--no-progress"};
+  REQUIRE(run_courier(with(base, {"--plots", s / "a", "--plot-trial", "2", "--plot-scheduler",
+                                  "pr2", "--csv", s / "t.csv"}))
+              .status == 0);
+  const auto rows = rows_by_scheduler(read_file(s / "t.csv"));
+  const std::string gantt = read_file(s / "a/schedule.gp");
+  CHECK(gantt.find(fmt::format("pr2, trial 2 (seed 9): predicted {:.1f} s, simulated {:.1f} s",
+                               std::stod(rows.at("pr2")[2][4]), std::stod(rows.at("pr2")[2][5]))) !=
+        std::string::npos);
+  const Result far = run_courier(with(base, {"--plots", s / "b", "--plot-trial", "3"}));
+  CHECK(far.status == 2);
+  CHECK(far.err.find("--plot-trial: trial 3 of 3") != std::string::npos);
+  const Result other = run_courier(with(base, {"--plots", s / "c", "--plot-scheduler", "pr3"}));
+  CHECK(other.status == 2);
+  CHECK(other.err.find("--plot-scheduler: pr3 is not in --schedulers") != std::string::npos);
+}
+
+TEST_CASE("the breakdown per scenario: each template's rows equal that template compared alone") {
+  Scratch s;
+  courier::testing::write_file(s / "open.yaml",
+                               "world: {width: 24, height: 24, obstacle_density: 0.05}\n"
+                               "deliveries: 5\n");
+  courier::testing::write_file(s / "dense.yaml",
+                               "world: {width: 24, height: 24, obstacle_density: 0.3}\n"
+                               "deliveries: 5\n");
+  const std::vector<std::string> base{
+      "--trials", "5", "--seed", "2", "--schedulers", "pr1,pr2", "--threads", "1", "--no-progress"};
+  const Result both = run_courier(with({"compare", s / "open.yaml", s / "dense.yaml"},
+                                       with(base, {"--per-scenario", s / "both.csv"})));
+  REQUIRE(both.status == 0);
+  CHECK(both.out.find("\nper scenario ") != std::string::npos);
+  const std::vector<std::string> table = lines(read_file(s / "both.csv"));
+  REQUIRE(table.size() == 1 + 2 * 2);
+  CHECK(table[0] == std::string(courier::kScenarioBreakdownCsvColumns));
+  std::size_t row = 1;
+  for (const std::string name : {"open", "dense"}) {
+    const Result alone = run_courier(
+        with({"compare", s / (name + ".yaml")}, with(base, {"--per-scenario", s / "one.csv"})));
+    REQUIRE(alone.status == 0);
+    CHECK(alone.out.find("\nper scenario ") == std::string::npos);  // one template: no table
+    const std::vector<std::string> one = lines(read_file(s / "one.csv"));
+    REQUIRE(one.size() == 3);
+    for (std::size_t k = 1; k <= 2; ++k, ++row) {
+      CAPTURE(table[row]);
+      CHECK(table[row] == one[k]);
+      CHECK(fields(table[row])[0] == name);
+    }
+    // The pooled summary of one template is its row: pr1's simulated mean and bias.
+    const std::vector<std::string> pr1 = fields(one[1]);
+    CHECK(alone.out.find(fmt::format("\npr1{:>22.1f} +- ", std::stod(pr1[3]))) !=
+          std::string::npos);
+  }
+}
+
+TEST_CASE("compare's page carries every trial's 90% interval as the CSV has it") {
+  Scratch s;
+  REQUIRE(run_courier({"compare", "--trials", "3", "--schedulers", "pr1", "--csv", s / "t.csv",
+                       "--html", s / "p.html", "--threads", "1", "--no-progress"})
+              .status == 0);
+  const std::string page = read_file(s / "p.html");
+  const std::string open = "<script type=\"application/json\" id=\"data\">";
+  const std::size_t from = page.find(open) + open.size();
+  const auto data = nlohmann::json::parse(page.substr(from, page.find("</script>", from) - from));
+  const auto rows = rows_by_scheduler(read_file(s / "t.csv"));
+  for (std::size_t t = 0; t < 3; ++t) {
+    CHECK(data["schedulers"][0]["low"][t].get<double>() ==
+          doctest::Approx(std::stod(rows.at("pr1")[t][6])));
+    CHECK(data["schedulers"][0]["high"][t].get<double>() ==
+          doctest::Approx(std::stod(rows.at("pr1")[t][7])));
+  }
+  CHECK(page.find("id=\"bars\"") != std::string::npos);
+}
+
+TEST_CASE("deliveries from a Moving AI .scen: the start of row K, the goals of rows K..K+N-1") {
+  Scratch s;
+  const std::string data = std::string(COURIER_DATA_DIR) + "/movingai/dao/";
+  courier::testing::write_file(s / "arena.yaml", "world: {map: " + data +
+                                                     "arena.map}\n"
+                                                     "deliveries: {scen: " +
+                                                     data +
+                                                     "arena.map.scen, first: 5, count: 8}\n");
+  // The .scen read by hand: TAB-separated, start x y at fields 4, 5, goal at 6, 7.
+  std::vector<std::vector<int>> rows;
+  const std::vector<std::string> text = lines(read_file(data + "arena.map.scen"));
+  for (std::size_t i = 1; i < text.size(); ++i) {
+    std::istringstream in(text[i]);
+    std::vector<std::string> f;
+    for (std::string x; std::getline(in, x, '\t');) f.push_back(x);
+    rows.push_back({std::stoi(f[4]), std::stoi(f[5]), std::stoi(f[6]), std::stoi(f[7])});
+  }
+  const courier::World world = courier::build_world(courier::load_scenario(s / "arena.yaml"));
+  CHECK(world.start == courier::Cell{rows[5][0], rows[5][1]});
+  REQUIRE(world.deliveries.size() == 8);
+  for (std::size_t i = 0; i < 8; ++i)
+    CHECK(world.deliveries[i] == courier::Cell{rows[5 + i][2], rows[5 + i][3]});
+  // It runs, and the tour as given is that of those cells.
+  REQUIRE(run_courier({"compare", s / "arena.yaml", "--trials", "2", "--schedulers", "pr1", "--csv",
+                       s / "t.csv", "--threads", "1", "--no-progress"})
+              .status == 0);
+  int given = 0;
+  courier::Cell at = world.start;
+  for (const courier::Cell& c : world.deliveries) {
+    given += std::abs(c.x - at.x) + std::abs(c.y - at.y);
+    at = c;
+  }
+  auto rows_of = rows_by_scheduler(read_file(s / "t.csv"));
+  REQUIRE(rows_of["pr1"].size() == 2);
+  for (const auto& row : rows_of["pr1"]) CHECK(std::stod(row[11]) == given);
 }

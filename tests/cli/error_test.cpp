@@ -171,8 +171,9 @@ const BadScenario kBadScenarios[] = {
     {"a list for seed", "seed: [1, 2]\nworld: {width: 8, height: 8}\ndeliveries: 2\n",
      ":1:7:", "seed: expected a non-negative integer"},
     {"a negative seed", "seed: -1\nworld: {width: 8, height: 8}\ndeliveries: 2\n", ":1:7:", "seed"},
-    {"a mapping for deliveries", "world: {width: 8, height: 8}\ndeliveries: {n: 2}\n",
-     ":2:13:", "deliveries"},
+    {"an unknown key in deliveries' mapping (scen, first, count)",
+     "world: {width: 8, height: 8}\ndeliveries: {n: 2}\n",
+     ":2:14:", "deliveries: unknown key 'n' (expected one of: scen, first, count)"},
     {"a string for density",
      "world: {width: 8, height: 8, obstacle_density: lots}\ndeliveries: 2\n",
      ":1:48:", "expected a number"},
@@ -666,4 +667,62 @@ TEST_CASE("a bad COURIER_LOG_LEVEL or --log-level is one line and status 2") {
   ::setenv("COURIER_LOG_LEVEL", "chatty", 1);
   expect_error({"run", kDefault}, "COURIER_LOG_LEVEL", "unknown log level 'chatty'");
   ::unsetenv("COURIER_LOG_LEVEL");
+}
+
+// ---- deliveries from a Moving AI .scen (tools/scenario/scen_file.hpp) ----
+
+TEST_CASE(
+    "deliveries from a .scen: a missing file, another map, rows past its end, a blocked or "
+    "mis-sized cell are one line naming the scenario's and the .scen's lines") {
+  const ScratchDir dir;
+  dir.write("small.map", "type octile\nheight 3\nwidth 4\nmap\n....\n.@..\n....\n");
+  // Row 0 is fine; row 1's goal (1, 1) is blocked; row 2 is of another map;
+  // row 3 claims a 5 x 3 map. A blank line before row 3: lines are not rows.
+  const std::string scen = dir.write("small.map.scen",
+                                     "version 1\n"
+                                     "0\tsmall.map\t4\t3\t0\t0\t3\t2\t5\n"
+                                     "0\tsmall.map\t4\t3\t0\t0\t1\t1\t2\n"
+                                     "0\tother.map\t4\t3\t0\t0\t2\t0\t2\n"
+                                     "\n"
+                                     "0\tsmall.map\t5\t3\t0\t0\t2\t0\t2\n");
+  auto scenario = [&](const std::string& name, const std::string& deliveries,
+                      const std::string& more = "") {
+    return dir.write(name, "world: {map: small.map}\n" + more + "deliveries: " + deliveries + "\n");
+  };
+  const std::string gone = scenario("gone.yaml", "{scen: gone.scen, count: 1}");
+  expect_error({"run", gone}, gone + ":2:20: deliveries.scen: " + dir.str() + "/gone.scen",
+               "no such scen file");
+  const std::string other = scenario("other.yaml", "{scen: small.map.scen, first: 2, count: 1}");
+  expect_error({"run", other},
+               other + ":2:20: deliveries: " + scen + ":4 is a problem on other.map",
+               "but the world's map is small.map");
+  const std::string past = scenario("past.yaml", "{scen: small.map.scen, first: 3, count: 2}");
+  expect_error({"run", past}, past + ":2:20: deliveries: rows 3..4 of " + scen,
+               "it has 4 rows (0..3)");
+  const std::string blocked = scenario("blocked.yaml", "{scen: small.map.scen, count: 2}");
+  expect_error({"run", blocked}, blocked + ":2:20: delivery (1, 1) from " + scen + ":3 (its goal)",
+               "is a blocked cell");
+  const std::string sized = scenario("sized.yaml", "{scen: small.map.scen, first: 3, count: 1}");
+  expect_error({"run", sized}, sized + ":2:20: deliveries: " + scen + ":6 is for a 5 x 3 map",
+               "the world's is 4 x 3");
+  const std::string random =
+      dir.write("random.yaml",
+                "world: {width: 4, height: 3}\ndeliveries: {scen: small.map.scen, count: 1}\n");
+  expect_error({"run", random}, random + ":2:13:", "need a map world");
+  const std::string started =
+      scenario("started.yaml", "{scen: small.map.scen, count: 1}", "robot: {start: [0, 2]}\n");
+  expect_error({"run", started}, started + ":3:13:", "gives the start too");
+  const std::string typo = scenario("typo.yaml", "{scen: small.map.scen, cuont: 1}");
+  expect_error({"run", typo}, typo + ":2:", "cuont");
+  const std::string twice = scenario("twice.yaml", "{scen: small.map.scen, count: 1}");
+  dir.write("small.map.scen", "version 1\n0\tsmall.map\t4\t3\t0\t0\t0\t0\t0\n");
+  expect_error({"run", twice}, twice + ":2:20: delivery (0, 0) from " + scen + ":2 (its goal)",
+               "is given twice (first at " + scen + ":2");
+  dir.write("walled.map", "type octile\nheight 3\nwidth 4\nmap\n..@.\n..@.\n..@.\n");
+  dir.write("walled.map.scen", "version 1\n0\twalled.map\t4\t3\t0\t0\t3\t1\t0\n");
+  const std::string cut = dir.write(
+      "cut.yaml", "world: {map: walled.map}\ndeliveries: {scen: walled.map.scen, count: 1}\n");
+  expect_error({"run", cut},
+               cut + ":2:20: delivery (3, 1) from " + dir.str() + "/walled.map.scen:2",
+               "cannot be reached from the start");
 }

@@ -16,14 +16,15 @@
 #include "tools/cli/commands.hpp"
 #include "tools/experiments/auto_profile.hpp"
 #include "tools/experiments/comparison.hpp"
+#include "tools/experiments/comparison_breakdown.hpp"
 #include "tools/experiments/comparison_page.hpp"
+#include "tools/experiments/comparison_plots.hpp"
 #include "tools/experiments/comparison_sweep.hpp"
 #include "tools/experiments/opened_scenario.hpp"
 #include "tools/experiments/plot.hpp"
 #include "tools/io/json.hpp"
 #include "tools/io/text_file.hpp"
 #include "tools/runs/planning.hpp"
-#include "tools/runs/prepared_run.hpp"
 #include "tools/scenario/profile_used.hpp"
 
 namespace courier {
@@ -46,7 +47,10 @@ struct CompareOptions {
   std::string sweep;             // --sweep KEY=A:B:STEP or KEY=V1,V2,...
   std::string csv;
   std::string plots;
+  std::size_t plot_trial = 0;  // schedule.svg's trial
+  std::string plot_scheduler;  // and scheduler (empty: pr1 if given, else the first)
   std::string html;
+  std::string per_scenario;  // --per-scenario: the breakdown's CSV
   BatchFlags batch;
 };
 
@@ -253,156 +257,27 @@ void print_report(const ComparisonSetup& setup, const ComparisonResult& r, std::
   print_pairs(r, intervals, out);
 }
 
-// Series styles: colours without yellow (hard to see on white), open markers
-// so that overlapping points stay visible.
-constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
-                                    "#ff7f0e", "#17becf", "#8c564b", "#e377c2"};
-constexpr int kPointTypes[] = {6, 4, 8, 12, 2, 1, 10, 14};
-
-// The same figures to rounding (plan-first and greedy differ in the last digit).
-bool coincide(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::abs(a[i] - b[i]) > 1e-9 * std::max({1.0, std::abs(a[i]), std::abs(b[i])}))
-      return false;
-  return true;
-}
-
-// The simulated processor slices and, per leg, when its last move along the
-// planned path ended (the rest of the leg is the fallback navigator's).
-struct SimulatedTimeline {
-  struct Slice {
-    double start = 0, end = 0;
-    bool tour = false;
-    int leg = 0;
-  };
-  std::vector<Slice> slices;
-  std::vector<double> last_planned_move;  // per leg (0-based); the leg's begin if none
-};
-
-SimulatedTimeline simulate_timeline(PreparedRun& run) {
-  SimulatedTimeline timeline;
-  std::vector<std::optional<double>> planned(run.execution->legs().size());
-  run.execution->set_trace([&](const TraceEntry& t) {
-    if (t.kind == EventKind::slice_end)
-      timeline.slices.push_back({t.slice_start, t.time, t.tour_improvement, t.leg});
-    if (t.kind == EventKind::move && t.along_plan && t.leg >= 1)
-      planned[static_cast<std::size_t>(t.leg - 1)] = t.time;
-  });
-  run.execution->run();
-  const auto& legs = run.execution->legs();
-  for (std::size_t i = 0; i < legs.size(); ++i)
-    timeline.last_planned_move.push_back(planned[i].value_or(legs[i].begin));
-  return timeline;
-}
-
+// --plots: the figures, with the trial and scheduler --plot-trial and
+// --plot-scheduler choose for schedule.svg.
 void write_plots(const CompareOptions& o, const ComparisonSetup& setup, const ComparisonResult& r,
                  std::ostream& out) {
-  std::filesystem::create_directories(o.plots);
-  // Predicted against simulated, one series per scheduler; schedulers whose
-  // trials all coincide (plan-first and greedy, pr2 and pr3 on standard
-  // worlds) share one series and are named together, so none hides another.
-  std::string blocks, series;
-  double high = 0;
-  std::vector<std::size_t> drawn;  // the first scheduler of each series
-  std::vector<std::string> names;
-  for (std::size_t k = 0; k < setup.schedulers.size(); ++k) {
-    const std::string label = setup.schedulers[k].label();
-    bool merged = false;
-    for (std::size_t d = 0; d < drawn.size() && !merged; ++d)
-      if (coincide(r.simulated[drawn[d]], r.simulated[k]) &&
-          coincide(r.predicted[drawn[d]], r.predicted[k]))
-        names[d] += " = " + label, merged = true;
-    if (!merged) drawn.push_back(k), names.push_back(label);
+  ComparisonPlots plots{o.plots, o.plot_trial, std::nullopt};
+  if (plots.schedule_trial >= trial_count(setup))
+    throw InputError(
+        "--plot-trial", 0, 0,
+        fmt::format("trial {} of {} (trials count from 0)", o.plot_trial, trial_count(setup)),
+        InputError::Kind::usage);
+  if (!o.plot_scheduler.empty()) {
+    for (std::size_t k = 0; k < setup.schedulers.size(); ++k)
+      if (setup.schedulers[k].label() == o.plot_scheduler) plots.schedule_scheduler = k;
+    if (!plots.schedule_scheduler)
+      throw InputError("--plot-scheduler", 0, 0, o.plot_scheduler + " is not in --schedulers",
+                       InputError::Kind::usage);
   }
-  for (std::size_t d = 0; d < drawn.size(); ++d) {
-    const std::size_t k = drawn[d];
-    std::vector<std::vector<double>> rows;
-    for (std::size_t t = 0; t < r.simulated[k].size(); ++t) {
-      rows.push_back({r.simulated[k][t], r.predicted[k][t]});
-      high = std::max({high, r.simulated[k][t], r.predicted[k][t]});
-    }
-    const std::string name = fmt::format("s{}", d);
-    blocks += data_block(name, rows);
-    series += fmt::format(
-        ", ${} using 1:2 with points pt {} ps 0.7 lw 1.2 lc rgb '{}' title '{} (bias {:+.1f}%)'",
-        name, kPointTypes[d % std::size(kPointTypes)], kColours[d % std::size(kColours)], names[d],
-        100 * r.summaries[k].bias_fraction);
-  }
-  const std::string scatter = o.plots + "/predicted-vs-simulated.svg";
-  write_svg_plot(scatter,
-                 blocks +
-                     fmt::format("set title 'Predicted against simulated completion ({} trials)'\n"
-                                 "set xlabel 'simulated completion (s)'\n"
-                                 "set ylabel 'predicted completion (s)'\nset grid\n"
-                                 "set key top left\nset xrange [0:{}]\nset yrange [0:{}]\n"
-                                 "plot x with lines lc rgb 'gray' title 'predicted = simulated'",
-                                 trial_count(setup), high * 1.05, high * 1.05) +
-                     series + "\n");
-  // The deliberation schedule of trial 0 (Figure 4): the processor's slices
-  // as planned and as used, the robot's legs as planned and as simulated
-  // (along the planned path, then by the fallback navigator).
-  SchedulerSpec shown = setup.schedulers.front();
-  for (const SchedulerSpec& s : setup.schedulers)
-    if (s.traits().id == scheduling::SchedulerId::pr1 && !s.paper_profile) shown = s;
-  const auto run = prepare_run(trial_scenario(setup, 0, shown));
-  const SimulatedTimeline simulated = simulate_timeline(*run);
-  // Rows: [start, end, label, y]; one block per colour.
-  constexpr double kPlannedProcessor = 4, kUsedProcessor = 3, kPlannedRobot = 2,
-                   kSimulatedRobot = 1;
-  std::vector<std::vector<double>> planning, tour, travel, along, fallback;
-  for (const auto& slice : run->schedule.processor)
-    (slice.kind == scheduling::SliceKind::tour ? tour : planning)
-        .push_back({slice.start, slice.end, static_cast<double>(slice.leg + 1), kPlannedProcessor});
-  for (const auto& slice : simulated.slices)
-    (slice.tour ? tour : planning)
-        .push_back({slice.start, slice.end, static_cast<double>(slice.leg), kUsedProcessor});
-  for (std::size_t i = 0; i < run->schedule.legs.size(); ++i)
-    travel.push_back({run->schedule.legs[i].begin, run->schedule.legs[i].end,
-                      static_cast<double>(i + 1), kPlannedRobot});
-  const auto& legs = run->execution->legs();
-  for (std::size_t i = 0; i < legs.size(); ++i) {
-    const double turn = std::clamp(simulated.last_planned_move[i], legs[i].begin, legs[i].end);
-    if (turn > legs[i].begin)
-      along.push_back({legs[i].begin, turn, static_cast<double>(i + 1), kSimulatedRobot});
-    if (legs[i].end > turn)
-      fallback.push_back({turn, legs[i].end, turn > legs[i].begin ? 0 : static_cast<double>(i + 1),
-                          kSimulatedRobot});
-  }
-  // Leg numbers only on bars wide enough to hold them.
-  const double narrowest =
-      std::max(run->schedule.predicted_completion, run->execution->simulated_completion()) / 45;
-  std::string data, plots, labels;
-  const auto add = [&](const std::string& name, const std::vector<std::vector<double>>& rows,
-                       const char* colour, const std::string& title) {
-    if (rows.empty()) return;  // nothing of this kind: no legend entry either
-    data += data_block(name, rows);
-    plots += fmt::format(
-        "{}${} using (($1+$2)/2):4:1:2:($4-0.3):($4+0.3) with boxxyerror lc rgb '{}' "
-        "fs solid 1.0 border lc rgb 'white' title '{}'",
-        plots.empty() ? "" : ", ", name, colour, title);
-    labels += fmt::format(
-        ", ${} using (($1+$2)/2):4:($3 > 0 && $2 - $1 > {} ? sprintf('%d', $3) : '') with labels "
-        "tc rgb 'white' font ',9' notitle",
-        name, narrowest);
-  };
-  add("planning", planning, "#1f77b4", "path planning");
-  add("tour", tour, "#d62728", "tour improvement");
-  add("travel", travel, "#2ca02c", "travel (planned)");
-  add("along", along, "#ff7f0e", "simulated: along the plan");
-  add("fallback", fallback, "#8c3b00", "simulated: fallback");
-  const std::string gantt = o.plots + "/schedule.svg";
-  write_svg_plot(
-      gantt,
-      data +
-          fmt::format("set title '{}, trial 0 (seed {}): predicted {:.1f} s, simulated {:.1f} s'\n",
-                      shown.label(), trial_seed(setup, 0), run->schedule.predicted_completion,
-                      run->execution->simulated_completion()) +
-          "set xlabel 'time (s)'\nset ytics ('robot (simulated)' 1, 'robot (planned)' 2, "
-          "'processor (used)' 3, 'processor (planned)' 4)\nset yrange [0.4:4.6]\nset grid x\n"
-          "set key outside bottom center horizontal maxrows 2\nset bmargin 7\nplot " +
-          plots + labels + "\n");
-  out << "wrote " << scatter << " and " << gantt << '\n';
+  std::string files;
+  for (const std::string& f : write_comparison_plots(setup, r, plots))
+    files += (files.empty() ? "" : ", ") + f;
+  out << "wrote " << files << '\n';
 }
 
 // One comparison: its records (computed, merged or, with --shard, written
@@ -418,6 +293,8 @@ std::optional<ComparisonResult> compare_once(const CompareOptions& o, Streams io
   if (!records) return std::nullopt;  // a shard, written
   ComparisonResult result = summarise(setup, *records);
   print_report(setup, result, io.out);
+  const std::vector<ScenarioBreakdown> breakdown = scenario_breakdown(setup, result);
+  if (setup.templates.size() > 1) io.out << '\n' << scenario_breakdown_table(breakdown);
   if (!o.plots.empty()) write_plots(o, setup, result, io.out);
   if (!o.html.empty()) {
     write_file_atomically(o.html, comparison_page(setup, result));
@@ -426,6 +303,10 @@ std::optional<ComparisonResult> compare_once(const CompareOptions& o, Streams io
   if (!o.csv.empty()) {
     write_file_atomically(o.csv, comparison_csv(setup, result));
     io.out << "wrote " << o.csv << '\n';
+  }
+  if (!o.per_scenario.empty()) {
+    write_file_atomically(o.per_scenario, scenario_breakdown_csv(breakdown));
+    io.out << "wrote " << o.per_scenario << '\n';
   }
   remove_journal(batch.journal);
   return result;
@@ -451,6 +332,7 @@ void run_sweep(const CompareOptions& o, Streams io) {
     point.set.push_back(sweep.setting(i));
     if (!o.csv.empty()) point.csv = sweep_point_file(o.csv, sweep, i);
     if (!o.html.empty()) point.html = sweep_point_file(o.html, sweep, i);
+    if (!o.per_scenario.empty()) point.per_scenario = sweep_point_file(o.per_scenario, sweep, i);
     if (!o.plots.empty()) point.plots = o.plots + "/" + sweep_point_tag(sweep, i);
     io.out << "== " << sweep.setting(i) << " ==\n";
     points.push_back(*compare_once(point, io));
@@ -470,6 +352,7 @@ void run_compare(const CompareOptions& o, Streams io) {
   if (!o.csv.empty()) check_output_path(o.csv, "--csv");
   if (!o.plots.empty()) check_output_path(o.plots, "--plots", /*folder=*/true);
   if (!o.html.empty()) check_output_path(o.html, "--html");
+  if (!o.per_scenario.empty()) check_output_path(o.per_scenario, "--per-scenario");
   if (o.sweep.empty())
     compare_once(o, io);
   else
@@ -536,8 +419,25 @@ void add_compare_command(CLI::App& app, Streams io) {
                       "interrupted run resumes from CSV.partial")
       ->type_name("FILE");
   cmd->add_option("--plots", o->plots,
-                  "Write predicted-vs-simulated.svg and schedule.svg (trial 0) here")
+                  "Write here predicted-vs-simulated.svg (every trial, with its 90% interval as "
+                  "a bar), completion-boxplot.svg and completion-cdf.svg (simulated completion "
+                  "per scheduler) and schedule.svg (one trial's deliberation schedule), each "
+                  "with its gnuplot script; schedulers identical on every trial are one series")
       ->type_name("DIR");
+  cmd->add_option("--plot-trial", o->plot_trial,
+                  "The trial schedule.svg shows (from 0; trial u is template u / trials, seed "
+                  "seed + u % trials)")
+      ->type_name("N");
+  cmd->add_option("--plot-scheduler", o->plot_scheduler,
+                  "The scheduler schedule.svg shows, as --schedulers spells it (default: pr1 if "
+                  "given, else the first)")
+      ->type_name("NAME")
+      ->default_str("");
+  cmd->add_option("--per-scenario", o->per_scenario,
+                  "Write the breakdown per scenario and scheduler here as CSV: " +
+                      std::string(kScenarioBreakdownCsvColumns) +
+                      " (the text report prints it when several scenarios are given)")
+      ->type_name("FILE");
   cmd->add_option("--html", o->html,
                   "Write a self-contained HTML page here: predicted against simulated for every "
                   "trial and scheduler, the per-scheduler summary and the paired differences")

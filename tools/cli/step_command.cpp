@@ -435,6 +435,14 @@ class Stepper {
       else
         out += "waiting to depart (deliberation done)\n";
       const bool deliberated = slices_done_ > i;
+      // A search interrupted after it reached the goal has a whole path, not yet proven shortest
+      // (as `path` says); the planned path is known once the leg departs.
+      const bool reaches_goal =
+          leg.started && !e.planned_path().empty() && e.planned_path().back() == leg.to;
+      const std::string path = !deliberated        ? "-"
+                               : leg.path_complete ? "complete"
+                               : reaches_goal      ? "to the goal (not proven shortest)"
+                                                   : "partial";
       out += fmt::format("deliberation: scheduled {}, realised {}, {} expansions, path {}\n",
                          std::isinf(leg.scheduled_allotment)
                              ? std::string("until complete")
@@ -443,10 +451,7 @@ class Stepper {
                                                    leg.deliberation_end - leg.deliberation_start,
                                                    leg.deliberation_start, leg.deliberation_end)
                                      : std::string("-"),
-                         deliberated ? std::to_string(leg.expansions) : std::string("-"),
-                         !deliberated        ? "-"
-                         : leg.path_complete ? "complete"
-                                             : "partial");
+                         deliberated ? std::to_string(leg.expansions) : std::string("-"), path);
       out += fmt::format(
           "travel: {} planned cells, {} fallback cells; predicted begin {:.2f} end {:.2f}; "
           "simulated begin {} end {}\n",

@@ -16,6 +16,8 @@ add_library(courier_experiments
   comparison.cpp
   comparison_sweep.cpp
   comparison_page.cpp
+  comparison_plots.cpp
+  comparison_breakdown.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/comparison_page_text.cpp)
 add_library(courier::experiments ALIAS courier_experiments)
 target_include_directories(courier_experiments PUBLIC ${PROJECT_SOURCE_DIR})

@@ -26,6 +26,8 @@ std::string comparison_page(const ComparisonSetup& setup, const ComparisonResult
     schedulers.push_back({{"label", m.label},
                           {"predicted", r.predicted[k]},
                           {"simulated", r.simulated[k]},
+                          {"low", r.low[k]},
+                          {"high", r.high[k]},
                           {"simulated_mean", m.simulated.value},
                           {"simulated_half_width", m.simulated.half_width},
                           {"simulated_sd", m.simulated_sd},

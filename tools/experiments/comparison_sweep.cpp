@@ -94,14 +94,18 @@ std::string sweep_point_file(const std::string& file, const ComparisonSweep& swe
 
 std::string sweep_table(const ComparisonSweep& sweep, const std::vector<ComparisonResult>& points) {
   const std::size_t width = std::max<std::size_t>(12, sweep.key.size());
-  std::string out = fmt::format("{:<{}} {:<14} {:>19} {:>11} {:>8} {:>7}\n", sweep.key, width,
-                                "scheduler", "simulated s (95%)", "predicted s", "bias %", "skill");
+  std::string out = fmt::format("{:<{}} {:<14} {:>19} {:>11} {:>17} {:>8} {:>9} {:>7}\n", sweep.key,
+                                width, "scheduler", "simulated s (95%)", "predicted s",
+                                "bias s (95%)", "bias %", "coverage", "skill");
   for (std::size_t i = 0; i < points.size(); ++i)
     for (const SchedulerSummary& m : points[i].summaries)
-      out += fmt::format("{:<{}} {:<14} {:>10.1f} +- {:<5.1f} {:>11.1f} {:>+7.1f}% {:>7}\n",
-                         sweep.values[i], width, m.label, m.simulated.value, m.simulated.half_width,
-                         m.predicted.value, 100 * m.bias_fraction,
-                         m.skill ? fmt::format("{:.3f}", *m.skill) : std::string("-"));
+      out += fmt::format(
+          "{:<{}} {:<14} {:>10.1f} +- {:<5.1f} {:>11.1f} {:>+8.1f} +- {:<5.1f} {:>+7.1f}% {:>9} "
+          "{:>7}\n",
+          sweep.values[i], width, m.label, m.simulated.value, m.simulated.half_width,
+          m.predicted.value, m.bias.value, m.bias.half_width, 100 * m.bias_fraction,
+          m.coverage ? fmt::format("{:.1f}%", 100 * *m.coverage) : std::string("-"),
+          m.skill ? fmt::format("{:.3f}", *m.skill) : std::string("-"));
   bool paired = false;
   for (const ComparisonResult& p : points) paired = paired || !p.pairs.empty();
   if (!paired) return out;
@@ -132,27 +136,44 @@ std::string sweep_plot_script(const ComparisonSweep& sweep,
   constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
                                       "#ff7f0e", "#17becf", "#8c564b", "#e377c2"};
   const std::size_t schedulers = points.empty() ? 0 : points.front().summaries.size();
+  std::string bias;
   for (std::size_t k = 0; k < schedulers; ++k) {
     std::vector<std::vector<double>> rows;
     for (std::size_t i = 0; i < points.size(); ++i) {
       const SchedulerSummary& m = points[i].summaries[k];
-      rows.push_back({x_of(i), m.simulated.value, m.simulated.half_width, m.predicted.value});
+      const double scale = m.simulated.value > 0 ? 100 / m.simulated.value : 0;
+      rows.push_back({x_of(i), m.simulated.value, m.simulated.half_width, m.predicted.value,
+                      m.bias.value * scale, m.bias.half_width * scale});
     }
     const std::string name = fmt::format("s{}", k), colour = kColours[k % std::size(kColours)],
                       label = points.front().summaries[k].label;
     script += data_block(name, rows);
     plots += fmt::format(
-        "{}${} using 1:2:3 with yerrorlines lw 1.5 lc rgb '{}' title '{} simulated', "
+        "{}${} using 1:2:3 with yerrorlines lw 1.5 pt 7 ps 0.6 lc rgb '{}' title '{} simulated', "
         "${} using 1:4 with lines dt 2 lw 1.2 lc rgb '{}' title '{} predicted'",
         plots.empty() ? "" : ", ", name, colour, label, name, colour, label);
+    bias += fmt::format(
+        "{}${} using 1:5:6 with yerrorlines lw 1.5 pt 7 ps 0.6 lc rgb '{}' "
+        "title '{}'",
+        bias.empty() ? "" : ", ", name, colour, label);
   }
+  // Two panels over the same x: the completions, then the bias in % of the
+  // simulated mean (0: unbiased).
   return script +
          fmt::format(
-             "set title 'Mean completion against {} (95% intervals)'\n"
-             "set xlabel '{}'\nset ylabel 'completion (s)'\nset grid\n"
-             "set key outside right top\nplot ",
-             sweep.key, sweep.key) +
-         plots + "\n";
+             "set multiplot layout 2,1 title 'Each point a paired comparison of the same trials "
+             "at {}'\n"
+             "set lmargin 10\nset rmargin 24\nset grid\nset key outside right top\n"
+             "set ylabel 'mean completion (s)'\nset format x ''\n"
+             "set title 'simulated (95% interval) and predicted'\nplot ",
+             sweep.key) +
+         plots +
+         fmt::format(
+             "\nset format x '% h'\nset xlabel '{}'\nset ylabel 'bias (% of simulated)'\n"
+             "set title 'bias = mean(predicted - simulated), 95% interval'\n"
+             "plot 0 with lines lc rgb 'gray' notitle, ",
+             sweep.key) +
+         bias + "\nunset multiplot\n";
 }
 
 }  // namespace courier

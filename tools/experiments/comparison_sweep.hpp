@@ -35,15 +35,17 @@ std::string sweep_point_tag(const ComparisonSweep& sweep, std::size_t point);
 std::string sweep_point_file(const std::string& file, const ComparisonSweep& sweep,
                              std::size_t point);
 
-// Per point and scheduler: the simulated and predicted mean completion, the
-// bias and the skill; then per point and pair, the mean difference with its
-// interval. `points[i]` is the comparison at sweep.values[i].
+// Per point and scheduler: the simulated mean completion with its 95%
+// interval, the predicted mean, the bias (with its interval, and in % of the
+// simulated mean), the 90% interval's coverage and the skill; then per point and pair, the mean
+// difference with its interval. `points[i]` is the comparison at sweep.values[i].
 std::string sweep_table(const ComparisonSweep& sweep, const std::vector<ComparisonResult>& points);
 
-// The gnuplot script (for write_svg_plot) of the simulated mean completion
-// with its 95% interval against the swept value, a line per scheduler, and
-// the predicted mean dashed beside it. Values that are not all numbers are
-// placed evenly and labelled.
+// The gnuplot script (for write_svg_plot) of two panels over the swept
+// value, a line per scheduler: the simulated mean completion with its 95%
+// interval and the predicted mean dashed beside it; below, the bias in % of
+// the simulated mean with its 95% interval. Values that are not all numbers
+// are placed evenly and labelled.
 std::string sweep_plot_script(const ComparisonSweep& sweep,
                               const std::vector<ComparisonResult>& points);
 

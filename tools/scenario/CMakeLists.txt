@@ -13,6 +13,7 @@ add_library(courier_scenario
   default_profile.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_profile_text.cpp
   map_files.cpp
+  scen_file.cpp
   number_table.cpp
   tsplib.cpp
   world_source.cpp)

@@ -15,6 +15,7 @@
 #include "tools/io/text_file.hpp"
 #include "tools/scenario/map_files.hpp"
 #include "tools/scenario/profile_yaml.hpp"
+#include "tools/scenario/scen_file.hpp"
 #include "tools/scenario/yaml_reader.hpp"
 
 namespace courier {
@@ -36,6 +37,26 @@ Scenario::PlacedCell read_cell(const YamlReader& node) {
   const Cell cell{static_cast<int>(node.at(0).as_int(0, kMaxSide - 1)),
                   static_cast<int>(node.at(1).as_int(0, kMaxSide - 1))};
   return {cell, node.node().Mark().line + 1, node.node().Mark().column + 1};
+}
+
+// `deliveries: {scen: FILE, first: K, count: N}` (tools/scenario/scen_file.hpp):
+// the start from row K, the deliveries from the goals of rows K..K+N-1, each
+// placed at `scen` for build_world's messages (which cannot fire: they are
+// checked on the map here).
+void read_scen_deliveries(const YamlReader& node, Scenario& s) {
+  node.allow_only({"scen", "first", "count"});
+  if (s.world->map_file.empty())
+    node.fail("deliveries from a .scen file need a map world (world: {map: FILE.map})");
+  if (s.start) node.fail("deliveries: {scen: ...} gives the start too: drop robot.start");
+  const YamlReader scen = node["scen"];
+  const long long first = node.has("first") ? node["first"].as_int(0, 1 << 30) : 0;
+  const long long count = node["count"].as_int(1, 1000000);
+  const int line = scen.node().Mark().line + 1, column = scen.node().Mark().column + 1;
+  const Grid map = parse_map(read_scenario_map(s), s.world->map_file);
+  const ScenCells cells = read_scen_cells(resolve_against(scen.as_string(), s.file), first, count,
+                                          map, s.world->map_file, {s.file, line, column});
+  s.start = Scenario::PlacedCell{cells.start, line, column};
+  for (const Cell& c : cells.deliveries) s.delivery_cells.push_back({c, line, column});
 }
 
 WorldSpec read_world(const YamlReader& node, const std::string& scenario_file) {
@@ -198,6 +219,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   s.deliveries_line = deliveries.node().Mark().line + 1;
   if (deliveries.is_scalar()) {
     s.delivery_count = static_cast<int>(deliveries.as_int(1, 1000000));
+  } else if (deliveries.is_map()) {
+    read_scen_deliveries(deliveries, s);
   } else {
     deliveries.expect_sequence();
     if (deliveries.size() == 0) deliveries.fail("expected at least one delivery");
@@ -240,7 +263,10 @@ Scenario load_scenario(const std::string& path, std::vector<ScenarioInput>& inpu
 void list_scenario_inputs(const FileReadLog& log, std::vector<ScenarioInput>& inputs) {
   std::vector<ScenarioInput> read;
   for (const FileReadLog::Read& r : log.reads()) {
-    const std::string role = read.empty() ? "scenario" : r.what == "map file" ? "map" : "profile";
+    const std::string role = read.empty()            ? "scenario"
+                             : r.what == "map file"  ? "map"
+                             : r.what == "scen file" ? "scen"
+                                                     : "profile";
     const auto same = [&](const ScenarioInput& i) { return i.role == role && i.path == r.path; };
     if (std::none_of(read.begin(), read.end(), same)) read.push_back({role, r.path, r.digest});
   }

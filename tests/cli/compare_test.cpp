@@ -962,3 +962,20 @@ TEST_CASE("deliveries from a Moving AI .scen: the start of row K, the goals of r
   REQUIRE(rows_of["pr1"].size() == 2);
   for (const auto& row : rows_of["pr1"]) CHECK(std::stod(row[11]) == given);
 }
+
+TEST_CASE("every series of the scatter has its own colour and marker, thirteen schedulers too") {
+  Scratch s;
+  REQUIRE(run_courier({"compare", "--trials", "2", "--schedulers",
+                       "none,plan-first,greedy,pr1,pr2,pr3,pr1-cl,pr2-cl,pr3-cl,pr1-dp,pr1-voc,"
+                       "pr1:paper,pr2:paper",
+                       "--plots", s / "plots", "--threads", "1", "--no-progress"})
+              .status == 0);
+  const std::string scatter = read_file(s / "plots/predicted-vs-simulated.gp");
+  std::vector<std::string> styles;
+  for (std::size_t at = scatter.find("with points pt "); at != std::string::npos;
+       at = scatter.find("with points pt ", at + 1))
+    styles.push_back(scatter.substr(at, scatter.find(" title ", at) - at));
+  CHECK(styles.size() >= 9);
+  std::sort(styles.begin(), styles.end());
+  CHECK(std::adjacent_find(styles.begin(), styles.end()) == styles.end());
+}

@@ -16,17 +16,16 @@ namespace courier {
 namespace {
 
 // Series styles: colours without yellow (hard to see on white), open markers
-// so that overlapping points stay visible.
+// so that overlapping points stay visible; 8 colours and 7 markers, so the
+// first 56 series all differ.
 constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
                                     "#ff7f0e", "#17becf", "#8c564b", "#e377c2"};
-constexpr int kPointTypes[] = {6, 4, 8, 12, 2, 1, 10, 14};
+constexpr int kPointTypes[] = {6, 4, 8, 12, 2, 1, 10};
 
 const char* colour_of(std::size_t series) { return kColours[series % std::size(kColours)]; }
 
 // The colour with gnuplot's transparency (#AARRGGBB, AA = 0 opaque).
-std::string faint(std::size_t series) {
-  return std::string("#a0") + (colour_of(series) + 1);
-}
+std::string faint(std::size_t series) { return std::string("#c0") + (colour_of(series) + 1); }
 
 // The same figures to `relative` (plan-first and greedy differ in the last digit).
 bool coincide(const std::vector<double>& a, const std::vector<double>& b, double relative) {
@@ -62,7 +61,7 @@ std::string scatter_script(const ComparisonSetup& setup, const ComparisonResult&
     blocks += data_block(name, rows);
     // The bars under every series' points, faint, so that points stay legible.
     if (measured)
-      bars += fmt::format(", ${} using 1:2:3:4 with yerrorbars ps 0 lw 0.8 lc rgb '{}' notitle",
+      bars += fmt::format(", ${} using 1:2:3:4 with yerrorbars ps 0 lw 0.6 lc rgb '{}' notitle",
                           name, faint(d));
     intervals = intervals || measured;
     points += fmt::format(", ${} using 1:2 with points pt {} ps 0.7 lw 1.2 lc rgb '{}' title {}",
@@ -71,13 +70,14 @@ std::string scatter_script(const ComparisonSetup& setup, const ComparisonResult&
                                              100 * r.summaries[k].bias_fraction)));
   }
   return blocks +
-         fmt::format("set title 'Predicted against simulated completion ({} trials{})'\n"
-                     "set xlabel 'simulated completion (s)'\n"
-                     "set ylabel 'predicted completion (s)'\nset grid\nset bars small\n"
-                     "set key top left\nset xrange [0:{}]\nset yrange [0:{}]\n"
-                     "plot x with lines lc rgb 'gray' title 'predicted = simulated'",
-                     trial_count(setup), intervals ? "; bars: 90% prediction intervals" : "",
-                     high * 1.05, high * 1.05) +
+         fmt::format(
+             "set title 'Predicted against simulated completion ({} trials{})'\n"
+             "set xlabel 'simulated completion (s)'\n"
+             "set ylabel 'predicted completion (s)'\nset grid\nset bars small\n"
+             "set key top left\nset xrange [0:{}]\nset yrange [0:{}]\n"
+             "plot x with lines lc rgb 'gray' title 'predicted = simulated'",
+             trial_count(setup), intervals ? "; bars: 90% prediction intervals" : "", high * 1.05,
+             high * 1.05) +
          bars + points + "\n";
 }
 
@@ -102,11 +102,12 @@ std::string boxplot_script(const ComparisonSetup& setup, const ComparisonResult&
                          d ? ", " : "", name, d + 1, colour_of(d));
   }
   return blocks +
-         fmt::format("set title 'Simulated completion per scheduler ({} trials)'\n"
-                     "set ylabel 'simulated completion (s)'\nset grid y\n"
-                     "set style boxplot outliers pointtype 6\nset style fill empty\n"
-                     "set boxwidth 0.5\nset xrange [0.4:{}]\nset yrange [0:*]\n",
-                     trial_count(setup), static_cast<double>(series.size()) + 0.6) +
+         fmt::format(
+             "set title 'Simulated completion per scheduler ({} trials)'\n"
+             "set ylabel 'simulated completion (s)'\nset grid y\n"
+             "set style boxplot outliers pointtype 6\nset style fill empty\n"
+             "set boxwidth 0.5\nset xrange [0.4:{}]\nset yrange [0:*]\n",
+             trial_count(setup), static_cast<double>(series.size()) + 0.6) +
          series_tics(series) + "plot " + plots + "\n";
 }
 
@@ -128,11 +129,12 @@ std::string cdf_script(const ComparisonSetup& setup, const ComparisonResult& r,
                          name, colour_of(d), quoted(series[d].name));
   }
   return blocks +
-         fmt::format("set title 'Empirical distribution of simulated completion ({} trials)'\n"
-                     "set xlabel 'simulated completion (s)'\n"
-                     "set ylabel 'share of trials finished'\nset grid\n"
-                     "set key bottom right\nset yrange [0:1.02]\nset xrange [0:*]\n",
-                     trial_count(setup)) +
+         fmt::format(
+             "set title 'Empirical distribution of simulated completion ({} trials)'\n"
+             "set xlabel 'simulated completion (s)'\n"
+             "set ylabel 'share of trials finished'\nset grid\n"
+             "set key bottom right\nset yrange [0:1.02]\nset xrange [0:*]\n",
+             trial_count(setup)) +
          "plot " + plots + "\n";
 }
 
@@ -269,8 +271,9 @@ std::vector<std::string> write_comparison_plots(const ComparisonSetup& setup,
     if (setup.schedulers[k].traits().id == scheduling::SchedulerId::pr1 &&
         !setup.schedulers[k].paper_profile)
       shown = k;
-  write("schedule.svg", schedule_script(setup, plots.schedule_trial,
-                                        setup.schedulers[plots.schedule_scheduler.value_or(shown)]));
+  write("schedule.svg",
+        schedule_script(setup, plots.schedule_trial,
+                        setup.schedulers[plots.schedule_scheduler.value_or(shown)]));
   return written;
 }
 

@@ -36,8 +36,7 @@ struct ComparisonSeries {
   std::string name;
 };
 std::vector<ComparisonSeries> comparison_series(const ComparisonSetup& setup,
-                                                const ComparisonResult& result,
-                                                bool predicted_too);
+                                                const ComparisonResult& result, bool predicted_too);
 
 struct ComparisonPlots {
   std::string folder;

@@ -161,9 +161,10 @@ std::string sweep_plot_script(const ComparisonSweep& sweep,
   // simulated mean (0: unbiased).
   return script +
          fmt::format(
-             "set multiplot layout 2,1 title 'Each point a paired comparison of the same trials "
-             "at {}'\n"
+             "set multiplot layout 2,1 title 'Over {}: each point a paired comparison of the "
+             "same trials'\n"
              "set lmargin 10\nset rmargin 24\nset grid\nset key outside right top\n"
+             "set offsets graph 0.04, graph 0.04, 0, 0\n"
              "set ylabel 'mean completion (s)'\nset format x ''\n"
              "set title 'simulated (95% interval) and predicted'\nplot ",
              sweep.key) +

@@ -943,6 +943,12 @@ TEST_CASE("deliveries from a Moving AI .scen: the start of row K, the goals of r
     for (std::string x; std::getline(in, x, '\t');) f.push_back(x);
     rows.push_back({std::stoi(f[4]), std::stoi(f[5]), std::stoi(f[6]), std::stoi(f[7])});
   }
+  // The .scen is one of the scenario's inputs, so a batch's fingerprint changes with it.
+  std::vector<courier::ScenarioInput> inputs;
+  courier::load_scenario(s / "arena.yaml", inputs);
+  CHECK(std::count_if(inputs.begin(), inputs.end(), [&](const courier::ScenarioInput& i) {
+          return i.role == "scen" && i.path == data + "arena.map.scen";
+        }) == 1);
   const courier::World world = courier::build_world(courier::load_scenario(s / "arena.yaml"));
   CHECK(world.start == courier::Cell{rows[5][0], rows[5][1]});
   REQUIRE(world.deliveries.size() == 8);

@@ -21,6 +21,7 @@ courier_test(batch_test courier::cli)
 courier_test(compare_test courier::cli)
 courier_test(fingerprint_test courier::cli)
 courier_test(replay_test courier::cli)
+courier_test(resolved_test courier::cli)
 # The JSON Schemas in docs/schemas against what run --json and --trace print
 # (Python's jsonschema: Debian's python3-jsonschema), and the replay and
 # comparison pages in Debian's headless Chromium (status 77, skipped, when it

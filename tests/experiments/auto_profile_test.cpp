@@ -252,7 +252,7 @@ TEST_CASE("a tour longer than profile: auto's model says so without naming its c
       profile_file_text(setup, reduce_calibration(setup, records)), entry.string()));
   s.auto_profile = true;
   try {
-    plan_scenario(s);
+    plan_scenario(ResolvedScenario(s));
     FAIL("expected an InputError");
   } catch (const InputError& e) {
     const std::string m = e.what();

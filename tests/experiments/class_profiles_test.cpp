@@ -80,7 +80,7 @@ TEST_CASE("pr1 plans each leg with its class's profile; pr2's expected legs keep
   const std::string world =
       "world: {width: 64, height: 64, obstacle_density: 0.2}\n"
       "deliveries: 12\nseed: 5\n";
-  Scenario s = parse_scenario(world + "scheduler: pr1\n", "t.yaml");
+  const ResolvedScenario s(parse_scenario(world + "scheduler: pr1\n", "t.yaml"));
   const scheduling::Schedule schedule = plan_scenario(s);
   const std::vector<scheduling::PathProfile> per_leg =
       scenario_leg_profiles(s, schedule_distances(schedule));
@@ -88,12 +88,12 @@ TEST_CASE("pr1 plans each leg with its class's profile; pr2's expected legs keep
   const auto problem = scheduling::check_feasible(schedule, per_leg);
   INFO(problem.value_or(""));
   CHECK_FALSE(problem.has_value());
-  CHECK(scheduling::check_feasible(schedule, scenario_profile(s)).has_value());
-  Scenario two = parse_scenario(world + "scheduler: pr2\n", "t.yaml");
+  CHECK(scheduling::check_feasible(schedule, s.model().profile).has_value());
+  const ResolvedScenario two(parse_scenario(world + "scheduler: pr2\n", "t.yaml"));
   CHECK(scenario_leg_profiles(two, schedule_distances(plan_scenario(two))).empty());
   // An inline profile has no classes: one profile for every leg.
-  Scenario inline_profile = parse_scenario(
-      world + "scheduler: pr1\nprofile: {a: 1, b: 3, tau_pt: 0.5, speed: 1}\n", "t.yaml");
+  const ResolvedScenario inline_profile(parse_scenario(
+      world + "scheduler: pr1\nprofile: {a: 1, b: 3, tau_pt: 0.5, speed: 1}\n", "t.yaml"));
   CHECK(scenario_leg_profiles(inline_profile, {10, 20}).empty());
 }
 
@@ -108,20 +108,20 @@ TEST_CASE("pr2 and pr3 resample the improved tour's legs from the improved-order
   const std::string world =
       "world: {width: 64, height: 64, obstacle_density: 0.2}\ndeliveries: 12\n";
   for (const char* name : {"pr2", "pr3", "pr2-cl", "pr3-cl"}) {
-    const Scenario s = parse_scenario(world + "scheduler: " + name + "\n", "t.yaml");
-    CHECK(scenario_spread(s) == &*file.improved_spread);
-    CHECK(scenario_spread(s, scheduling::ProfileVariant::given_order) == &*file.spread);
+    const ResolvedScenario s(parse_scenario(world + "scheduler: " + name + "\n", "t.yaml"));
+    CHECK(s.model().spread == &*file.improved_spread);
+    CHECK(s.model(scheduling::ProfileVariant::given_order).spread == &*file.spread);
   }
   for (const char* name : {"pr1", "pr1-cl", "greedy"}) {
-    const Scenario s = parse_scenario(world + "scheduler: " + name + "\n", "t.yaml");
-    CHECK(scenario_spread(s) == &*file.spread);
+    const ResolvedScenario s(parse_scenario(world + "scheduler: " + name + "\n", "t.yaml"));
+    CHECK(s.model().spread == &*file.spread);
   }
   // A file without improved-order legs: the given order's, for every leg.
   Scenario older = parse_scenario(world + "scheduler: pr2\n", "t.yaml");
   ProfileFile without = file;
   without.improved_spread.reset();
   older.profile_file = std::make_shared<const ProfileFile>(std::move(without));
-  CHECK(scenario_spread(older) == &*older.profile_file->spread);
+  CHECK(ResolvedScenario(older).model().spread == &*older.profile_file->spread);
 }
 
 TEST_CASE("profile files read their classes, and refuse malformed ones naming the line") {

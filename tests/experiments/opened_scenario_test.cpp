@@ -26,34 +26,62 @@ bool same_world(const World& a, const World& b) {
 }  // namespace
 
 TEST_CASE("overrides are applied before the world is built") {
-  const OpenedScenario opened = open_scenario(parse_scenario(kStandard, "s.yaml"),
-                                              {.seed = 7, .scheduler = "pr2", .set = {}});
-  CHECK(opened.scenario.seed == 7);
-  CHECK(opened.scenario.scheduler == "pr2");
-  REQUIRE(opened.world);
-  CHECK(same_world(*opened.world, build_world(opened.scenario)));
+  const ResolvedScenario opened =
+      open_scenario(parse_scenario(kStandard, "s.yaml"), command_overrides(7, "pr2"));
+  CHECK(opened.scenario().seed == 7);
+  CHECK(opened.scenario().scheduler == "pr2");
+  CHECK(opened.traits().id == scheduling::SchedulerId::pr2);
+  REQUIRE(opened.world());
+  CHECK(same_world(*opened.world(), build_world(opened.scenario())));
   Scenario other = parse_scenario(kStandard, "s.yaml");
-  CHECK_FALSE(same_world(*opened.world, build_world(other)));  // seed 3's world differs
+  CHECK_FALSE(same_world(*opened.world(), build_world(other)));  // seed 3's world differs
+}
+
+TEST_CASE("an override's unknown scheduler or planner is a usage error naming it") {
+  ScenarioOverrides scheduler, planner;
+  scheduler.scheduler = "pr9";
+  planner.planner = "dijkstra-ish";
+  for (const ScenarioOverrides& bad : {scheduler, planner}) {
+    try {
+      open_scenario(parse_scenario(kStandard, "s.yaml"), bad);
+      FAIL("expected an InputError");
+    } catch (const InputError& e) {
+      CHECK(e.kind() == InputError::Kind::usage);
+      CHECK(e.file() == (bad.scheduler ? "scheduler" : "planner"));
+    }
+  }
+}
+
+TEST_CASE("a command that simulates refuses an abstract scenario before resolving it") {
+  // No profile: resolving would fail; the refusal comes first.
+  const Scenario abstract = parse_scenario("legs: [10, 20]\n", "a.yaml");
+  try {
+    open_scenario(abstract, {}, "use 'courier plan'");
+    FAIL("expected an InputError");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()).find("cannot be simulated; use 'courier plan'") !=
+          std::string::npos);
+  }
 }
 
 TEST_CASE("run and plan read the opened world: the same legs as building it afresh") {
   ScenarioOverrides seed_11;
   seed_11.seed = 11;
-  const OpenedScenario opened = open_scenario(parse_scenario(kStandard, "s.yaml"), seed_11);
-  const scheduling::Schedule planned = plan_scenario(opened.scenario, opened.world_or_null());
-  const scheduling::Schedule fresh = plan_scenario(opened.scenario);
+  const ResolvedScenario opened = open_scenario(parse_scenario(kStandard, "s.yaml"), seed_11);
+  const scheduling::Schedule planned = plan_scenario(opened);
+  const scheduling::Schedule fresh = plan_scenario(ResolvedScenario(opened.scenario()));
   CHECK(schedule_distances(planned) == schedule_distances(fresh));
-  const auto run = prepare_run(opened.scenario, opened.world_or_null());
-  CHECK(same_world(run->world, *opened.world));
+  const auto run = prepare_run(opened);
+  CHECK(same_world(run->world, *opened.world()));
   CHECK(schedule_distances(run->scheduled) == schedule_distances(planned));
 }
 
 TEST_CASE("an abstract scenario opens without a world") {
-  const OpenedScenario opened = open_scenario(
+  const ResolvedScenario opened = open_scenario(
       parse_scenario("legs: [10, 20]\nprofile: {a: 1, b: 3, tau_pt: 0.5}\n", "a.yaml"));
-  CHECK_FALSE(opened.world);
-  CHECK(opened.world_or_null() == nullptr);
-  CHECK(plan_scenario(opened.scenario).legs.size() == 2);
+  CHECK(opened.world() == nullptr);
+  CHECK(opened.legs() == std::vector<double>{10, 20});
+  CHECK(plan_scenario(opened).legs.size() == 2);
 }
 
 TEST_CASE("a bad override is the scenario's error, found when it opens") {
@@ -98,9 +126,9 @@ TEST_CASE("--set reaches top-level and nested keys, and the parsed scenario show
   CHECK(load_scenario(file, {"deliveries=5", "deliveries=6"}).delivery_count == 6);
   CHECK(load_scenario(file, {"planning.expansion_cost=0.9"}).expansion_cost == 0.9);
   // The opened scenario is the one set: its world has 25 deliveries.
-  const OpenedScenario opened = open_scenario(file, setting({"deliveries=25"}));
-  REQUIRE(opened.world);
-  CHECK(opened.world->deliveries.size() == 25);
+  const ResolvedScenario opened = open_scenario(file, setting({"deliveries=25"}));
+  REQUIRE(opened.world());
+  CHECK(opened.world()->deliveries.size() == 25);
   // A setting mends a file that lacks a key.
   const std::string partial =
       dir.write("p.yaml", "world: {width: 16, height: 16, obstacle_density: 0}\n").string();

@@ -55,13 +55,13 @@ TEST_CASE("the schedulers take a user's profile: make_schedule and a scenario's 
   abstract.file = "(test)";
   abstract.legs = legs;
   abstract.profile = p;
-  CHECK(plan_scenario(abstract).predicted_completion == s.predicted_completion);
+  CHECK(plan_scenario(ResolvedScenario(abstract)).predicted_completion == s.predicted_completion);
 
   // From a file: the calibrated default, as a profile file.
   const PathProfile standard =
       examples::profile_from_file(COURIER_SOURCE_DIR "/scenarios/profiles/standard.yaml");
   abstract.profile = standard;
-  CHECK(plan_scenario(abstract).predicted_completion ==
+  CHECK(plan_scenario(ResolvedScenario(abstract)).predicted_completion ==
         scheduling::sched1(standard, legs).predicted_completion);
 }
 

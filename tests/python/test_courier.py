@@ -214,3 +214,22 @@ def test_a_dict_scenarios_errors_name_the_key_path_not_lines_of_generated_yaml()
         courier.run({"world": {"map": "no-such.map"}, "deliveries": 2})
     assert str(caught.value).startswith("<dict>: world.map: no-such.map: no such map file")
     assert caught.value.line == 0
+
+
+def test_python_opens_a_scenario_as_the_cli_does(scenarios):
+    # The resolved scenario (the scheduler's row, the world, the profile,
+    # classes, spread and tour model per leg order) is the CLI's, overrides
+    # included: they are applied before the world is built and resolved.
+    corridor = scenarios / "examples" / "corridor.yaml"
+    default = scenarios / "default.yaml"
+    for source, args in [(default, {}), (default, {"scheduler": "pr2", "seed": 7}),
+                         (corridor, {"scheduler": "pr1-cl"})]:
+        flags = [x for key, value in args.items() for x in (f"--{key}", value)]
+        _, out, _ = cli("run", source, "--resolved", *flags)
+        assert courier._resolved(source, **args) == out, (source, args)
+    loaded = courier.load_scenario(default)
+    loaded.seed = 9
+    _, out, _ = cli("plan", default, "--resolved", "--seed", 9)
+    assert courier._resolved(loaded) == out
+    _, seven, _ = cli("run", default, "--resolved", "--seed", 7)
+    assert seven != out  # the digest sees the world

@@ -120,7 +120,7 @@ std::unique_ptr<ClosedLoopRun> simulate(const std::string& text) {
   const Scenario& s = r->prepared->scenario;
   r->plan = deliberation_plan(r->prepared->schedule);
   r->config = config_of(s);
-  Rescheduler production = rescheduler_for(s);
+  Rescheduler production = rescheduler_for(r->prepared->resolved);
   REQUIRE(production);
   Rescheduler recording = [production, r = r.get()](const DecisionPoint& point) {
     const Decision d = production(point);
@@ -128,7 +128,7 @@ std::unique_ptr<ClosedLoopRun> simulate(const std::string& text) {
     return d;
   };
   r->execution = std::make_unique<Execution>(r->prepared->world, r->plan, r->config,
-                                             replanner_for(s), recording);
+                                             replanner_for(r->prepared->resolved), recording);
   r->departed_paths.resize(r->prepared->world.deliveries.size());
   r->execution->set_trace([r = r.get()](const TraceEntry& t) {
     r->trace.push_back(t);

@@ -46,6 +46,10 @@ void add_set_option(CLI::App& cmd, std::vector<std::string>& set) {
       ->allow_extra_args(false);
 }
 
+void add_resolved_flag(CLI::App& cmd, bool& resolved) {
+  cmd.add_flag("--resolved", resolved, "Print the resolved scenario and stop")->group("");
+}
+
 std::string job_fingerprint(const std::string& options, const std::vector<ScenarioInput>& inputs) {
   return options + input_fields(inputs) + " " + fingerprint_field("courier", kCourierVersion);
 }

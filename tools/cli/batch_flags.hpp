@@ -27,6 +27,11 @@ void add_batch_flags(CLI::App& command, BatchFlags& flags, const std::string& ou
 // files takes (ScenarioOverrides::set, tools/experiments/opened_scenario.hpp).
 void add_set_option(CLI::App& command, std::vector<std::string>& set);
 
+// `--resolved` (hidden, for tests): print what the scenario resolved to
+// (describe, tools/runs/resolved_scenario.hpp) and stop, so that the
+// commands' openings can be compared.
+void add_resolved_flag(CLI::App& command, bool& resolved);
+
 // A job's fingerprint (tools/experiments/batch.hpp): `options` (its kind,
 // format and option fields), then a digest of each input file, then
 // `courier=VERSION`.

@@ -48,6 +48,7 @@ struct CompareOptions {
   std::string plots;
   std::string html;
   BatchFlags batch;
+  bool resolved = false;  // --resolved
 };
 
 // Its profile for the CSV's column: profile_used's source, and its detail
@@ -66,22 +67,16 @@ ComparisonSetup setup_of(const CompareOptions& o, std::vector<ScenarioInput>& in
                      "scenario is not read from a file)",
                      InputError::Kind::usage);
   for (const std::string& file : o.scenarios) {
-    Scenario& s = setup.templates.emplace_back(load_scenario(file, o.set, &inputs));
-    std::optional<World> world;
-    if (!s.abstract()) world = build_world(s);
-    const World* built = world ? &*world : nullptr;
-    resolve_profile(s, built);  // `profile: auto`: once per template
-    setup.profile_sources.push_back(profile_column(s));
+    // `profile: auto`: once per template; each trial resolves the rest.
+    setup.templates.push_back(
+        open_template(load_scenario(file, o.set, &inputs), {}, "compare needs grid scenarios")
+            .scenario);
+    setup.profile_sources.push_back(profile_column(setup.templates.back()));
   }
   if (setup.templates.empty()) {
     setup.templates.push_back(standard_scenario());
     setup.profile_sources.push_back("built-in");
   }
-  for (const Scenario& s : setup.templates)
-    if (s.abstract())
-      throw InputError(s.file, 0, 0,
-                       "an abstract scenario (legs, no world) cannot be simulated; compare "
-                       "needs grid scenarios");
   setup.trials = o.trials > 0 ? o.trials : o.scenarios.empty() ? kStandardTrials : kFileTrials;
   setup.seed = o.seed;
   setup.expansion_cost = o.expansion_cost;
@@ -223,7 +218,8 @@ void print_pairs(const ComparisonResult& r, bool intervals, std::ostream& out) {
 void print_report(const ComparisonSetup& setup, const ComparisonResult& r, std::ostream& out) {
   const Scenario first = trial_scenario(
       setup, 0, {std::string(scheduling::traits(scheduling::SchedulerId::pr1).name), false});
-  const scheduling::PathProfile profile = scenario_profile(first);
+  const scheduling::PathProfile profile =
+      scenario_profile(first, scheduling::ProfileVariant::given_order);  // pr1's
   const auto& p = profile.breakpoints();
   const double mean_slope =
       profile.complete_at() > 0 ? (p.front().y - p.back().y) / profile.complete_at() : 0;
@@ -410,6 +406,12 @@ void write_plots(const CompareOptions& o, const ComparisonSetup& setup, const Co
 std::optional<ComparisonResult> compare_once(const CompareOptions& o, Streams io) {
   std::vector<ScenarioInput> inputs;
   const ComparisonSetup setup = setup_of(o, inputs);
+  if (o.resolved) {  // trial 0 as each scheduler resolves it
+    std::optional<World> world;
+    for (const SchedulerSpec& spec : setup.schedulers)
+      io.out << describe(resolve_trial(setup, 0, spec, world));
+    return std::nullopt;
+  }
   const std::string job = fingerprint(o, setup, inputs);
   const std::size_t count = trial_count(setup);
   const BatchOptions batch = batch_options(o.batch, job, o.csv, io.err, "trials");
@@ -470,6 +472,9 @@ void run_compare(const CompareOptions& o, Streams io) {
   if (!o.csv.empty()) check_output_path(o.csv, "--csv");
   if (!o.plots.empty()) check_output_path(o.plots, "--plots", /*folder=*/true);
   if (!o.html.empty()) check_output_path(o.html, "--html");
+  if (o.resolved && !o.sweep.empty())
+    throw InputError("--resolved", 0, 0, "describes one comparison, not a --sweep",
+                     InputError::Kind::usage);
   if (o.sweep.empty())
     compare_once(o, io);
   else
@@ -511,6 +516,7 @@ void add_compare_command(CLI::App& app, Streams io) {
                   "the first one given")
       ->type_name("LIST");
   add_set_option(*cmd, o->set);
+  add_resolved_flag(*cmd, o->resolved);
   cmd->add_option("--sweep", o->sweep,
                   "Compare at each value of a scenario key, KEY=A:B:STEP (A, A + STEP, ... up to "
                   "B) or KEY=V1,V2,...: each point is the comparison with --set KEY=VALUE (the "

@@ -30,6 +30,7 @@ struct PlanOptions {
   std::optional<std::uint64_t> seed;
   std::string scheduler;
   std::vector<std::string> set;  // --set KEY=VALUE
+  bool resolved = false;         // --resolved
 };
 
 // A text Gantt chart like the paper's Figure 4: per leg, its deliberation
@@ -118,11 +119,16 @@ void add_plan_command(CLI::App& app, Streams io) {
       ->type_name("NAME")
       ->check(scheduler_name());
   add_set_option(*cmd, o->set);
+  add_resolved_flag(*cmd, o->resolved);
   cmd->callback([o, io] {
-    OpenedScenario opened =
+    const ResolvedScenario opened =
         open_scenario(o->scenario, command_overrides(o->seed, o->scheduler, o->set));
-    const Scenario& s = opened.scenario;
-    const Prediction predicted = scenario_prediction(s, plan_scenario(s, opened.world_or_null()));
+    if (o->resolved) {
+      io.out << describe(opened);
+      return;
+    }
+    const Scenario& s = opened.scenario();
+    const Prediction predicted = scenario_prediction(opened, plan_scenario(opened));
     if (o->json)
       io.out << dump_checked(plan_json(s, predicted), o->scenario) << '\n';
     else

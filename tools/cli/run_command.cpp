@@ -31,6 +31,7 @@ struct RunOptions {
   std::string scheduler;
   std::vector<std::string> set;  // --set KEY=VALUE
   DebugBreakAt break_at;
+  bool resolved = false;  // --resolved
 };
 
 std::string trace_line(const TraceEntry& t) { return trace_event(t).dump(); }
@@ -60,14 +61,19 @@ void add_run_command(CLI::App& app, Streams io) {
       ->type_name("NAME")
       ->check(scheduler_name());
   add_set_option(*run, o->set);
+  add_resolved_flag(*run, o->resolved);
   add_debug_break_options(*run, o->break_at);
   run->callback([o, io] {
     if (!o->trace.empty()) check_output_path(o->trace, "--trace");
     if (!o->html.empty()) check_output_path(o->html, "--html");
     if (!o->csv.empty()) check_output_path(o->csv, "--csv");
-    OpenedScenario opened =
-        open_scenario(o->scenario, command_overrides(o->seed, o->scheduler, o->set));
-    const auto prepared = prepare_run(std::move(opened.scenario), opened.world_or_null());
+    ResolvedScenario opened = open_scenario(
+        o->scenario, command_overrides(o->seed, o->scheduler, o->set), "use 'courier plan'");
+    if (o->resolved) {
+      io.out << describe(opened);
+      return;
+    }
+    const auto prepared = prepare_run(std::move(opened));
     log_info(
         "scenario {} (seed {}): scheduler {} predicts completion at {:.2f} s; simulating {} "
         "legs",

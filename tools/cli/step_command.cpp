@@ -556,14 +556,14 @@ void add_step_command(CLI::App& app, Streams io) {
       ->type_name("FILE");
   cmd->footer(kHelp);
   cmd->callback([o, io] {
-    OpenedScenario opened =
-        open_scenario(o->scenario, command_overrides(o->seed, o->scheduler, o->set));
+    ResolvedScenario opened = open_scenario(
+        o->scenario, command_overrides(o->seed, o->scheduler, o->set), "use 'courier plan'");
     std::istringstream file;
     if (!o->commands.empty()) file.str(read_text_file(o->commands, "command file", kMaxYamlBytes));
     const bool terminal = o->commands.empty() && ::isatty(STDIN_FILENO);
     LineSource in(o->commands.empty() ? std::cin : file, terminal);
     const std::string source = o->commands.empty() ? "stdin" : o->commands;
-    Stepper stepper(prepare_run(std::move(opened.scenario), opened.world_or_null()), io);
+    Stepper stepper(prepare_run(std::move(opened)), io);
     stepper.set_report_errors(terminal);
     stepper.banner();
     std::string last;  // the last command, which Enter alone repeats on a terminal

@@ -53,6 +53,13 @@ std::uint64_t trial_seed(const ComparisonSetup& setup, std::size_t trial) {
   return setup.seed.value_or(t.seed) + trial % per;
 }
 
+ResolvedScenario resolve_trial(const ComparisonSetup& setup, std::size_t trial,
+                               const SchedulerSpec& spec, std::optional<World>& world) {
+  Scenario s = trial_scenario(setup, trial, spec);
+  if (!world && !s.abstract()) world = build_world(s);
+  return ResolvedScenario(std::move(s), world);
+}
+
 Scenario trial_scenario(const ComparisonSetup& setup, std::size_t trial,
                         const SchedulerSpec& spec) {
   Scenario s = setup.templates[trial / static_cast<std::size_t>(setup.trials)];
@@ -102,7 +109,7 @@ Deliberation deliberation_of(const PreparedRun& run) {
 std::vector<double> leg_classes_of(const PreparedRun& run) {
   std::vector<double> f(2 + 4 * kLegClasses, 0.0);
   // One table for every scheduler: the given-order legs' classes.
-  const LegSpread* spread = scenario_spread(run.scenario, scheduling::ProfileVariant::given_order);
+  const LegSpread* spread = run.resolved.model(scheduling::ProfileVariant::given_order).spread;
   if (spread == nullptr || spread->class_bounds.size() != kLegClasses - 1) return f;
   f[0] = spread->class_bounds[0];
   f[1] = spread->class_bounds[1];
@@ -144,9 +151,7 @@ std::string run_trial(const ComparisonSetup& setup, std::size_t trial) {
   // and the trial's seed, never on the scheduler.
   std::optional<World> world;
   for (const SchedulerSpec& spec : setup.schedulers) {
-    Scenario s = trial_scenario(setup, trial, spec);
-    if (!world && !s.abstract()) world = build_world(s);
-    const auto run = prepare_run(std::move(s), world ? &*world : nullptr);
+    const auto run = prepare_run(resolve_trial(setup, trial, spec, world));
     run->execution->run();
     if (!run->execution->violations().empty())
       throw std::runtime_error(

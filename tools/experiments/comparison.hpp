@@ -20,6 +20,7 @@
 
 #include "scheduling/scheduler.hpp"
 #include "tools/experiments/estimate.hpp"
+#include "tools/runs/resolved_scenario.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace courier {
@@ -69,6 +70,11 @@ std::size_t trial_count(const ComparisonSetup& setup);
 std::uint64_t trial_seed(const ComparisonSetup& setup, std::size_t trial);
 // The scenario of `trial` as `spec` runs it.
 Scenario trial_scenario(const ComparisonSetup& setup, std::size_t trial, const SchedulerSpec& spec);
+// That scenario resolved (tools/runs/resolved_scenario.hpp) on the trial's
+// world: `world` is built on the first call of a trial (it depends on the
+// scenario and the trial's seed, never on the scheduler) and reused after.
+ResolvedScenario resolve_trial(const ComparisonSetup& setup, std::size_t trial,
+                               const SchedulerSpec& spec, std::optional<World>& world);
 // Record, for each scheduler in order: predicted and simulated completion,
 // the interval's ends, the scheduled and the used path-planning seconds, the
 // predicted and simulated time from the halfway arrival to the end, the

@@ -6,9 +6,12 @@
 #include <stdexcept>
 #include <utility>
 
+#include "scheduling/scheduler.hpp"
 #include "sim/input_error.hpp"
+#include "sim/path_planner.hpp"
 #include "tools/experiments/auto_profile.hpp"
 #include "tools/io/text_file.hpp"
+#include "tools/runs/prepared_run.hpp"
 #include "tools/scenario/yaml_reader.hpp"
 
 namespace courier {
@@ -144,23 +147,59 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   return s;
 }
 
-OpenedScenario open_scenario(Scenario s, const ScenarioOverrides& overrides) {
+OpenedScenario open_template(Scenario s, const ScenarioOverrides& overrides,
+                             const std::string& simulation) {
   if (!overrides.set.empty())
     throw std::invalid_argument(
         "open_scenario: --set applies to a scenario file, not a parsed one");
+  if (overrides.scheduler) {
+    if (scheduling::find_scheduler(*overrides.scheduler) == nullptr)
+      throw InputError("scheduler", 0, 0,
+                       "unknown scheduler '" + *overrides.scheduler +
+                           "' (expected one of: " + scheduling::scheduler_list() + ")",
+                       InputError::Kind::usage);
+    s.scheduler = *overrides.scheduler;
+  }
   if (overrides.seed) s.seed = *overrides.seed;
-  if (overrides.scheduler) s.scheduler = *overrides.scheduler;
+  if (overrides.planner) {
+    if (find_path_planner(*overrides.planner) == nullptr)
+      throw InputError("planner", 0, 0,
+                       "unknown path planner '" + *overrides.planner +
+                           "' (expected one of: " + path_planner_list() + ")",
+                       InputError::Kind::usage);
+    s.planner = *overrides.planner;
+  }
+  if (!simulation.empty()) require_world(s, simulation);
   OpenedScenario opened;
   if (!s.abstract()) opened.world = build_world(s);
-  resolve_profile(s, opened.world_or_null());
+  resolve_profile(s, opened.world ? &*opened.world : nullptr);
   opened.scenario = std::move(s);
   return opened;
 }
 
-OpenedScenario open_scenario(const std::string& path, const ScenarioOverrides& overrides) {
+OpenedScenario open_template(const std::string& path, const ScenarioOverrides& overrides,
+                             const std::string& simulation) {
   ScenarioOverrides rest = overrides;
   rest.set.clear();
-  return open_scenario(load_scenario(path, overrides.set), rest);
+  return open_template(load_scenario(path, overrides.set), rest, simulation);
+}
+
+namespace {
+
+ResolvedScenario resolved(OpenedScenario opened) {
+  return ResolvedScenario(std::move(opened.scenario), std::move(opened.world));
+}
+
+}  // namespace
+
+ResolvedScenario open_scenario(Scenario s, const ScenarioOverrides& overrides,
+                               const std::string& simulation) {
+  return resolved(open_template(std::move(s), overrides, simulation));
+}
+
+ResolvedScenario open_scenario(const std::string& path, const ScenarioOverrides& overrides,
+                               const std::string& simulation) {
+  return resolved(open_template(path, overrides, simulation));
 }
 
 }  // namespace courier

@@ -1,10 +1,13 @@
-// A scenario opened for one run: the one path `run`, `plan`, `step` and
-// `compare` take from a file to what they plan and simulate.
+// A scenario opened for one run: the one path `run`, `plan`, `step`,
+// `compare` (its templates) and Python take from a file to what they plan
+// and simulate. (The soak resolves its random scenarios without `profile:
+// auto`: tools/soak/soak.cpp.)
 //
-// Its command-line overrides are applied first, so that everything checked
-// after (the world, the profile) is the scenario as it will run; its world
-// is built once (grid scenarios), and `profile: auto` is resolved on that
-// same world (auto_profile.hpp), so a map is read and labelled once.
+// Its overrides are applied first, so that everything checked after (the
+// world, the profile) is the scenario as it will run; its world is built
+// once (grid scenarios), `profile: auto` is resolved on that same world
+// (auto_profile.hpp), so a map is read and labelled once, and the rest of
+// its model is resolved once (tools/runs/resolved_scenario.hpp).
 #pragma once
 
 #include <cstdint>
@@ -12,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/world.hpp"
+#include "tools/runs/resolved_scenario.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace courier {
@@ -20,6 +23,7 @@ namespace courier {
 struct ScenarioOverrides {
   std::optional<std::uint64_t> seed;
   std::optional<std::string> scheduler;  // a name of the scheduler table
+  std::optional<std::string> planner;    // a registered path planner's name
   // `--set KEY=VALUE`, in order: before the file is parsed, the node of its
   // YAML at the dotted KEY (`deliveries`, `world.obstacle_density`) is set
   // to VALUE read as YAML (`0.3`, `[1, 2]`), so the normal parser validates
@@ -31,8 +35,11 @@ struct ScenarioOverrides {
 inline ScenarioOverrides command_overrides(std::optional<std::uint64_t> seed,
                                            const std::string& scheduler,
                                            std::vector<std::string> set = {}) {
-  return {seed, scheduler.empty() ? std::nullopt : std::optional<std::string>(scheduler),
-          std::move(set)};
+  ScenarioOverrides o;
+  o.seed = seed;
+  if (!scheduler.empty()) o.scheduler = scheduler;
+  o.set = std::move(set);
+  return o;
 }
 
 // The scenario file with `set` applied (ScenarioOverrides::set), parsed as
@@ -45,16 +52,31 @@ inline ScenarioOverrides command_overrides(std::optional<std::uint64_t> seed,
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& set,
                        std::vector<ScenarioInput>* inputs = nullptr);
 
+// A scenario with its overrides applied, its world built and `profile:
+// auto` resolved, its model not yet: compare's templates, each resolved per
+// trial and scheduler (ResolvedScenario).
 struct OpenedScenario {
-  Scenario scenario;           // overrides applied, profile resolved
+  Scenario scenario;
   std::optional<World> world;  // build_world(scenario); none for an abstract scenario
-  const World* world_or_null() const { return world ? &*world : nullptr; }
 };
 
-// Throws InputError as load_scenario, build_world and resolve_profile do.
+// Throws InputError as load_scenario, build_world and resolve_profile do,
+// and for an override's unknown scheduler or planner (Kind::usage, named
+// "scheduler" or "planner"). `simulation`: for a command that simulates,
+// what an abstract scenario is told before anything is resolved
+// (require_world, tools/runs/prepared_run.hpp); empty: it may be planned.
 // `s` is parsed already: its overrides' `set` must be empty
 // (std::invalid_argument otherwise).
-OpenedScenario open_scenario(Scenario s, const ScenarioOverrides& overrides = {});
-OpenedScenario open_scenario(const std::string& path, const ScenarioOverrides& overrides = {});
+OpenedScenario open_template(Scenario s, const ScenarioOverrides& overrides = {},
+                             const std::string& simulation = {});
+OpenedScenario open_template(const std::string& path, const ScenarioOverrides& overrides = {},
+                             const std::string& simulation = {});
+
+// open_template, then its model resolved (throws InputError as
+// ResolvedScenario does).
+ResolvedScenario open_scenario(Scenario s, const ScenarioOverrides& overrides = {},
+                               const std::string& simulation = {});
+ResolvedScenario open_scenario(const std::string& path, const ScenarioOverrides& overrides = {},
+                               const std::string& simulation = {});
 
 }  // namespace courier

@@ -37,6 +37,7 @@
 #include "sim/path_planner.hpp"
 #include "tools/cli/app.hpp"
 #include "tools/experiments/auto_profile.hpp"
+#include "tools/experiments/opened_scenario.hpp"
 #include "tools/io/json.hpp"
 #include "tools/runs/planning.hpp"
 #include "tools/runs/prepared_run.hpp"
@@ -98,7 +99,9 @@ py::object to_python(const Json& j) { return py::module_::import("json").attr("l
 
 // ---------------------------------------------------------------- sources
 
-Scenario scenario_of(const py::handle& source) {
+// The scenario as parsed, not opened yet (a Scenario object as it is): what
+// load_scenario returns, opened by the functions that plan or run it.
+Scenario parsed_scenario(const py::handle& source) {
   if (py::isinstance<Scenario>(source)) return source.cast<Scenario>();
   if (py::isinstance<py::dict>(source)) {
     // JSON is YAML: the dict goes through the same strict reader as files;
@@ -106,37 +109,28 @@ Scenario scenario_of(const py::handle& source) {
     const std::string text = py::module_::import("json")
                                  .attr("dumps")(source, py::arg("indent") = 1)
                                  .cast<std::string>();
-    Scenario s = parse_scenario(text, kDictSource);
-    resolve_profile(s);  // `profile: auto`, as the CLI does
-    return s;
+    return parse_scenario(text, kDictSource);
   }
   const std::string path = py::str(py::module_::import("os").attr("fspath")(source));
-  Scenario s = load_scenario(path);
-  resolve_profile(s);  // `profile: auto`, as the CLI does
-  return s;
+  return load_scenario(path);
 }
 
-Scenario with_overrides(Scenario s, const std::optional<std::string>& scheduler,
-                        const std::optional<std::uint64_t>& seed,
-                        const std::optional<std::string>& planner) {
-  if (scheduler) {
-    if (scheduling::find_scheduler(*scheduler) == nullptr)
-      throw InputError("scheduler", 0, 0,
-                       "unknown scheduler '" + *scheduler +
-                           "' (expected one of: " + scheduling::scheduler_list() + ")",
-                       InputError::Kind::usage);
-    s.scheduler = *scheduler;
-  }
-  if (seed) s.seed = *seed;
-  if (planner) {
-    if (find_path_planner(*planner) == nullptr)
-      throw InputError(
-          "planner", 0, 0,
-          "unknown path planner '" + *planner + "' (expected one of: " + path_planner_list() + ")",
-          InputError::Kind::usage);
-    s.planner = *planner;
-  }
-  return s;
+// The CLI's one open path (tools/experiments/opened_scenario.hpp): the
+// overrides first, then the world, `profile: auto` and the model.
+// `simulation`: what an abstract scenario is told, for a run.
+ResolvedScenario opened(const py::handle& source, const ScenarioOverrides& overrides,
+                        const std::string& simulation = {}) {
+  return open_scenario(parsed_scenario(source), overrides, simulation);
+}
+
+ScenarioOverrides overrides_of(const std::optional<std::string>& scheduler,
+                               const std::optional<std::uint64_t>& seed,
+                               const std::optional<std::string>& planner) {
+  ScenarioOverrides o;
+  o.scheduler = scheduler;
+  o.seed = seed;
+  o.planner = planner;
+  return o;
 }
 
 // ---------------------------------------------------------------- profiles
@@ -186,13 +180,16 @@ py::array_t<T> trace_column(const std::vector<TraceEntry>& entries, F field) {
   return a;
 }
 
-Run simulate(const Scenario& scenario) {
+Run simulate(const py::handle& source, const std::optional<std::string>& scheduler,
+             const std::optional<std::uint64_t>& seed, const std::optional<std::string>& planner) {
+  ResolvedScenario scenario =
+      opened(source, overrides_of(scheduler, seed, planner), "use 'courier plan'");
   std::unique_ptr<PreparedRun> prepared;
   std::vector<TraceEntry> entries;
   std::string text;
   {
     const py::gil_scoped_release unlocked;
-    prepared = prepare_run(scenario);
+    prepared = prepare_run(std::move(scenario));
     prepared->execution->set_trace([&entries](const TraceEntry& t) { entries.push_back(t); });
     prepared->execution->run();
     text = dump_checked(run_json(*prepared), prepared->scenario.file);
@@ -239,9 +236,10 @@ Run simulate(const Scenario& scenario) {
   return r;
 }
 
-std::string plan_text(const Scenario& s) {
+std::string plan_text(const ResolvedScenario& r) {
   const py::gil_scoped_release unlocked;
-  return dump_checked(plan_json(s, scenario_prediction(s, plan_scenario(s))), s.file);
+  return dump_checked(plan_json(r.scenario(), scenario_prediction(r, plan_scenario(r))),
+                      r.scenario().file);
 }
 
 // ---------------------------------------------------------------- the CLI
@@ -482,7 +480,7 @@ PYBIND11_MODULE(courier, m) {
           "The path profile (None: the calibrated default)");
 
   m.def(
-      "load_scenario", [](const py::object& source) { return scenario_of(source); },
+      "load_scenario", [](const py::object& source) { return parsed_scenario(source); },
       py::arg("source"), "A scenario from a file name or a dict in the YAML schema");
 
   py::class_<Run>(m, "Run", "A simulated run: the CLI's JSON, legs and trace as NumPy arrays")
@@ -501,16 +499,15 @@ PYBIND11_MODULE(courier, m) {
   m.def(
       "simulate",
       [](const py::object& source, std::optional<std::string> scheduler,
-         std::optional<std::uint64_t> seed, std::optional<std::string> planner) {
-        return simulate(with_overrides(scenario_of(source), scheduler, seed, planner));
-      },
+         std::optional<std::uint64_t> seed,
+         std::optional<std::string> planner) { return simulate(source, scheduler, seed, planner); },
       py::arg("source"), py::arg("scheduler") = py::none(), py::arg("seed") = py::none(),
       py::arg("planner") = py::none(), "Simulate a grid scenario; a Run");
   m.def(
       "run_json",
       [](const py::object& source, std::optional<std::string> scheduler,
          std::optional<std::uint64_t> seed, std::optional<std::string> planner) {
-        return simulate(with_overrides(scenario_of(source), scheduler, seed, planner)).json_text;
+        return simulate(source, scheduler, seed, planner).json_text;
       },
       py::arg("source"), py::arg("scheduler") = py::none(), py::arg("seed") = py::none(),
       py::arg("planner") = py::none(), "The line `courier run --json` prints");
@@ -518,15 +515,16 @@ PYBIND11_MODULE(courier, m) {
       "run",
       [](const py::object& source, std::optional<std::string> scheduler,
          std::optional<std::uint64_t> seed, std::optional<std::string> planner) {
-        return simulate(with_overrides(scenario_of(source), scheduler, seed, planner)).json;
+        return simulate(source, scheduler, seed, planner).json;
       },
       py::arg("source"), py::arg("scheduler") = py::none(), py::arg("seed") = py::none(),
       py::arg("planner") = py::none(), "As `courier run --json`: a dict");
   auto planned = [](const py::object& source, std::optional<std::string> scheduler,
                     const py::object& profile) {
-    Scenario s = with_overrides(scenario_of(source), scheduler, std::nullopt, std::nullopt);
+    Scenario s = parsed_scenario(source);
     if (!profile.is_none()) s.profile = profile_of(profile);
-    return plan_text(s);
+    return plan_text(
+        open_scenario(std::move(s), overrides_of(scheduler, std::nullopt, std::nullopt)));
   };
   m.def("plan_json", planned, py::arg("source"), py::arg("scheduler") = py::none(),
         py::arg("profile") = py::none(), "The line `courier plan --json` prints");
@@ -539,6 +537,15 @@ PYBIND11_MODULE(courier, m) {
       py::arg("source"), py::arg("scheduler") = py::none(), py::arg("profile") = py::none(),
       "As `courier plan --json`: a dict; profile: a Profile or a profile file");
 
+  m.def(
+      "_resolved",
+      [](const py::object& source, std::optional<std::string> scheduler,
+         std::optional<std::uint64_t> seed, std::optional<std::string> planner) {
+        return describe(opened(source, overrides_of(scheduler, seed, planner)));
+      },
+      py::arg("source"), py::arg("scheduler") = py::none(), py::arg("seed") = py::none(),
+      py::arg("planner") = py::none(),
+      "What the scenario resolves to, as `courier run --resolved` prints it (for tests)");
   m.def(
       "cli",
       [](const py::args& args) {

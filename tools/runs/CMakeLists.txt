@@ -8,6 +8,7 @@ configure_file(replay_page_text.cpp.in replay_page_text.cpp @ONLY)
 
 add_library(courier_runs
   planning.cpp
+  resolved_scenario.cpp
   prepared_run.cpp
   prediction_interval.cpp
   trace_record.cpp

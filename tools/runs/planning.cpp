@@ -18,13 +18,6 @@ namespace courier {
 
 namespace {
 
-// The profile variant the scenario's scheduler plans with: pr2 and pr3 drive
-// the improved tour's legs (default_profile.hpp).
-scheduling::ProfileVariant variant_of(const Scenario& s) {
-  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
-  return t != nullptr ? t->profile : scheduling::ProfileVariant::given_order;
-}
-
 // The profile file whose measurements go with scenario_profile: its own, or
 // the built-in's; null for an inline profile (nothing was measured).
 const ProfileFile* measured_file(const Scenario& s) {
@@ -42,10 +35,6 @@ bool plans_expected_use(const scheduling::SchedulerTraits* t) {
 }
 
 }  // namespace
-
-scheduling::PathProfile scenario_profile(const Scenario& s) {
-  return scenario_profile(s, variant_of(s));
-}
 
 scheduling::PathProfile scenario_profile(const Scenario& s, scheduling::ProfileVariant variant) {
   if (s.auto_profile && !s.profile_file)
@@ -73,25 +62,23 @@ std::optional<ProfileClasses> scenario_profile_classes(const Scenario& s,
   return classes;
 }
 
-std::vector<scheduling::PathProfile> scenario_leg_profiles(const Scenario& s,
+std::vector<scheduling::PathProfile> scenario_leg_profiles(const ResolvedScenario& r,
                                                            const std::vector<double>& legs) {
-  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
-  if (t == nullptr || !t->make_per_leg) return {};
-  const std::optional<ProfileClasses> classes = scenario_profile_classes(s, t->profile);
-  const LegSpread* spread = plans_expected_use(t) ? scenario_spread(s) : nullptr;
+  const scheduling::SchedulerTraits& t = r.traits();
+  if (!t.make_per_leg) return {};
+  const LegOrderModel& model = r.model();
+  const std::optional<ProfileClasses>& classes = model.classes;
+  const LegSpread* spread = plans_expected_use(&t) ? model.spread : nullptr;
   if (!classes && spread == nullptr) return {};
-  const scheduling::PathProfile pooled = scenario_profile(s);
   std::vector<scheduling::PathProfile> profiles;
   for (const double d : legs) {
-    const scheduling::PathProfile& own = classes ? classes->of(d) : pooled;
-    profiles.push_back(spread != nullptr
-                           ? scheduling::expected_use_profile(*spread, own, s.expansion_cost, d)
-                           : own);
+    const scheduling::PathProfile& own = classes ? classes->of(d) : model.profile;
+    profiles.push_back(spread != nullptr ? scheduling::expected_use_profile(
+                                               *spread, own, r.scenario().expansion_cost, d)
+                                         : own);
   }
   return profiles;
 }
-
-const LegSpread* scenario_spread(const Scenario& s) { return scenario_spread(s, variant_of(s)); }
 
 const LegSpread* scenario_spread(const Scenario& s, scheduling::ProfileVariant variant) {
   const ProfileFile* file = measured_file(s);
@@ -124,16 +111,17 @@ std::vector<double> tour_residuals(const Scenario& s, int locations) {
 
 }  // namespace
 
-Prediction scenario_prediction(const Scenario& s, scheduling::Schedule schedule) {
+Prediction scenario_prediction(const ResolvedScenario& r, scheduling::Schedule schedule) {
+  const Scenario& s = r.scenario();
   const auto expected = std::count_if(schedule.legs.begin(), schedule.legs.end(),
                                       [](const scheduling::LegPlan& leg) { return leg.expected; });
   const std::vector<double> residuals =
       expected > 0 ? tour_residuals(s, static_cast<int>(expected) + 1) : std::vector<double>{};
-  const scheduling::SchedulerTraits* traits = scheduling::find_scheduler(s.scheduler);
-  const LegSpread* spread = scenario_spread(s);
+  const scheduling::SchedulerTraits* traits = &r.traits();
+  const LegSpread* spread = r.model().spread;
   const std::optional<CompletionDraws> draws =
-      completion_draws(schedule, spread, s.expansion_cost, scenario_profile(s),
-                       scenario_leg_profiles(s, schedule_distances(schedule)),
+      completion_draws(schedule, spread, s.expansion_cost, r.model().profile,
+                       scenario_leg_profiles(r, schedule_distances(schedule)),
                        plans_expected_use(traits) && spread != nullptr, residuals);
   if (!draws) return {std::move(schedule), std::nullopt};
   if (departs_at_later_of_two(traits)) {
@@ -252,17 +240,12 @@ void check_finite(const Scenario& s, const scheduling::Schedule& schedule) {
 
 }  // namespace
 
-scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& legs,
-                               const World* world) {
-  std::optional<scheduling::PathProfile> profile, given_order;
-  std::optional<scheduling::TourProfile> tour;
+scheduling::Schedule plan_scenario(const ResolvedScenario& r) {
+  const Scenario& s = r.scenario();
   std::vector<scheduling::PathProfile> leg_profiles;
   try {
     // The default profiles scale with speed and costs: extreme ones overflow.
-    profile = scenario_profile(s);
-    given_order = scenario_profile(s, scheduling::ProfileVariant::given_order);
-    leg_profiles = scenario_leg_profiles(s, legs);
-    tour = scenario_tour_profile(s, legs.size(), world);
+    leg_profiles = scenario_leg_profiles(r, r.legs());
   } catch (const std::invalid_argument& e) {
     throw InputError(s.file, 0, 0,
                      std::string("the performance profile for this robot speed and these "
@@ -271,8 +254,9 @@ scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& leg
   }
   scheduling::Schedule schedule;
   try {
-    schedule =
-        scheduling::make_schedule(s.scheduler, *profile, legs, tour, &*given_order, leg_profiles);
+    schedule = scheduling::make_schedule(s.scheduler, r.model().profile, r.legs(), r.tour(),
+                                         &r.model(scheduling::ProfileVariant::given_order).profile,
+                                         leg_profiles);
   } catch (const std::invalid_argument& e) {
     throw InputError(s.file, 0, 0, e.what());
   }
@@ -280,28 +264,20 @@ scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& leg
   return schedule;
 }
 
-scheduling::Schedule plan_scenario(const Scenario& s, const World* world) {
-  if (s.abstract()) return plan_legs(s, s.legs, nullptr);
-  std::optional<World> built;
-  if (world == nullptr) world = &built.emplace(build_world(s));
-  return plan_legs(s, leg_distances(world->start, world->deliveries), world);
-}
-
 namespace {
 
-// Each leg's profile by its length, from the scenario's classes; null without.
-LegProfile leg_profile_for(const Scenario& s, scheduling::ProfileVariant variant) {
-  std::optional<ProfileClasses> classes = scenario_profile_classes(s, variant);
-  if (!classes) return nullptr;
-  return [classes = std::make_shared<const ProfileClasses>(std::move(*classes))](double d) {
+// Each leg's profile by its length, from the model's classes; null without.
+LegProfile leg_profile_for(const LegOrderModel& model) {
+  if (!model.classes) return nullptr;
+  return [classes = std::make_shared<const ProfileClasses>(*model.classes)](double d) {
     return classes->of(d);
   };
 }
 
 }  // namespace
 
-Replanner replanner_for(const Scenario& s) {
-  return sched1_replanner(scenario_profile(s), leg_profile_for(s, variant_of(s)));
+Replanner replanner_for(const ResolvedScenario& r) {
+  return sched1_replanner(r.model().profile, leg_profile_for(r.model()));
 }
 
 namespace {
@@ -341,19 +317,20 @@ Rescheduler in_allotments(Rescheduler solve, std::shared_ptr<const LegSpread> sp
 
 // The calibration's measured legs of that order, shared by a rescheduler's
 // functions; null when none were measured.
-std::shared_ptr<const LegSpread> measured_legs(const Scenario& s,
+std::shared_ptr<const LegSpread> measured_legs(const ResolvedScenario& r,
                                                scheduling::ProfileVariant variant) {
-  const LegSpread* measured = scenario_spread(s, variant);
+  const LegSpread* measured = r.model(variant).spread;
   if (measured == nullptr || measured->empty()) return nullptr;
   return std::make_shared<const LegSpread>(*measured);
 }
 
 // The closed loop of scheduler `t` for legs whose profile is `variant`.
-Rescheduler closed_loop(const Scenario& s, const scheduling::SchedulerTraits& t,
+Rescheduler closed_loop(const ResolvedScenario& r, const scheduling::SchedulerTraits& t,
                         scheduling::ProfileVariant variant,
                         const std::shared_ptr<const LegSpread>& spread) {
-  const scheduling::PathProfile profile = scenario_profile(s, variant);
-  const LegProfile leg_profile = leg_profile_for(s, variant);
+  const Scenario& s = r.scenario();
+  const scheduling::PathProfile profile = r.model(variant).profile;
+  const LegProfile leg_profile = leg_profile_for(r.model(variant));
   IncompleteProfile incomplete;
   if (spread)
     incomplete = [spread, profile, leg_profile, cost = s.expansion_cost](double d, double work) {
@@ -366,7 +343,7 @@ Rescheduler closed_loop(const Scenario& s, const scheduling::SchedulerTraits& t,
   if (use) {
     // One expected-use profile per pair of classes (the profile's of d, the
     // spread's of d), made once: every decision asks for every open leg.
-    const std::optional<ProfileClasses> classes = scenario_profile_classes(s, variant);
+    const std::optional<ProfileClasses> classes = r.model(variant).classes;
     auto table = std::make_shared<std::vector<std::vector<scheduling::PathProfile>>>();
     const std::size_t own_classes = classes ? classes->profiles.size() : 1;
     for (std::size_t c = 0; c < own_classes; ++c) {
@@ -401,19 +378,19 @@ Rescheduler closed_loop(const Scenario& s, const scheduling::SchedulerTraits& t,
 
 }  // namespace
 
-Rescheduler rescheduler_for(const Scenario& s) {
-  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
-  if (t == nullptr || !t->closed_loop()) return nullptr;
+Rescheduler rescheduler_for(const ResolvedScenario& r) {
+  const scheduling::SchedulerTraits* t = &r.traits();
+  if (!t->closed_loop()) return nullptr;
   // The given order's measured legs for every decision: what a search still
   // incomplete can expect is better sampled there (2-opt's short legs are
   // mostly complete early; with its legs pr2-cl and pr3-cl did worse).
   const auto given_order = scheduling::ProfileVariant::given_order;
-  const std::shared_ptr<const LegSpread> spread = measured_legs(s, given_order);
-  Rescheduler own = closed_loop(s, *t, t->profile, spread);
+  const std::shared_ptr<const LegSpread> spread = measured_legs(r, given_order);
+  Rescheduler own = closed_loop(r, *t, t->profile, spread);
   if (t->profile == given_order) return own;
   // pr2-cl, pr3-cl: a Pr-III prefix (or a whole tour planned as given) keeps
   // the given order, and its legs their profile.
-  Rescheduler given = closed_loop(s, *t, given_order, spread);
+  Rescheduler given = closed_loop(r, *t, given_order, spread);
   return [own = std::move(own), given = std::move(given)](const DecisionPoint& point) {
     return point.given_order ? given(point) : own(point);
   };

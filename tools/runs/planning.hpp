@@ -1,5 +1,8 @@
 // From a scenario to a schedule: the profiles it names (or the calibrated
 // default), its scheduler, its legs. Shared by `plan`, `run` and `step`.
+// The scenario_* functions taking a Scenario derive one part of its model
+// (ResolvedScenario, resolved_scenario.hpp, calls each once); the rest read
+// the resolved value.
 #pragma once
 
 #include <array>
@@ -11,16 +14,16 @@
 #include "scheduling/scheduler.hpp"
 #include "sim/execution.hpp"
 #include "tools/io/json.hpp"
+#include "tools/runs/resolved_scenario.hpp"
 #include "tools/scenario/profile_classes.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace courier {
 
-// The path profile a scenario plans with: its own, or the calibrated default
-// for standard worlds rescaled to the scenario's expansion cost and speed
-// (for pr2 and pr3, the default measured on legs in 2-opt's improved order).
-scheduling::PathProfile scenario_profile(const Scenario& s);
-// The same for legs of one order, whatever the scheduler: Pr-III plans the
+// The path profile a scenario plans legs of one order with: its own, or the
+// calibrated default for standard worlds rescaled to the scenario's
+// expansion cost and speed (for the improved order, pr2's and pr3's, the
+// default measured on legs in 2-opt's improved order). Pr-III plans the
 // prefix it keeps in the given order with the given-order profile.
 scheduling::PathProfile scenario_profile(const Scenario& s, scheduling::ProfileVariant variant);
 
@@ -41,16 +44,15 @@ std::optional<ProfileClasses> scenario_profile_classes(const Scenario& s,
                                                        scheduling::ProfileVariant variant);
 // The profile of each of `legs` for the scenario's scheduler: its class's
 // when the scheduler plans the given legs with a profile each (make_per_leg)
-// and there are classes; empty otherwise (every leg: scenario_profile).
-std::vector<scheduling::PathProfile> scenario_leg_profiles(const Scenario& s,
+// and there are classes; empty otherwise (every leg: the model's profile).
+std::vector<scheduling::PathProfile> scenario_leg_profiles(const ResolvedScenario& r,
                                                            const std::vector<double>& legs);
 
-// The measured spread of single legs that goes with scenario_profile (for
-// prediction intervals): its profile file's, or the built-in's; null for an
-// inline profile (nothing was measured).
-const LegSpread* scenario_spread(const Scenario& s);
-// The same for legs of `variant`: the improved-order legs' spread when the
-// file has one (older files: the random-order one).
+// The measured spread of single legs of `variant` that goes with
+// scenario_profile (for prediction intervals): its profile file's, or the
+// built-in's; null for an inline profile (nothing was measured). The
+// improved-order legs' spread when the file has one (older files: the
+// random-order one).
 const LegSpread* scenario_spread(const Scenario& s, scheduling::ProfileVariant variant);
 
 // What the scenario predicts for `schedule`, its scheduler's plan, when its
@@ -65,7 +67,7 @@ struct Prediction {
   scheduling::Schedule schedule;
   std::optional<std::array<double, 2>> interval;
 };
-Prediction scenario_prediction(const Scenario& s, scheduling::Schedule schedule);
+Prediction scenario_prediction(const ResolvedScenario& r, scheduling::Schedule schedule);
 
 // The distances of a schedule's legs, in order.
 std::vector<double> schedule_distances(const scheduling::Schedule& schedule);
@@ -73,21 +75,18 @@ std::vector<double> schedule_distances(const scheduling::Schedule& schedule);
 // Leg distances d_i (Manhattan) of a tour from `start` through `tour`.
 std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour);
 
-// The schedule for an abstract scenario (its legs) or a grid scenario (the
-// legs of its world's initial tour). Throws InputError for a missing
-// tour_profile where pr2/pr3 need one, and for lambda outside its table.
-// `world`: the scenario's built world (build_world(s)), or null to build it.
-scheduling::Schedule plan_scenario(const Scenario& s, const World* world = nullptr);
-scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& legs,
-                               const World* world);
+// The schedule for the resolved scenario's legs (an abstract scenario's, or
+// its world's initial tour's). Throws InputError for lambda outside its
+// table and for a schedule whose figures overflow.
+scheduling::Schedule plan_scenario(const ResolvedScenario& r);
 
 // The re-planner the execution calls after tour improvement (Sched-1 on the
 // improved tour's actual legs). The schedule itself becomes the execution's
 // plan through sim/deliberation_plan.hpp.
-Replanner replanner_for(const Scenario& s);
+Replanner replanner_for(const ResolvedScenario& r);
 // Closed-loop schedulers (pr1-cl, ...): Sched-1 re-solved at every decision
 // point with the scenario's profile; null for the others.
-Rescheduler rescheduler_for(const Scenario& s);
+Rescheduler rescheduler_for(const ResolvedScenario& r);
 
 // The schedule's object (docs/contracts.md), with its prediction interval
 // (prediction_interval.hpp) when there is one.

@@ -17,18 +17,23 @@
 
 namespace courier {
 
-std::unique_ptr<PreparedRun> prepare_run(Scenario scenario, const World* world) {
-  if (scenario.abstract())
-    throw InputError(
-        scenario.file, 0, 0,
-        "an abstract scenario (legs, no world) cannot be simulated; use 'courier plan'");
-  auto run = std::make_unique<PreparedRun>();
-  run->scenario = std::move(scenario);
+void require_world(const Scenario& s, const std::string& advice) {
+  if (s.abstract())
+    throw InputError(s.file, 0, 0,
+                     "an abstract scenario (legs, no world) cannot be simulated; " + advice);
+}
+
+std::unique_ptr<PreparedRun> prepare_run(Scenario scenario) {
+  require_world(scenario, "use 'courier plan'");
+  return prepare_run(ResolvedScenario(std::move(scenario)));
+}
+
+std::unique_ptr<PreparedRun> prepare_run(ResolvedScenario resolved) {
+  require_world(resolved.scenario(), "use 'courier plan'");
+  auto run = std::make_unique<PreparedRun>(std::move(resolved));
   const Scenario& s = run->scenario;
-  run->world = world != nullptr ? *world : build_world(s);
-  run->scheduled =
-      plan_legs(s, leg_distances(run->world.start, run->world.deliveries), &run->world);
-  Prediction predicted = scenario_prediction(s, run->scheduled);
+  run->scheduled = plan_scenario(run->resolved);
+  Prediction predicted = scenario_prediction(run->resolved, run->scheduled);
   run->schedule = std::move(predicted.schedule);
   run->interval = predicted.interval;
   ExecutionConfig config;
@@ -50,8 +55,9 @@ std::unique_ptr<PreparedRun> prepare_run(Scenario scenario, const World* world) 
       log_debug("{}: {} landmarks, {} bytes of distances", s.file, config.landmarks->count(),
                 config.landmarks->memory_bytes());
   }
-  run->execution = std::make_unique<Execution>(run->world, deliberation_plan(run->schedule), config,
-                                               replanner_for(s), rescheduler_for(s));
+  run->execution =
+      std::make_unique<Execution>(run->world, deliberation_plan(run->schedule), config,
+                                  replanner_for(run->resolved), rescheduler_for(run->resolved));
   return run;
 }
 
@@ -64,9 +70,9 @@ double relative_error(double predicted, double simulated) {
 }  // namespace
 
 std::optional<double> predicted_after_improvement(const PreparedRun& run) {
-  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(run.schedule.scheduler);
   const Execution& e = *run.execution;
-  if (t == nullptr || !t->needs_tour_profile || !e.done() || e.legs().empty()) return std::nullopt;
+  if (!run.resolved.traits().needs_tour_profile || !e.done() || e.legs().empty())
+    return std::nullopt;
   return e.legs().back().predicted_end;
 }
 

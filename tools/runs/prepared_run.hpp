@@ -8,19 +8,28 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "scheduling/schedule.hpp"
 #include "sim/execution.hpp"
 #include "sim/world.hpp"
 #include "tools/io/json.hpp"
 #include "tools/runs/planning.hpp"
+#include "tools/runs/resolved_scenario.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace courier {
 
 struct PreparedRun {
-  Scenario scenario;
-  World world;
+  // Precondition: `r` has a world (require_world).
+  explicit PreparedRun(ResolvedScenario r)
+      : resolved(std::move(r)), scenario(resolved.scenario()), world(*resolved.world()) {}
+  PreparedRun(const PreparedRun&) = delete;
+  PreparedRun& operator=(const PreparedRun&) = delete;
+
+  const ResolvedScenario resolved;
+  const Scenario& scenario;        // resolved's
+  const World& world;              // resolved's
   scheduling::Schedule scheduled;  // the scheduler's plan, as it made it (check_feasible holds)
   // The prediction: `scheduled` with its legs re-timed by the waits their
   // spread expects (scenario_prediction, planning.hpp); the same slices.
@@ -29,11 +38,15 @@ struct PreparedRun {
   std::unique_ptr<Execution> execution;           // refers to `world`: keep them together
 };
 
-// Throws InputError for bad scenarios (abstract ones included: they have no world).
-// `world`: the scenario's world when the caller built it already
-// (build_world(scenario)), as compare does once per trial for all its
-// schedulers.
-std::unique_ptr<PreparedRun> prepare_run(Scenario scenario, const World* world = nullptr);
+// Throws InputError for an abstract scenario (legs, no world): it "cannot
+// be simulated; " and then `advice` ("use 'courier plan'").
+void require_world(const Scenario& s, const std::string& advice);
+
+// Throws InputError for bad scenarios (abstract ones included: they have no
+// world, require_world).
+std::unique_ptr<PreparedRun> prepare_run(ResolvedScenario resolved);
+// The same for a scenario not resolved yet (its `profile: auto` is).
+std::unique_ptr<PreparedRun> prepare_run(Scenario scenario);
 
 // For schedulers that improve the tour (pr2, pr3), once the run is done: the
 // completion Sched-1 predicts on the improved tour's actual legs (the leg

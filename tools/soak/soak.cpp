@@ -237,7 +237,9 @@ std::unique_ptr<PreparedRun> prepare(Case& c, const scheduling::SchedulerTraits&
     Scenario s = *c.scenario;
     s.scheduler = std::string(scheduler.name);
     if (c.prefill && !s.profile) s.profile = c.default_profile(scheduler);
-    return prepare_run(std::move(s));
+    // Resolved as run resolves a scenario, but without `profile: auto`: the
+    // soak's random worlds plan with the built-in profile, rescaled.
+    return prepare_run(ResolvedScenario(std::move(s)));
   } catch (const InputError& e) {
     if (const auto reason = expected_rejection(e, scheduler)) {
       r.rejected = true;
@@ -363,9 +365,9 @@ void check_default_profile(Case& c, const scheduling::SchedulerTraits& scheduler
 void check_feasibility(const PreparedRun& run, const scheduling::PathProfile& profile,
                        const Findings& fail) {
   const std::vector<scheduling::PathProfile> per_leg =
-      scenario_leg_profiles(run.scenario, schedule_distances(run.scheduled));
-  const scheduling::PathProfile given =
-      scenario_profile(run.scenario, scheduling::ProfileVariant::given_order);
+      scenario_leg_profiles(run.resolved, schedule_distances(run.scheduled));
+  const scheduling::PathProfile& given =
+      run.resolved.model(scheduling::ProfileVariant::given_order).profile;
   const auto bad = per_leg.empty() ? scheduling::check_feasible(run.scheduled, profile, given)
                                    : scheduling::check_feasible(run.scheduled, per_leg);
   if (bad) fail("feasible", *bad);
@@ -577,7 +579,7 @@ RunResult run_one(Case& c, const scheduling::SchedulerTraits& scheduler, bool re
   r.trace = events.take_trace();
   if (record) r.json = run_json(*run).dump();
 
-  const scheduling::PathProfile profile = scenario_profile(run->scenario);
+  const scheduling::PathProfile& profile = run->resolved.model().profile;
   const std::vector<int> shortest = shortest_legs(c, run->world.grid, e);
   check_execution(e, fail);
   check_default_profile(c, scheduler, *run, profile, fail);

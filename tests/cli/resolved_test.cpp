@@ -38,8 +38,8 @@ TEST_CASE("run, plan and compare resolve a scenario alike") {
         const std::string run = resolved({"run", file, "--seed", seed, "--scheduler", scheduler});
         CHECK(run.rfind(std::string("scheduler: ") + scheduler + " (id ", 0) == 0);
         CHECK(resolved({"plan", file, "--seed", seed, "--scheduler", scheduler}) == run);
-        CHECK(resolved({"compare", file, "--trials", "1", "--seed", seed, "--schedulers",
-                        scheduler, "--no-progress"}) == run);
+        CHECK(resolved({"compare", file, "--trials", "1", "--seed", seed, "--schedulers", scheduler,
+                        "--no-progress"}) == run);
       }
 }
 

@@ -84,8 +84,10 @@ scheduling::Schedule plan_scenario(const ResolvedScenario& r);
 // improved tour's actual legs). The schedule itself becomes the execution's
 // plan through sim/deliberation_plan.hpp.
 Replanner replanner_for(const ResolvedScenario& r);
-// Closed-loop schedulers (pr1-cl, ...): Sched-1 re-solved at every decision
-// point with the scenario's profile; null for the others.
+// Closed-loop schedulers (pr1-cl, ...): the one ClosedLoopRescheduler
+// (sim/closed_loop.hpp) with the scenario's closed-loop models
+// (scheduling/closed_loop_model.hpp) and its scheduler's policy; null for
+// the others.
 Rescheduler rescheduler_for(const ResolvedScenario& r);
 
 // The schedule's object (docs/contracts.md), with its prediction interval

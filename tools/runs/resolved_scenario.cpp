@@ -29,9 +29,9 @@ ResolvedScenario::ResolvedScenario(Scenario s, std::optional<World> world)
     : scenario_(std::move(s)), traits_(scheduling::find_scheduler(scenario_.scheduler)) {
   const Scenario& sc = scenario_;
   if (traits_ == nullptr)
-    throw InputError(sc.file, 0, 0,
-                     "unknown scheduler '" + sc.scheduler +
-                         "' (known: " + scheduling::scheduler_list() + ")");
+    throw InputError(
+        sc.file, 0, 0,
+        "unknown scheduler '" + sc.scheduler + "' (known: " + scheduling::scheduler_list() + ")");
   if (!sc.abstract()) {
     world_ = world ? std::move(world) : build_world(sc);
     legs_ = leg_distances(world_->start, world_->deliveries);
@@ -75,7 +75,8 @@ std::string numbers(const std::vector<double>& values) {
 }
 
 std::string spread_text(const LegSpread& spread) {
-  std::string text = "bounds " + numbers(spread.class_bounds) + " budgets " + numbers(spread.budgets);
+  std::string text =
+      "bounds " + numbers(spread.class_bounds) + " budgets " + numbers(spread.budgets);
   for (const auto& sample : spread.legs)
     for (const LegSpread::Leg& leg : sample)
       text += fmt::format(" ({} {} {})", leg.complete, leg.distance, numbers(leg.travel));
@@ -84,8 +85,9 @@ std::string spread_text(const LegSpread& spread) {
 
 std::string model_text(const LegOrderModel& m) {
   const std::string profile = profile_text(m.profile);
-  std::string out = fmt::format("  profile: {} breakpoints, {}, {}\n", m.profile.breakpoints().size(),
-                                FileCache::hash(profile), profile.substr(0, profile.find(" (")));
+  std::string out =
+      fmt::format("  profile: {} breakpoints, {}, {}\n", m.profile.breakpoints().size(),
+                  FileCache::hash(profile), profile.substr(0, profile.find(" (")));
   if (m.classes) {
     std::string all;
     for (const auto& p : m.classes->profiles) all += profile_text(p) + "\n";
@@ -121,8 +123,8 @@ std::string world_text(const World& w) {
 
 std::string describe(const ResolvedScenario& r) {
   const Scenario& s = r.scenario();
-  std::string out = fmt::format("scheduler: {} (id {})\n", r.traits().name,
-                                static_cast<int>(r.traits().id));
+  std::string out =
+      fmt::format("scheduler: {} (id {})\n", r.traits().name, static_cast<int>(r.traits().id));
   out += fmt::format("seed {}, planner {}, expansion cost {}, speed {}\n", s.seed, s.planner,
                      s.expansion_cost, s.speed);
   out += r.world() != nullptr ? world_text(*r.world()) : "world: none (abstract)\n";

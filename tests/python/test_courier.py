@@ -231,3 +231,20 @@ def test_a_tour_model_that_does_not_cover_n_is_uncalibrated(tmp_path):
     assert caught.value.kind == "uncalibrated"
     assert "no lambda for n" in str(caught.value)
     assert str(caught.value) == cli_message("plan", scenario)
+def test_python_opens_a_scenario_as_the_cli_does(scenarios):
+    # The resolved scenario (the scheduler's row, the world, the profile,
+    # classes, spread and tour model per leg order) is the CLI's, overrides
+    # included: they are applied before the world is built and resolved.
+    corridor = scenarios / "examples" / "corridor.yaml"
+    default = scenarios / "default.yaml"
+    for source, args in [(default, {}), (default, {"scheduler": "pr2", "seed": 7}),
+                         (corridor, {"scheduler": "pr1-cl"})]:
+        flags = [x for key, value in args.items() for x in (f"--{key}", value)]
+        _, out, _ = cli("run", source, "--resolved", *flags)
+        assert courier._resolved(source, **args) == out, (source, args)
+    loaded = courier.load_scenario(default)
+    loaded.seed = 9
+    _, out, _ = cli("plan", default, "--resolved", "--seed", 9)
+    assert courier._resolved(loaded) == out
+    _, seven, _ = cli("run", default, "--resolved", "--seed", 7)
+    assert seven != out  # the digest sees the world

@@ -53,6 +53,13 @@ std::uint64_t trial_seed(const ComparisonSetup& setup, std::size_t trial) {
   return setup.seed.value_or(t.seed) + trial % per;
 }
 
+ResolvedScenario resolve_trial(const ComparisonSetup& setup, std::size_t trial,
+                               const SchedulerSpec& spec, std::optional<World>& world) {
+  Scenario s = trial_scenario(setup, trial, spec);
+  if (!world && !s.abstract()) world = build_world(s);
+  return ResolvedScenario(std::move(s), world);
+}
+
 Scenario trial_scenario(const ComparisonSetup& setup, std::size_t trial,
                         const SchedulerSpec& spec) {
   Scenario s = setup.templates[trial / static_cast<std::size_t>(setup.trials)];
@@ -86,7 +93,7 @@ void add_deliberation(const PreparedRun& run, TrialRecord& r) {
 // calibration's tertiles (the spread's class bounds); nothing without them.
 void add_leg_classes(const PreparedRun& run, TrialRecord& r) {
   // One table for every scheduler: the given-order legs' classes.
-  const LegSpread* spread = scenario_spread(run.scenario, scheduling::ProfileVariant::given_order);
+  const LegSpread* spread = run.resolved.model(scheduling::ProfileVariant::given_order).spread;
   if (spread == nullptr || spread->class_bounds.size() != kLegClasses - 1) return;
   std::copy(spread->class_bounds.begin(), spread->class_bounds.end(), r.class_bounds.begin());
   for (const LegRecord& leg : run.execution->legs()) {
@@ -137,9 +144,7 @@ std::string run_trial(const ComparisonSetup& setup, std::size_t trial) {
   // and the trial's seed, never on the scheduler.
   std::optional<World> world;
   for (const SchedulerSpec& spec : setup.schedulers) {
-    Scenario s = trial_scenario(setup, trial, spec);
-    if (!world && !s.abstract()) world = build_world(s);
-    const auto run = prepare_run(std::move(s), world ? &*world : nullptr);
+    const auto run = prepare_run(resolve_trial(setup, trial, spec, world));
     run->execution->run();
     if (!run->execution->violations().empty())
       throw std::runtime_error(

@@ -19,13 +19,6 @@ namespace courier {
 
 namespace {
 
-// The profile variant the scenario's scheduler plans with: pr2 and pr3 drive
-// the improved tour's legs (default_profile.hpp).
-scheduling::ProfileVariant variant_of(const Scenario& s) {
-  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
-  return t != nullptr ? t->profile : scheduling::ProfileVariant::given_order;
-}
-
 // The profile file whose measurements go with scenario_profile: its own, or
 // the built-in's; null for an inline profile (nothing was measured).
 const ProfileFile* measured_file(const Scenario& s) {
@@ -43,10 +36,6 @@ bool plans_expected_use(const scheduling::SchedulerTraits* t) {
 }
 
 }  // namespace
-
-scheduling::PathProfile scenario_profile(const Scenario& s) {
-  return scenario_profile(s, variant_of(s));
-}
 
 scheduling::PathProfile scenario_profile(const Scenario& s, scheduling::ProfileVariant variant) {
   if (s.auto_profile && !s.profile_file)
@@ -74,25 +63,23 @@ std::optional<ProfileClasses> scenario_profile_classes(const Scenario& s,
   return classes;
 }
 
-std::vector<scheduling::PathProfile> scenario_leg_profiles(const Scenario& s,
+std::vector<scheduling::PathProfile> scenario_leg_profiles(const ResolvedScenario& r,
                                                            const std::vector<double>& legs) {
-  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
-  if (t == nullptr || !t->make_per_leg) return {};
-  const std::optional<ProfileClasses> classes = scenario_profile_classes(s, t->profile);
-  const LegSpread* spread = plans_expected_use(t) ? scenario_spread(s) : nullptr;
+  const scheduling::SchedulerTraits& t = r.traits();
+  if (!t.make_per_leg) return {};
+  const LegOrderModel& model = r.model();
+  const std::optional<ProfileClasses>& classes = model.classes;
+  const LegSpread* spread = plans_expected_use(&t) ? model.spread : nullptr;
   if (!classes && spread == nullptr) return {};
-  const scheduling::PathProfile pooled = scenario_profile(s);
   std::vector<scheduling::PathProfile> profiles;
   for (const double d : legs) {
-    const scheduling::PathProfile& own = classes ? classes->of(d) : pooled;
-    profiles.push_back(spread != nullptr
-                           ? scheduling::expected_use_profile(*spread, own, s.expansion_cost, d)
-                           : own);
+    const scheduling::PathProfile& own = classes ? classes->of(d) : model.profile;
+    profiles.push_back(spread != nullptr ? scheduling::expected_use_profile(
+                                               *spread, own, r.scenario().expansion_cost, d)
+                                         : own);
   }
   return profiles;
 }
-
-const LegSpread* scenario_spread(const Scenario& s) { return scenario_spread(s, variant_of(s)); }
 
 const LegSpread* scenario_spread(const Scenario& s, scheduling::ProfileVariant variant) {
   const ProfileFile* file = measured_file(s);
@@ -125,16 +112,17 @@ std::vector<double> tour_residuals(const Scenario& s, int locations) {
 
 }  // namespace
 
-Prediction scenario_prediction(const Scenario& s, scheduling::Schedule schedule) {
+Prediction scenario_prediction(const ResolvedScenario& r, scheduling::Schedule schedule) {
+  const Scenario& s = r.scenario();
   const auto expected = std::count_if(schedule.legs.begin(), schedule.legs.end(),
                                       [](const scheduling::LegPlan& leg) { return leg.expected; });
   const std::vector<double> residuals =
       expected > 0 ? tour_residuals(s, static_cast<int>(expected) + 1) : std::vector<double>{};
-  const scheduling::SchedulerTraits* traits = scheduling::find_scheduler(s.scheduler);
-  const LegSpread* spread = scenario_spread(s);
+  const scheduling::SchedulerTraits* traits = &r.traits();
+  const LegSpread* spread = r.model().spread;
   const std::optional<CompletionDraws> draws =
-      completion_draws(schedule, spread, s.expansion_cost, scenario_profile(s),
-                       scenario_leg_profiles(s, schedule_distances(schedule)),
+      completion_draws(schedule, spread, s.expansion_cost, r.model().profile,
+                       scenario_leg_profiles(r, schedule_distances(schedule)),
                        plans_expected_use(traits) && spread != nullptr, residuals);
   if (!draws) return {std::move(schedule), std::nullopt};
   if (departs_at_later_of_two(traits)) {
@@ -253,17 +241,12 @@ void check_finite(const Scenario& s, const scheduling::Schedule& schedule) {
 
 }  // namespace
 
-scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& legs,
-                               const World* world) {
-  std::optional<scheduling::PathProfile> profile, given_order;
-  std::optional<scheduling::TourProfile> tour;
+scheduling::Schedule plan_scenario(const ResolvedScenario& r) {
+  const Scenario& s = r.scenario();
   std::vector<scheduling::PathProfile> leg_profiles;
   try {
     // The default profiles scale with speed and costs: extreme ones overflow.
-    profile = scenario_profile(s);
-    given_order = scenario_profile(s, scheduling::ProfileVariant::given_order);
-    leg_profiles = scenario_leg_profiles(s, legs);
-    tour = scenario_tour_profile(s, legs.size(), world);
+    leg_profiles = scenario_leg_profiles(r, r.legs());
   } catch (const std::invalid_argument& e) {
     throw InputError(s.file, 0, 0,
                      std::string("the performance profile for this robot speed and these "
@@ -272,8 +255,9 @@ scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& leg
   }
   scheduling::Schedule schedule;
   try {
-    schedule =
-        scheduling::make_schedule(s.scheduler, *profile, legs, tour, &*given_order, leg_profiles);
+    schedule = scheduling::make_schedule(s.scheduler, r.model().profile, r.legs(), r.tour(),
+                                         &r.model(scheduling::ProfileVariant::given_order).profile,
+                                         leg_profiles);
   } catch (const scheduling::SchedulingError& e) {
     throw input_error(s.file, e);
   } catch (const std::invalid_argument& e) {
@@ -283,69 +267,64 @@ scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& leg
   return schedule;
 }
 
-scheduling::Schedule plan_scenario(const Scenario& s, const World* world) {
-  if (s.abstract()) return plan_legs(s, s.legs, nullptr);
-  std::optional<World> built;
-  if (world == nullptr) world = &built.emplace(build_world(s));
-  return plan_legs(s, leg_distances(world->start, world->deliveries), world);
-}
-
 namespace {
 
-// Each leg's profile by its length, from the scenario's classes; null without.
-LegProfile leg_profile_for(const Scenario& s, scheduling::ProfileVariant variant) {
-  std::optional<ProfileClasses> classes = scenario_profile_classes(s, variant);
-  if (!classes) return nullptr;
-  return [classes = std::make_shared<const ProfileClasses>(std::move(*classes))](double d) {
+// Each leg's profile by its length, from the model's classes; null without.
+LegProfile leg_profile_for(const LegOrderModel& model) {
+  if (!model.classes) return nullptr;
+  return [classes = std::make_shared<const ProfileClasses>(*model.classes)](double d) {
     return classes->of(d);
   };
 }
 
 }  // namespace
 
-Replanner replanner_for(const Scenario& s) {
-  return sched1_replanner(scenario_profile(s), leg_profile_for(s, variant_of(s)));
+Replanner replanner_for(const ResolvedScenario& r) {
+  return sched1_replanner(r.model().profile, leg_profile_for(r.model()));
 }
 
 namespace {
 
-// The closed-loop model of scheduler `t` for legs whose profile is
+// The closed-loop model of the scenario's scheduler for legs whose profile is
 // `variant`, from the scenario's resolved values: the profile and classes of
 // that order, and `spread`, the measured legs every decision's statistics
 // come from.
 std::shared_ptr<const scheduling::ClosedLoopModel> closed_loop_model(
-    const Scenario& s, const scheduling::SchedulerTraits& t, scheduling::ProfileVariant variant,
+    const ResolvedScenario& r, scheduling::ProfileVariant variant,
     const std::shared_ptr<const LegSpread>& spread) {
-  scheduling::ClosedLoopModel::Inputs in{.profile = scenario_profile(s, variant),
+  const Scenario& s = r.scenario();
+  const LegOrderModel& model = r.model(variant);
+  scheduling::ClosedLoopModel::Inputs in{.profile = model.profile,
                                          .spread = spread,
                                          .expansion_cost = s.expansion_cost,
                                          .speed = s.speed,
-                                         .expected_use = spread && plans_expected_use(&t)};
-  if (std::optional<ProfileClasses> classes = scenario_profile_classes(s, variant)) {
-    in.class_bounds = std::move(classes->bounds);
-    in.class_profiles = std::move(classes->profiles);
+                                         .expected_use = spread && plans_expected_use(&r.traits())};
+  if (model.classes) {
+    in.class_bounds = model.classes->bounds;
+    in.class_profiles = model.classes->profiles;
   }
   return std::make_shared<const scheduling::ClosedLoopModel>(std::move(in));
 }
 
 }  // namespace
 
-Rescheduler rescheduler_for(const Scenario& s) {
-  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
-  if (t == nullptr || !t->closed_loop()) return nullptr;
+Rescheduler rescheduler_for(const ResolvedScenario& r) {
+  const scheduling::SchedulerTraits* t = &r.traits();
+  if (!t->closed_loop()) return nullptr;
   // The given order's measured legs for every decision: what a search still
   // incomplete can expect is better sampled there (2-opt's short legs are
   // mostly complete early; with its legs pr2-cl and pr3-cl did worse).
   const auto given_order = scheduling::ProfileVariant::given_order;
-  const LegSpread* measured = scenario_spread(s, given_order);
+  const LegSpread* measured = r.model(given_order).spread;
   std::shared_ptr<const LegSpread> spread;
   if (measured != nullptr && !measured->empty())
     spread = std::make_shared<const LegSpread>(*measured);
-  const ClosedLoopPolicy policy{.monitor = t->monitor, .monitoring_cost = s.monitoring_cost};
-  auto own = closed_loop_model(s, *t, t->profile, spread);
+  const ClosedLoopPolicy policy{.monitor = t->monitor,
+                                .monitoring_cost = r.scenario().monitoring_cost};
+  auto own = closed_loop_model(r, t->profile, spread);
   // pr2-cl, pr3-cl: a Pr-III prefix (or a whole tour planned as given) keeps
   // the given order, and its legs their profile.
-  auto given = t->profile == given_order ? nullptr : closed_loop_model(s, *t, given_order, spread);
+  auto given = t->profile == given_order ? nullptr : closed_loop_model(r, given_order, spread);
   return ClosedLoopRescheduler(std::move(own), policy, std::move(given));
 }
 

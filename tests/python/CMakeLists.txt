@@ -1,4 +1,4 @@
-# The Python module (tools/python) under pytest: results equal the CLI's,
+# The Python package (tools/python) under pytest: results equal the CLI's,
 # byte for byte where it prints them; errors; NumPy arrays; a Python
 # scheduler in a compare beside pr1; the matplotlib example.
 if(COURIER_SANITIZE)
@@ -14,7 +14,7 @@ if(NOT TARGET courier_python)
   return()
 endif()
 set(python_env
-  PYTHONPATH=$<TARGET_FILE_DIR:courier_python>
+  PYTHONPATH=${PROJECT_BINARY_DIR}/python
   COURIER_BINARY=$<TARGET_FILE:courier>
   COURIER_SOURCE_DIR=${PROJECT_SOURCE_DIR}
   MPLBACKEND=Agg)

@@ -1,45 +1,48 @@
-// The Python module `courier`: scenarios, runs, plans, comparisons and
-// calibrations from Python, with results as Python objects and NumPy arrays,
-// and schedulers written in Python. docs/contracts.md ("Python") is the
-// contract; tools/python/README.md shows it in use.
-//
-//   run(source, scheduler=None, seed=None, planner=None) -> dict   as `courier run --json`
-//   plan(source, scheduler=None, profile=None) -> dict             as `courier plan --json`
-//   run_json / plan_json                                           the CLI's line itself
-//   simulate(source, ...) -> Run     legs, predicted and simulated times, the trace as arrays
-//   compare(*scenarios, **options), calibrate(**options)           the CLI's options
-//   register_scheduler(name, function, ...)                         a scheduler in Python
-//   Profile, Scenario, load_scenario, schedulers(), planners(), cli(*args)
+// The extension behind the Python package `courier` (tools/python/courier/:
+// __init__.py gives every function its Python signature and documents it,
+// __init__.pyi is its stub). Scenarios, runs, plans, comparisons and
+// calibrations from Python, with results as Python objects (NumPy arrays when
+// NumPy is installed, else lists), and schedulers written in Python, open or
+// closed loop. docs/contracts.md ("Python") is the contract;
+// tools/python/README.md shows it in use.
 //
 // A source is a scenario file (str or os.PathLike), a dict in the YAML
 // schema, or a Scenario. Bad input raises courier.InputError (a ValueError)
 // whose message is the CLI's one line (file:line:column: what), without the
-// "courier: " prefix; the CLI's internal failures raise RuntimeError.
-// Everything long runs with the GIL released; Python schedulers take it
-// back while they decide, so compare runs them from its worker threads.
-#include <pybind11/eval.h>
+// "courier: " prefix; the CLI's internal failures raise RuntimeError. An
+// exception raised by a Python scheduler is the InputError's __cause__, its
+// traceback kept. Everything long runs with the GIL released; Python
+// schedulers take it back while they decide, so compare runs them from its
+// worker threads.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "scheduling/allotment.hpp"
 #include "scheduling/sampled_profile.hpp"
+#include "scheduling/sched1.hpp"
 #include "scheduling/scheduler.hpp"
+#include "sim/closed_loop.hpp"
 #include "sim/input_error.hpp"
 #include "sim/path_planner.hpp"
 #include "tools/cli/app.hpp"
+#include "tools/cli/commands.hpp"
 #include "tools/experiments/auto_profile.hpp"
 #include "tools/io/json.hpp"
 #include "tools/runs/planning.hpp"
 #include "tools/runs/prepared_run.hpp"
+#include "tools/runs/user_rescheduler.hpp"
 #include "tools/scenario/profile_yaml.hpp"
 #include "tools/scenario/scenario.hpp"
 
@@ -75,7 +78,48 @@ const char* kind_name(InputError::Kind kind) {
 // it in the message), never a line or column of that text.
 constexpr const char* kDictSource = "<dict>";
 
+// ---------------------------------------------------------------- kept exceptions
+
+// A Python scheduler's exception crosses C++ (and compare's worker threads)
+// as a message; the exception itself waits here, its traceback attached, to
+// become the __cause__ of the InputError that carries its message.
+struct KeptException {
+  std::string message;
+  py::object exception;
+};
+std::mutex kept_mutex;
+std::vector<KeptException>& kept_exceptions() {
+  static auto* kept = new std::vector<KeptException>();  // never destroyed
+  return *kept;
+}
+
+// With the GIL: `e` as the message `what` and a kept exception.
+std::string keep_exception(py::error_already_set& e, const std::string& what) {
+  const std::string message = what + ": " + py::str(e.type().attr("__name__")).cast<std::string>() +
+                              ": " + one_line(py::str(e.value()).cast<std::string>());
+  py::object value = e.value();
+  if (e.trace()) PyException_SetTraceback(value.ptr(), e.trace().ptr());
+  const std::lock_guard lock(kept_mutex);
+  std::vector<KeptException>& kept = kept_exceptions();
+  if (kept.size() >= 16) kept.erase(kept.begin());  // from calls that failed otherwise
+  kept.push_back({message, std::move(value)});
+  return message;
+}
+
+// With the GIL: the kept exception whose message `message` carries, or none;
+// the others are dropped (their call is over).
+py::object take_kept_exception(const std::string& message) {
+  const std::lock_guard lock(kept_mutex);
+  std::vector<KeptException>& kept = kept_exceptions();
+  py::object cause;
+  for (const KeptException& k : kept)
+    if (!cause && message.find(k.message) != std::string::npos) cause = k.exception;
+  kept.clear();
+  return cause;
+}
+
 // Sets courier.InputError(message) with its kind, file, line and column.
+// Chained from a Python scheduler's exception when the message is its.
 void set_input_error(const std::string& message, const char* kind, const std::string& file,
                      int line, int column) {
   py::object error = py::reinterpret_borrow<py::object>(input_error_type)(message);
@@ -83,6 +127,8 @@ void set_input_error(const std::string& message, const char* kind, const std::st
   error.attr("file") = file;
   error.attr("line") = line;
   error.attr("column") = column;
+  if (py::object cause = take_kept_exception(message))
+    PyException_SetCause(error.ptr(), cause.release().ptr());  // steals the reference
   PyErr_SetObject(input_error_type, error.ptr());
 }
 
@@ -96,6 +142,37 @@ Json to_json_value(const std::string& text) { return Json::parse(text); }
 
 py::object to_python(const Json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
+// ---------------------------------------------------------------- NumPy or none
+
+// NumPy is optional: arrays where the environment has it, lists where not.
+bool have_numpy() {
+  try {
+    py::module_::import("numpy");
+    return true;
+  } catch (py::error_already_set& e) {
+    if (!e.matches(PyExc_ImportError)) throw;
+    return false;
+  }
+}
+
+// One value per row, as a NumPy array of T or a list.
+template <class T, class Rows, class F>
+py::object numbers(const Rows& rows, F field) {
+  if (!have_numpy()) {
+    py::list values;
+    for (const auto& row : rows) values.append(static_cast<T>(field(row)));
+    return values;
+  }
+  py::array_t<T> a(static_cast<py::ssize_t>(rows.size()));
+  auto m = a.template mutable_unchecked<1>();
+  for (std::size_t i = 0; i < rows.size(); ++i) m(static_cast<py::ssize_t>(i)) = field(rows[i]);
+  return a;
+}
+
+py::object double_numbers(const std::vector<double>& values) {
+  return numbers<double>(values, [](double v) { return v; });
+}
+
 // ---------------------------------------------------------------- sources
 
 Scenario scenario_of(const py::handle& source) {
@@ -103,9 +180,19 @@ Scenario scenario_of(const py::handle& source) {
   if (py::isinstance<py::dict>(source)) {
     // JSON is YAML: the dict goes through the same strict reader as files;
     // its messages name the key path, not this text's lines (kDictSource).
-    const std::string text = py::module_::import("json")
-                                 .attr("dumps")(source, py::arg("indent") = 1)
-                                 .cast<std::string>();
+    // Paths and NumPy scalars are values too; anything else is named.
+    const py::cpp_function plain([](const py::object& value) -> py::object {
+      if (py::hasattr(value, "__fspath__")) return py::module_::import("os").attr("fspath")(value);
+      if (py::hasattr(value, "item") && py::hasattr(value, "dtype")) return value.attr("item")();
+      throw InputError(kDictSource, 0, 0,
+                       "a " + py::str(value.get_type().attr("__name__")).cast<std::string>() +
+                           " is not a scenario value (expected str, a number, bool, None, a "
+                           "list, a dict or a path)");
+    });
+    const std::string text =
+        py::module_::import("json")
+            .attr("dumps")(source, py::arg("indent") = 1, py::arg("default") = plain)
+            .cast<std::string>();
     Scenario s = parse_scenario(text, kDictSource);
     resolve_profile(s);  // `profile: auto`, as the CLI does
     return s;
@@ -141,8 +228,14 @@ Scenario with_overrides(Scenario s, const std::optional<std::string>& scheduler,
 
 // ---------------------------------------------------------------- profiles
 
-py::array_t<double> breakpoint_array(const PathProfile& p) {
+// [[x, y], ...]: a NumPy array of shape (n, 2), or a list of lists.
+py::object breakpoint_array(const PathProfile& p) {
   const auto& points = p.breakpoints();
+  if (!have_numpy()) {
+    py::list rows;
+    for (const auto& b : points) rows.append(py::make_tuple(b.x, b.y));
+    return rows;
+  }
   py::array_t<double> a({static_cast<py::ssize_t>(points.size()), py::ssize_t{2}});
   auto m = a.mutable_unchecked<2>();
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -164,26 +257,37 @@ PathProfile profile_of(const py::handle& given) {
 struct Run {
   py::object json;  // as `courier run --json`
   std::string json_text;
+  std::string scenario, scheduler;  // the scenario's name, the scheduler's
+  std::uint64_t seed = 0;
   double predicted_completion = 0, simulated_completion = 0;
+  std::size_t decisions = 0;  // closed loop: decision points (0 for an open loop)
   py::dict legs, trace;
   std::vector<std::string> violations;
 };
 
-template <class T, class F>
-py::array_t<T> column(const std::vector<LegRecord>& legs, F field) {
-  py::array_t<T> a(static_cast<py::ssize_t>(legs.size()));
-  auto m = a.template mutable_unchecked<1>();
-  for (std::size_t i = 0; i < legs.size(); ++i) m(static_cast<py::ssize_t>(i)) = field(legs[i]);
-  return a;
+std::string seconds_text(double t) {
+  std::ostringstream o;
+  o.precision(1);
+  o << std::fixed << t;
+  return o.str();
+}
+
+std::string run_repr(const Run& r) {
+  return "<courier.Run " + r.scenario + " seed " + std::to_string(r.seed) + " " + r.scheduler +
+         ": " + std::to_string(py::len(r.legs["end"])) + " legs, simulated " +
+         seconds_text(r.simulated_completion) + " s, predicted " +
+         seconds_text(r.predicted_completion) + " s" +
+         (r.decisions > 0 ? ", " + std::to_string(r.decisions) + " decisions" : "") + ">";
 }
 
 template <class T, class F>
-py::array_t<T> trace_column(const std::vector<TraceEntry>& entries, F field) {
-  py::array_t<T> a(static_cast<py::ssize_t>(entries.size()));
-  auto m = a.template mutable_unchecked<1>();
-  for (std::size_t i = 0; i < entries.size(); ++i)
-    m(static_cast<py::ssize_t>(i)) = field(entries[i]);
-  return a;
+py::object column(const std::vector<LegRecord>& legs, F field) {
+  return numbers<T>(legs, field);
+}
+
+template <class T, class F>
+py::object trace_column(const std::vector<TraceEntry>& entries, F field) {
+  return numbers<T>(entries, field);
 }
 
 Run simulate(const Scenario& scenario) {
@@ -201,6 +305,10 @@ Run simulate(const Scenario& scenario) {
   r.json_text = text;
   r.json = to_python(to_json_value(text));
   const Execution& e = *prepared->execution;
+  r.scenario = prepared->scenario.name;
+  r.scheduler = prepared->scenario.scheduler;
+  r.seed = prepared->scenario.seed;
+  r.decisions = e.decisions();
   r.predicted_completion = prepared->schedule.predicted_completion;
   r.simulated_completion = e.simulated_completion();
   r.violations = e.violations();
@@ -224,11 +332,9 @@ Run simulate(const Scenario& scenario) {
   r.trace["event"] =
       trace_column<std::uint64_t>(entries, [](const TraceEntry& t) { return t.number; });
   r.trace["time"] = trace_column<double>(entries, [](const TraceEntry& t) { return t.time; });
-  r.trace["kind"] = py::module_::import("numpy").attr("array")([&] {
-    py::list kinds;
-    for (const TraceEntry& t : entries) kinds.append(to_string(t.kind));
-    return kinds;
-  }());
+  py::list kinds;
+  for (const TraceEntry& t : entries) kinds.append(to_string(t.kind));
+  r.trace["kind"] = have_numpy() ? py::module_::import("numpy").attr("array")(kinds) : kinds;
   r.trace["leg"] = trace_column<int>(entries, [](const TraceEntry& t) { return t.leg; });
   r.trace["x"] = trace_column<int>(entries, [](const TraceEntry& t) { return t.cell.x; });
   r.trace["y"] = trace_column<int>(entries, [](const TraceEntry& t) { return t.cell.y; });
@@ -271,87 +377,227 @@ void raise_for_status(const CliResult& r) {
   throw std::runtime_error(line);
 }
 
-// Keyword options as the CLI's: trials=20 -> --trials 20, no_progress=True
-// -> --no-progress, schedulers=["none", "pr1"] -> --schedulers none,pr1,
-// merge=[a, b] -> --merge a b; None and False are left out.
-std::vector<std::string> cli_options(const py::kwargs& options) {
-  std::vector<std::string> args;
-  for (const auto& [key, value] : options) {
-    std::string name = "--" + py::str(key).cast<std::string>();
-    for (char& c : name)
-      if (c == '_') c = '-';
-    if (value.is_none()) continue;
-    if (py::isinstance<py::bool_>(value)) {
-      if (value.cast<bool>()) args.push_back(name);
-      continue;
+// A subcommand's long option names, as keywords (--tour-trials is
+// tour_trials), each with what it takes; from the CLI's own
+// definition, so that compare(**options) knows exactly what the CLI takes.
+py::list command_options(const std::string& command) {
+  CLI::App app;
+  std::ostringstream sink;
+  const Streams io{sink, sink};
+  if (command == "compare")
+    add_compare_command(app, io);
+  else if (command == "calibrate")
+    add_calibrate_command(app, io);
+  else
+    throw py::value_error("no options listed for the command '" + command + "'");
+  // (keyword, flag, takes several values); the app's own --log-level too.
+  py::list names;
+  names.append(py::make_tuple("log_level", false, false));
+  for (const CLI::Option* o : app.get_subcommand(command)->get_options()) {
+    for (std::string name : o->get_lnames()) {
+      if (name == "help") continue;
+      for (char& c : name)
+        if (c == '-') c = '_';
+      names.append(
+          py::make_tuple(name, o->get_expected_max() == 0, o->get_items_expected_max() > 1));
     }
-    if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
-      std::vector<std::string> items;
-      for (const py::handle item : value) items.push_back(py::str(item));
-      if (name == "--schedulers") {
-        std::string joined;
-        for (const std::string& item : items) joined += (joined.empty() ? "" : ",") + item;
-        args.insert(args.end(), {name, joined});
-      } else {
-        args.push_back(name);
-        args.insert(args.end(), items.begin(), items.end());
-      }
-      continue;
-    }
-    args.insert(args.end(), {name, py::str(value).cast<std::string>()});
   }
-  return args;
+  return names;
 }
 
 // ---------------------------------------------------------------- Python schedulers
 
-// A Python callable held by C++ (a registered scheduler's implementation):
-// dropped with the GIL while the interpreter lives, and at its exit (see the
-// atexit hook below), never touched after it.
+// A registered Python scheduler's functions, held by C++ (its row's `make`
+// and its closed loop's factory): replaced under the GIL by
+// register_scheduler(replace=True), dropped while the interpreter lives and
+// at its exit (see the atexit hook below), never touched after it.
 struct PythonCallable {
-  py::object function;
+  py::object function;  // (profile, legs) -> seconds per leg, up front
+  py::object decide;    // (DecisionState) -> seconds per open leg, or None: open loop
+  scheduling::SchedulerTraits traits;  // as registered (name and help point into `name`, `help`)
+  std::string name, help;
 };
 
 std::mutex python_callables_mutex;
-std::vector<std::shared_ptr<PythonCallable>>& python_callables() {
-  static auto* held = new std::vector<std::shared_ptr<PythonCallable>>();  // never destroyed
+std::map<std::string, std::shared_ptr<PythonCallable>>& python_callables() {
+  static auto* held = new std::map<std::string, std::shared_ptr<PythonCallable>>();  // never freed
   return *held;
 }
 
 void forget_python_callables() {
   const std::lock_guard lock(python_callables_mutex);
-  for (const auto& c : python_callables()) c->function = py::object();
+  for (const auto& [name, c] : python_callables()) c->function = c->decide = py::object();
 }
 
-void register_python_scheduler(const std::string& name, py::function function,
-                               const std::string& help, bool baseline, bool plans_until_complete,
-                               bool departs_after_arrival, bool plans_everything_first,
-                               bool improved_profile) {
-  auto callable = std::make_shared<PythonCallable>(PythonCallable{std::move(function)});
-  scheduling::SchedulerTraits row;
-  row.name = name;
-  row.help = help;
-  row.baseline = baseline;
-  row.plans_until_complete = plans_until_complete;
-  row.departs_after_arrival = departs_after_arrival;
-  row.plans_everything_first = plans_everything_first;
-  row.profile = improved_profile ? scheduling::ProfileVariant::improved_order
-                                 : scheduling::ProfileVariant::given_order;
-  row.make = [callable, name](const PathProfile& profile, std::span<const double> legs,
-                              const std::optional<scheduling::TourProfile>&) {
+// One run of a Python closed loop: its scenario and what it decided so far.
+struct PythonRun {
+  PythonRun(std::shared_ptr<PythonCallable> c, Scenario s, PathProfile p)
+      : callable(std::move(c)), scenario(std::move(s)), profile(std::move(p)) {}
+  std::shared_ptr<PythonCallable> callable;
+  Scenario scenario;
+  PathProfile profile;
+  std::vector<double> decided;  // per leg, as last decided
+  std::vector<bool> was_decided;
+  std::size_t decisions = 0;
+  std::map<std::string, Rescheduler> builtin;
+};
+
+// What a decide callback sees at a decision point: read-only, all plain
+// Python values (docs/contracts.md, "Python").
+struct DecisionState {
+  explicit DecisionState(PathProfile p) : profile(std::move(p)) {}
+  double now = 0;
+  std::size_t legs_done = 0;  // legs whose planning is over (the first open leg's index)
+  double work_done = 0;   // seconds the first open leg has been planned (its slice is under way)
+  double robot_busy = 0;  // seconds before the robot stands at the first open leg's start
+  std::vector<double> open_distances;
+  std::vector<std::pair<int, int>> ahead;  // per leg ahead: planned cells, unplanned distance
+  std::optional<std::vector<double>> allotments;  // the last decision's, for the open legs
+  std::size_t decision = 0;                       // decisions taken before this one in the run
+  bool given_order = false;
+  double window = 0, rest = 0;
+  PathProfile profile;
+  double speed = 1;
+  // For decide_as: the run's scenario, the built-in closed loops asked so far.
+  std::shared_ptr<PythonRun> run;
+  DecisionPoint point;
+};
+
+// The allotments a built-in closed loop (pr1-cl, pr1-dp, ...) decides at the
+// state's decision point, in the run's scenario.
+std::vector<double> decide_as(const DecisionState& state, const std::string& name) {
+  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(name);
+  if (t == nullptr || !t->closed_loop())
+    throw py::value_error("decide_as: '" + name + "' is not a built-in closed-loop scheduler");
+  const py::gil_scoped_release unlocked;
+  Rescheduler& solve = state.run->builtin[name];
+  if (!solve) {
+    Scenario s = state.run->scenario;
+    s.scheduler = name;
+    solve = rescheduler_for(s);
+  }
+  return solve(state.point).allotments;
+}
+
+// The completion allotments predict at `point`: the processor plans the open
+// legs in order from now (the first one's work done counted), the robot
+// reaches the first open leg's start after `robot_busy`, and each leg begins
+// once the robot stands at its start and its path is planned.
+double predicted_completion(const PathProfile& profile, const DecisionPoint& point,
+                            double robot_busy, const std::vector<double>& allotments) {
+  double processor = point.now, robot = point.now + robot_busy;
+  for (std::size_t i = 0; i < allotments.size(); ++i) {
+    processor += i == 0 ? std::max(0.0, allotments[0] - point.work_done) : allotments[i];
+    robot =
+        std::max(robot, processor) + profile.travel_time(point.open_distances[i], allotments[i]);
+  }
+  return robot + point.rest;
+}
+
+// With the GIL: decide's answer as allotments, one finite number >= 0 per open leg.
+std::vector<double> checked_allotments(const py::object& answer, const DecisionPoint& point,
+                                       const std::string& name, const std::string& file) {
+  const std::string who = "python scheduler " + name + ": decide";
+  std::vector<double> allotments;
+  try {
+    allotments = answer.cast<std::vector<double>>();
+  } catch (const py::cast_error&) {
+    throw InputError(file, 0, 0,
+                     who + " returned " +
+                         py::str(answer.get_type().attr("__name__")).cast<std::string>() +
+                         ", expected a sequence of deliberation seconds, one per open leg");
+  }
+  if (allotments.size() != point.open_distances.size())
+    throw InputError(file, 0, 0,
+                     who + " returned " + std::to_string(allotments.size()) + " allotments for " +
+                         std::to_string(point.open_distances.size()) + " open legs");
+  for (std::size_t i = 0; i < allotments.size(); ++i)
+    if (!std::isfinite(allotments[i]) || allotments[i] < 0)
+      throw InputError(file, 0, 0,
+                       who + " returned " + py::str(py::float_(allotments[i])).cast<std::string>() +
+                           " seconds for open leg " + std::to_string(i) + " (leg " +
+                           std::to_string(point.first_open + i + 1) +
+                           "): expected a finite number >= 0");
+  return allotments;
+}
+
+// The Rescheduler of one run: decide called with the GIL at every decision point.
+Rescheduler python_rescheduler(std::shared_ptr<PythonRun> run) {
+  return [run](const DecisionPoint& point) {
+    const PythonCallable& c = *run->callable;
+    DecisionState state(run->profile);
+    state.now = point.now;
+    state.legs_done = point.first_open;
+    state.work_done = point.work_done;
+    state.robot_busy = run_state(run->profile, run->scenario.speed, point).robot_busy;
+    state.open_distances = point.open_distances;
+    for (const DecisionPoint::Travel& t : point.ahead)
+      state.ahead.emplace_back(t.planned_cells, t.unplanned_distance);
+    const std::size_t end = point.first_open + point.open_distances.size();
+    if (end <= run->decided.size()) {
+      bool all = true;
+      for (std::size_t i = point.first_open; i < end; ++i) all = all && run->was_decided[i];
+      if (all)
+        state.allotments = std::vector<double>(run->decided.begin() + point.first_open,
+                                               run->decided.begin() + end);
+    }
+    state.decision = run->decisions;
+    state.given_order = point.given_order;
+    state.window = point.window;
+    state.rest = point.rest;
+    state.speed = run->scenario.speed;
+    state.run = run;
+    state.point = point;
+    Decision decision;
+    {
+      const py::gil_scoped_acquire locked;
+      if (!c.decide)
+        throw std::invalid_argument("python scheduler " + c.name + ": the interpreter has exited");
+      py::object answer;
+      try {
+        answer = c.decide(state);
+      } catch (py::error_already_set& e) {
+        throw InputError(run->scenario.file, 0, 0,
+                         keep_exception(e, "python scheduler " + c.name + ": decide"));
+      }
+      decision.allotments = checked_allotments(answer, point, c.name, run->scenario.file);
+    }
+    decision.predicted_completion =
+        predicted_completion(run->profile, point, state.robot_busy, decision.allotments);
+    if (run->decided.size() < end) {
+      run->decided.resize(end, 0);
+      run->was_decided.resize(end, false);
+    }
+    for (std::size_t i = 0; i < decision.allotments.size(); ++i) {
+      run->decided[point.first_open + i] = decision.allotments[i];
+      run->was_decided[point.first_open + i] = true;
+    }
+    ++run->decisions;
+    return decision;
+  };
+}
+
+// The row a Python scheduler registers: its up-front decisions are
+// `callable->function`'s (whatever it is when a schedule is made).
+scheduling::SchedulerTraits python_row(const std::shared_ptr<PythonCallable>& callable) {
+  scheduling::SchedulerTraits row = callable->traits;
+  row.make = [callable](const PathProfile& profile, std::span<const double> legs,
+                        const std::optional<scheduling::TourProfile>&) {
+    const std::string& name = callable->name;
     std::vector<double> deliberation;
     {
       const py::gil_scoped_acquire locked;
       if (!callable->function)
         throw std::invalid_argument("python scheduler " + name + ": the interpreter has exited");
+      py::object result;
       try {
-        py::array_t<double> distances(static_cast<py::ssize_t>(legs.size()), legs.data());
-        const py::object result = callable->function(profile, distances);
-        deliberation = result.cast<std::vector<double>>();
+        const std::vector<double> distances(legs.begin(), legs.end());
+        result = callable->function(profile, double_numbers(distances));
       } catch (py::error_already_set& e) {
-        const std::string type = py::str(e.type().attr("__name__"));
-        throw std::invalid_argument("python scheduler " + name + ": " + type + ": " +
-                                    one_line(py::str(e.value()).cast<std::string>()));
+        throw std::invalid_argument(keep_exception(e, "python scheduler " + name));
+      }
+      try {
+        deliberation = result.cast<std::vector<double>>();
       } catch (const py::cast_error&) {
         throw std::invalid_argument("python scheduler " + name +
                                     ": expected a sequence of deliberation seconds, one per leg");
@@ -359,23 +605,78 @@ void register_python_scheduler(const std::string& name, py::function function,
     }
     return scheduling::allotted_schedule(profile, legs, deliberation, name);
   };
+  return row;
+}
+
+bool same_traits(const scheduling::SchedulerTraits& a, const scheduling::SchedulerTraits& b) {
+  return a.help == b.help && a.baseline == b.baseline &&
+         a.plans_until_complete == b.plans_until_complete &&
+         a.departs_after_arrival == b.departs_after_arrival &&
+         a.plans_everything_first == b.plans_everything_first && a.profile == b.profile;
+}
+
+void register_python_scheduler(const std::string& name, py::function function,
+                               const std::string& help, const py::object& decide, bool replace,
+                               bool baseline, bool plans_until_complete, bool departs_after_arrival,
+                               bool plans_everything_first, bool improved_profile) {
+  if (!decide.is_none() && !PyCallable_Check(decide.ptr()))
+    throw py::type_error("register_scheduler: decide must be callable or None");
+  auto callable = std::make_shared<PythonCallable>();
+  callable->function = std::move(function);
+  callable->decide = decide.is_none() ? py::object() : decide;
+  callable->name = name;
+  callable->help = help;
+  scheduling::SchedulerTraits& row = callable->traits;
+  row.name = callable->name;
+  row.help = callable->help;
+  row.baseline = baseline;
+  row.plans_until_complete = plans_until_complete;
+  row.departs_after_arrival = departs_after_arrival;
+  row.plans_everything_first = plans_everything_first;
+  row.profile = improved_profile ? scheduling::ProfileVariant::improved_order
+                                 : scheduling::ProfileVariant::given_order;
+  const std::lock_guard lock(python_callables_mutex);
+  auto& held = python_callables();
+  if (const auto found = held.find(name); found != held.end()) {
+    PythonCallable& old = *found->second;
+    if (!replace)
+      throw py::value_error("a scheduler named '" + name +
+                            "' exists already (replace=True replaces a Python scheduler)");
+    if (!same_traits(old.traits, row))
+      throw py::value_error("register_scheduler(replace=True): '" + name +
+                            "' was registered with another help or other traits; only its "
+                            "function and decide can be replaced (a new name, or a new "
+                            "interpreter, for new traits)");
+    old.function = callable->function;  // with the GIL: no decision reads them meanwhile
+    old.decide = callable->decide;
+    return;
+  }
+  if (replace && scheduling::find_scheduler(name) != nullptr)
+    throw py::value_error("the scheduler '" + name +
+                          "' is not a Python scheduler: built-in and C++ rows cannot be replaced");
   try {
-    scheduling::register_scheduler(row);
+    scheduling::register_scheduler(python_row(callable));
+    // Its closed loop, when it has a decide (looked up per run, so a
+    // replacement that adds or drops decide takes effect at the next run).
+    register_rescheduler(name, [callable](const Scenario& s) -> Rescheduler {
+      {
+        const py::gil_scoped_acquire locked;
+        if (!callable->decide) return nullptr;
+      }
+      return python_rescheduler(std::make_shared<PythonRun>(callable, s, scenario_profile(s)));
+    });
   } catch (const std::invalid_argument& e) {
     throw py::value_error(e.what());
   }
-  const std::lock_guard lock(python_callables_mutex);
-  python_callables().push_back(std::move(callable));
+  held.emplace(name, std::move(callable));
 }
 
 }  // namespace
 }  // namespace courier
 
-PYBIND11_MODULE(courier, m) {
+PYBIND11_MODULE(_courier, m) {
   using namespace courier;
-  m.doc() =
-      "courier: Boddy & Dean's robot courier -- scenarios, runs, plans, comparisons, "
-      "calibrations and schedulers from Python (docs/contracts.md, tools/python/README.md)";
+  m.doc() = "The extension behind the package courier (its __init__ documents every name)";
 
   static py::exception<InputError> error_type(m, "InputError", PyExc_ValueError);
   input_error_type = error_type.ptr();
@@ -479,7 +780,11 @@ PYBIND11_MODULE(courier, m) {
             else
               s.profile = profile_of(p);
           },
-          "The path profile (None: the calibrated default)");
+          "The path profile (None: the calibrated default)")
+      .def("__repr__", [](const Scenario& s) {
+        return "<courier.Scenario " + s.name + " (" + s.file + ") seed " + std::to_string(s.seed) +
+               " " + s.scheduler + ">";
+      });
 
   m.def(
       "load_scenario", [](const py::object& source) { return scenario_of(source); },
@@ -496,7 +801,44 @@ PYBIND11_MODULE(courier, m) {
                     "predicted_end, begin, end")
       .def_readonly("trace", &Run::trace,
                     "Per kernel event: event, time, kind, leg, x, y, expansions, along_plan")
-      .def_readonly("violations", &Run::violations);
+      .def_readonly("violations", &Run::violations)
+      .def_readonly("scenario", &Run::scenario, "The scenario's name")
+      .def_readonly("scheduler", &Run::scheduler)
+      .def_readonly("seed", &Run::seed)
+      .def_readonly("decisions", &Run::decisions,
+                    "Closed loop: the decision points the run took (0 for an open loop)")
+      .def("__repr__", &run_repr);
+
+  py::class_<DecisionState>(m, "DecisionState",
+                            "What a closed-loop decide(state) sees at a decision point")
+      .def_readonly("now", &DecisionState::now, "Simulated seconds")
+      .def_readonly("legs_done", &DecisionState::legs_done,
+                    "Legs whose planning is over; the first open leg is leg legs_done + 1")
+      .def_readonly("work_done", &DecisionState::work_done,
+                    "Seconds the first open leg has been planned (its slice is under way), else 0")
+      .def_readonly("robot_busy", &DecisionState::robot_busy,
+                    "Expected seconds before the robot stands at the first open leg's start")
+      .def_readonly("open_distances", &DecisionState::open_distances,
+                    "Manhattan distance of each open leg, in tour order")
+      .def_readonly("ahead", &DecisionState::ahead,
+                    "Per leg the robot still has before the open ones: (planned cells, "
+                    "unplanned distance)")
+      .def_readonly("allotments", &DecisionState::allotments,
+                    "The open legs' allotments as this run last decided them; None at its first "
+                    "decision")
+      .def_readonly("decision", &DecisionState::decision, "Decisions taken before this one")
+      .def_readonly("given_order", &DecisionState::given_order)
+      .def_readonly("window", &DecisionState::window)
+      .def_readonly("rest", &DecisionState::rest)
+      .def_readonly("profile", &DecisionState::profile, "The scenario's path profile")
+      .def_readonly("speed", &DecisionState::speed, "Cells per second along a planned path")
+      .def("decide_as", &decide_as, py::arg("scheduler"),
+           "The allotments the built-in closed loop `scheduler` (pr1-cl, pr1-dp, ...) decides here")
+      .def("__repr__", [](const DecisionState& d) {
+        return "<courier.DecisionState at " + seconds_text(d.now) +
+               " s: " + std::to_string(d.legs_done) + " legs planned, " +
+               std::to_string(d.open_distances.size()) + " open>";
+      });
 
   m.def(
       "simulate",
@@ -556,16 +898,26 @@ PYBIND11_MODULE(courier, m) {
         return r.out;
       },
       py::arg("args"));
-  m.def(
-      "_options", [](const py::kwargs& options) { return cli_options(options); },
-      "Keyword options as the CLI's arguments");
-
   m.def("register_scheduler", &register_python_scheduler, py::arg("name"), py::arg("function"),
-        py::arg("help") = "a scheduler written in Python", py::arg("baseline") = false,
+        py::kw_only(), py::arg("help") = "a scheduler written in Python",
+        py::arg("decide") = py::none(), py::arg("replace") = false, py::arg("baseline") = false,
         py::arg("plans_until_complete") = false, py::arg("departs_after_arrival") = false,
-        py::arg("plans_everything_first") = false, py::arg("improved_profile") = false,
-        "Register function(profile, legs) -> deliberation seconds per leg as a scheduler "
-        "usable everywhere (run, plan, compare) under `name`");
+        py::arg("plans_everything_first") = false, py::arg("improved_profile") = false);
+  m.def(
+      "sched1",
+      [](const PathProfile& profile, const std::vector<double>& legs) {
+        try {
+          std::vector<double> deliberation;
+          if (legs.empty()) return deliberation;  // nothing open: nothing to decide
+          for (const scheduling::LegPlan& leg : scheduling::sched1(profile, legs).legs)
+            deliberation.push_back(leg.deliberation);
+          return deliberation;
+        } catch (const std::invalid_argument& e) {
+          throw InputError("sched1", 0, 0, e.what());
+        }
+      },
+      py::arg("profile"), py::arg("legs"));
+  m.def("_command_options", &command_options, py::arg("command"));
   m.def("schedulers", [] {
     py::list rows;
     for (const scheduling::SchedulerTraits& t : scheduling::schedulers()) {
@@ -588,51 +940,4 @@ PYBIND11_MODULE(courier, m) {
   // interpreter still runs.
   py::module_::import("atexit").attr("register")(
       py::cpp_function([] { forget_python_callables(); }));
-
-  // compare and calibrate: the CLI's own commands, results read back.
-  py::exec(R"PY(
-import csv as _csv, os as _os, tempfile as _tempfile
-
-def compare(*scenarios, **options):
-    """courier compare SCENARIOS... with the CLI's options as keywords
-    (trials=20, seed=1, schedulers=["pr1", "mine"], expansion_cost=0.9,
-    threads=2, csv=FILE, plots=DIR, ...). Returns a dict: 'report' (what the
-    CLI prints), 'csv' (the --csv text, byte for byte), 'schedulers' (labels in
-    order) and 'trials' ({label: {'predicted': array, 'simulated': array,
-    'seed': array}})."""
-    import numpy
-    with _tempfile.TemporaryDirectory() as scratch:
-        csv_file = options.pop("csv", None) or _os.path.join(scratch, "compare.csv")
-        options.setdefault("no_progress", "progress" not in options)
-        args = ["compare", *map(_os.fspath, scenarios), *_options(csv=csv_file, **options)]
-        report = _cli_checked(args)
-        with open(csv_file, newline="") as f:
-            text = f.read()
-    rows = list(_csv.DictReader(text.splitlines()))
-    labels = list(dict.fromkeys(r["scheduler"] for r in rows))
-    trials = {}
-    for label in labels:
-        mine = [r for r in rows if r["scheduler"] == label]
-        trials[label] = {
-            "predicted": numpy.array([float(r["predicted"]) for r in mine]),
-            "simulated": numpy.array([float(r["simulated"]) for r in mine]),
-            "seed": numpy.array([int(r["seed"]) for r in mine], dtype=numpy.uint64),
-        }
-    return {"report": report, "csv": text, "schedulers": labels, "trials": trials}
-
-def calibrate(**options):
-    """courier calibrate with the CLI's options as keywords (legs=2400,
-    tour_trials=300, seed=1, out=FILE, plots=DIR, threads=2, ...). Returns a
-    dict: 'report' (what the CLI prints), 'profile_yaml' (the --out text, byte
-    for byte) and 'profile' (its path profile, a Profile)."""
-    with _tempfile.TemporaryDirectory() as scratch:
-        out = options.pop("out", None) or _os.path.join(scratch, "profile.yaml")
-        options.setdefault("no_progress", "progress" not in options)
-        report = _cli_checked(["calibrate", *_options(out=out, **options)])
-        with open(out) as f:
-            text = f.read()
-        profile = Profile.load(out)
-    return {"report": report, "profile_yaml": text, "profile": profile}
-)PY",
-           m.attr("__dict__"));
 }

@@ -13,6 +13,7 @@ add_library(courier_runs
   trace_record.cpp
   leg_table.cpp
   replay_page.cpp
+  user_rescheduler.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/replay_page_text.cpp
   debug_break.cpp)
 add_library(courier::runs ALIAS courier_runs)

@@ -12,6 +12,7 @@
 #include "sim/deliberation_plan.hpp"
 #include "sim/input_error.hpp"
 #include "tools/runs/prediction_interval.hpp"
+#include "tools/runs/user_rescheduler.hpp"
 #include "tools/scenario/default_profile.hpp"
 
 namespace courier {
@@ -403,6 +404,8 @@ Rescheduler closed_loop(const Scenario& s, const scheduling::SchedulerTraits& t,
 
 Rescheduler rescheduler_for(const Scenario& s) {
   const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
+  if (t != nullptr)  // a closed loop registered from outside (user_rescheduler.hpp)
+    if (const ReschedulerFactory user = registered_rescheduler(t->name)) return user(s);
   if (t == nullptr || !t->closed_loop()) return nullptr;
   // The given order's measured legs for every decision: what a search still
   // incomplete can expect is better sampled there (2-opt's short legs are

@@ -86,7 +86,8 @@ scheduling::Schedule plan_legs(const Scenario& s, const std::vector<double>& leg
 // plan through sim/deliberation_plan.hpp.
 Replanner replanner_for(const Scenario& s);
 // Closed-loop schedulers (pr1-cl, ...): Sched-1 re-solved at every decision
-// point with the scenario's profile; null for the others.
+// point with the scenario's profile; a registered scheduler's own closed
+// loop (user_rescheduler.hpp); null for the others.
 Rescheduler rescheduler_for(const Scenario& s);
 
 // The schedule's object (docs/contracts.md), with its prediction interval

@@ -1,6 +1,8 @@
 # The Python package (tools/python) under pytest: results equal the CLI's,
-# byte for byte where it prints them; errors; NumPy arrays; a Python
-# scheduler in a compare beside pr1; the matplotlib example.
+# byte for byte where it prints them; errors and their causes; columns with
+# and without NumPy; the stub against the module; Python schedulers, open and
+# closed loop, in run, plan and compare; the examples. tools/test runs the
+# same tests again against the package pip installs in a fresh venv.
 if(COURIER_SANITIZE)
   # An instrumented module needs the sanitizer runtimes preloaded into an
   # uninstrumented interpreter; the Release pass runs the suite, and the

@@ -101,3 +101,19 @@ def test_without_numpy_every_column_is_a_list():
     assert done.returncode == 0, done.stderr
     assert "1 passed, 0 failed" in done.stdout
 
+
+
+def test_a_dict_scenario_takes_paths_and_numpy_numbers_and_names_what_it_cannot_take():
+    import pathlib
+
+    import numpy
+
+    plain = {"seed": 3, "world": {"width": 24, "height": 24}, "deliveries": 4}
+    numbers = {"seed": numpy.uint64(3), "world": {"width": numpy.int64(24), "height": 24},
+               "deliveries": numpy.int32(4)}
+    assert courier.run_json(numbers) == courier.run_json(plain)
+    with pytest.raises(courier.InputError) as caught:
+        courier.run({"world": {"map": pathlib.Path("no-such.map")}, "deliveries": 2})
+    assert str(caught.value).startswith("<dict>: world.map: no-such.map: no such map file")
+    with pytest.raises(courier.InputError, match=r"^<dict>: a set is not a scenario value"):
+        courier.run({"world": {"width": 8, "height": 8}, "deliveries": 2, "seed": {1}})

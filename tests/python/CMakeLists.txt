@@ -1,6 +1,8 @@
-# The Python module (tools/python) under pytest: results equal the CLI's,
-# byte for byte where it prints them; errors; NumPy arrays; a Python
-# scheduler in a compare beside pr1; the matplotlib example.
+# The Python package (tools/python) under pytest: results equal the CLI's,
+# byte for byte where it prints them; errors and their causes; columns with
+# and without NumPy; the stub against the module; Python schedulers, open and
+# closed loop, in run, plan and compare; the examples. tools/test runs the
+# same tests again against the package pip installs in a fresh venv.
 if(COURIER_SANITIZE)
   # An instrumented module needs the sanitizer runtimes preloaded into an
   # uninstrumented interpreter; the Release pass runs the suite, and the
@@ -14,7 +16,7 @@ if(NOT TARGET courier_python)
   return()
 endif()
 set(python_env
-  PYTHONPATH=$<TARGET_FILE_DIR:courier_python>
+  PYTHONPATH=${PROJECT_BINARY_DIR}/python
   COURIER_BINARY=$<TARGET_FILE:courier>
   COURIER_SOURCE_DIR=${PROJECT_SOURCE_DIR}
   MPLBACKEND=Agg)

@@ -86,7 +86,8 @@ scheduling::Schedule plan_scenario(const ResolvedScenario& r);
 Replanner replanner_for(const ResolvedScenario& r);
 // Closed-loop schedulers (pr1-cl, ...): the one ClosedLoopRescheduler
 // (sim/closed_loop.hpp) with the scenario's closed-loop models
-// (scheduling/closed_loop_model.hpp) and its scheduler's policy; null for
+// (scheduling/closed_loop_model.hpp) and its scheduler's policy; a
+// registered scheduler's own closed loop (user_rescheduler.hpp); null for
 // the others.
 Rescheduler rescheduler_for(const ResolvedScenario& r);
 

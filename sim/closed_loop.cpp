@@ -73,20 +73,28 @@ struct StoppingChain {
 };
 
 StoppingChain stopping_chain(const sch::PathProfile& profile, const sch::RunState& state,
-                             const sch::SearchOutlook& o, double work_done,
+                             const sch::SearchOutlook& o, const DecisionPoint& point,
                              double monitoring_cost) {
   StoppingChain c;
+  const double work_done = point.work_done;
   while (c.j + 1 < o.work.size() && o.work[c.j + 1] <= work_done * (1 + 1e-9) + 1e-12) ++c.j;
   const std::size_t last = o.work.size() - 1;
-  c.at.assign(last + 1, state.now);
+  // Monitoring is charged where the execution charges it: at this decision
+  // when it is a monitoring point (whatever is decided), and at each later
+  // point the search reaches incomplete; never when a search completes.
+  c.at.assign(last + 1, state.now + point.monitoring);
   c.stop.assign(last + 1, 0);
   c.done.assign(last + 1, 0);
+  // The search stands at point j or past it: the work still to do is
+  // counted from what it has done.
+  const double from = std::max(o.work[c.j], work_done);
   for (std::size_t i = c.j; i <= last; ++i) {
-    if (i > c.j) c.at[i] = c.at[i - 1] + (o.work[i] - o.work[i - 1]) + monitoring_cost;
+    const double so_far = i == c.j ? from : o.work[i];
+    if (i > c.j)
+      c.at[i] = c.at[i - 1] + (o.work[i] - (i == c.j + 1 ? from : o.work[i - 1])) + monitoring_cost;
     c.stop[i] = completion_if_stopped(profile, state, c.at[i], o.stop_travel[i]);
-    c.done[i] = completion_if_stopped(profile, state,
-                                      c.at[i] + (o.complete_work[i] - o.work[i]) + monitoring_cost,
-                                      o.complete_travel[i]);
+    c.done[i] = completion_if_stopped(
+        profile, state, c.at[i] + std::max(0.0, o.complete_work[i] - so_far), o.complete_travel[i]);
   }
   return c;
 }
@@ -119,7 +127,7 @@ void monitor_search(const sch::ClosedLoopModel& model, const sch::RunState& stat
                     const DecisionPoint& point, const sch::SearchOutlook& o,
                     const ClosedLoopPolicy& policy, Decision& decision) {
   const StoppingChain chain =
-      stopping_chain(model.profile(), state, o, point.work_done, policy.monitoring_cost);
+      stopping_chain(model.profile(), state, o, point, policy.monitoring_cost);
   const auto [continue_now, value] = choose(chain, o, policy.monitor);
   // The search goes on to the next monitoring point (from the last, on to
   // completion), or stops now.

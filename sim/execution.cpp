@@ -312,7 +312,8 @@ std::optional<double> Execution::reschedule(double overhead) {
   if (improvement_pending_ &&
       (plan_.prefix == 0 || static_cast<std::size_t>(first_open()) >= plan_.prefix))
     return std::nullopt;
-  const DecisionPoint point = decision_point();
+  DecisionPoint point = decision_point();
+  point.monitoring = overhead;
   const Decision decision = rescheduler_(point);
   if (decision.allotments.size() != point.open_distances.size())
     throw std::invalid_argument("the rescheduler decided " +

@@ -116,6 +116,10 @@ struct DecisionPoint {
   // the prefix's end and the improvement's. Both 0 otherwise.
   double window = 0;
   double rest = 0;
+  // Processor seconds this decision costs the search under way before it
+  // goes on or stops (a monitoring point: ExecutionConfig::monitoring_cost,
+  // charged either way); 0 at other decisions.
+  double monitoring = 0;
 };
 struct Decision {
   std::vector<double> allotments;  // per open leg: its total deliberation, work done included

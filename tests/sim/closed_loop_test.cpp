@@ -120,6 +120,34 @@ TEST_CASE("the horizon is never absorbing: at the last point a search worth fini
         doctest::Approx(132));
 }
 
+TEST_CASE("a decision between monitoring points prices the time from the work done") {
+  // 5 s of work done, half way from point 0 to point 10: reaching 10 takes 5
+  // s more, not 10, and the sure completion after it ends at 100 + 5 + 2 + 20.
+  const Decision dp = monitored(two_step(), sch::Monitor::dp, 5);
+  CHECK(dp.allotments[0] == 10);
+  CHECK(dp.predicted_completion == doctest::Approx(127));
+  // The myopic rule sees stopping at 10 (105 + 60) against stopping now (160).
+  const Decision myopic = monitored(two_step(), sch::Monitor::myopic, 5);
+  CHECK(myopic.allotments[0] == 5);
+  CHECK(myopic.predicted_completion == doctest::Approx(160));
+}
+
+TEST_CASE("the monitoring cost is charged where the execution charges it") {
+  // The execution charges a monitoring point's cost when the search reaches
+  // it incomplete (sim/execution.cpp, the slice end that reschedules with
+  // the cost), whatever is decided there, and nothing when a search
+  // completes. From work 0, at 1 s a point: point 10 is reached at 100 + 10
+  // + 1, and the completion 2 s later is charged nothing: 111 + 2 + 20.
+  CHECK(monitored(two_step(), sch::Monitor::dp, 0, 1).predicted_completion == doctest::Approx(133));
+  // When this decision is itself a monitoring point, its cost comes first.
+  DecisionPoint at_point = waiting_for(0);
+  at_point.monitoring = 1;
+  const Decision d = monitored_decision(*profile_model(), at_point, two_step(),
+                                        {.monitor = sch::Monitor::dp, .monitoring_cost = 1});
+  CHECK(d.allotments[0] == 10);
+  CHECK(d.predicted_completion == doctest::Approx(134));
+}
+
 TEST_CASE("a monitoring cost can make going on not worth it") {
   // Each monitoring point costs 30 s: the DP's two steps cost 60 s of waiting,
   // more than the 28 s they would save.

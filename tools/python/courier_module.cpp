@@ -527,15 +527,19 @@ void forget_python_callables() {
 
 // One run of a Python closed loop: its scenario and what it decided so far.
 struct PythonRun {
-  PythonRun(std::shared_ptr<PythonCallable> c, Scenario s, PathProfile p)
-      : callable(std::move(c)), scenario(std::move(s)), profile(std::move(p)) {}
+  PythonRun(std::shared_ptr<PythonCallable> c, const ResolvedScenario& r)
+      : callable(std::move(c)),
+        scenario(r.scenario()),
+        profile(r.model().profile),
+        world(r.world() ? std::optional<World>(*r.world()) : std::nullopt) {}
   std::shared_ptr<PythonCallable> callable;
-  Scenario scenario;
+  Scenario scenario;  // resolved: its overrides applied, `profile: auto` resolved
   PathProfile profile;
   std::vector<double> decided;  // per leg, as last decided
   std::vector<bool> was_decided;
   std::size_t decisions = 0;
   std::map<std::string, Rescheduler> builtin;
+  std::optional<World> world;  // the run's, for decide_as's built-in closed loops
 };
 
 // What a decide callback sees at a decision point: read-only, all plain
@@ -570,7 +574,7 @@ std::vector<double> decide_as(const DecisionState& state, const std::string& nam
   if (!solve) {
     Scenario s = state.run->scenario;
     s.scheduler = name;
-    solve = rescheduler_for(s);
+    solve = rescheduler_for(ResolvedScenario(std::move(s), state.run->world));
   }
   return solve(state.point).allotments;
 }
@@ -754,12 +758,12 @@ void register_python_scheduler(const std::string& name, py::function function,
     scheduling::register_scheduler(python_row(callable));
     // Its closed loop, when it has a decide (looked up per run, so a
     // replacement that adds or drops decide takes effect at the next run).
-    register_rescheduler(name, [callable](const Scenario& s) -> Rescheduler {
+    register_rescheduler(name, [callable](const ResolvedScenario& r) -> Rescheduler {
       {
         const py::gil_scoped_acquire locked;
         if (!callable->decide) return nullptr;
       }
-      return python_rescheduler(std::make_shared<PythonRun>(callable, s, scenario_profile(s)));
+      return python_rescheduler(std::make_shared<PythonRun>(callable, r));
     });
   } catch (const std::invalid_argument& e) {
     throw py::value_error(e.what());

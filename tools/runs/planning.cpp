@@ -312,7 +312,7 @@ std::shared_ptr<const scheduling::ClosedLoopModel> closed_loop_model(
 Rescheduler rescheduler_for(const ResolvedScenario& r) {
   const scheduling::SchedulerTraits* t = &r.traits();
   // A closed loop registered from outside (user_rescheduler.hpp).
-  if (const ReschedulerFactory user = registered_rescheduler(t->name)) return user(r.scenario());
+  if (const ReschedulerFactory user = registered_rescheduler(t->name)) return user(r);
   if (!t->closed_loop()) return nullptr;
   // The given order's measured legs for every decision: what a search still
   // incomplete can expect is better sampled there (2-opt's short legs are

@@ -41,12 +41,12 @@ Json trace_header(const PreparedRun& run) {
           {"expansion_cost", s.expansion_cost},
           {"exchange_cost", s.exchange_cost},
           {"carry_over", s.carry_over},
-          {"plan", schedule_json(run.schedule, run.interval)},
-          {"grid", grid_rows(w.grid)}};
+          {"plan", schedule_json(run.schedule, run.interval)}};
   // The map's file name only (not its folder), so that a trace reads the
   // same wherever the scenario was run.
   if (s.world && !s.world->map_file.empty())
     header["map"] = std::filesystem::path(s.world->map_file).filename().string();
+  header["grid"] = grid_rows(w.grid);
   return header;
 }
 

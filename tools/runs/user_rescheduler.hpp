@@ -1,7 +1,7 @@
 // Closed loops written outside the sources. A scheduler registered with
 // scheduling::register_scheduler decides up front only; a factory registered
 // here for its name makes the Rescheduler of each run from the run's
-// scenario, and rescheduler_for (planning.hpp) returns it, so the execution
+// resolved scenario, and rescheduler_for (planning.hpp) returns it, so the execution
 // calls it at every decision point exactly as it calls pr1-cl's. The Python
 // module's `decide=` callbacks are such factories (tools/python).
 #pragma once
@@ -10,12 +10,12 @@
 #include <string_view>
 
 #include "sim/execution.hpp"
-#include "tools/scenario/scenario.hpp"
+#include "tools/runs/resolved_scenario.hpp"
 
 namespace courier {
 
 // Called once per run (from any thread: compare runs trials on several).
-using ReschedulerFactory = std::function<Rescheduler(const Scenario&)>;
+using ReschedulerFactory = std::function<Rescheduler(const ResolvedScenario&)>;
 
 // Throws std::invalid_argument unless `scheduler` names a registered row
 // (built-in schedulers keep their own closed loops) or for a null factory.

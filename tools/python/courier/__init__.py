@@ -22,6 +22,8 @@ import tempfile as _tempfile
 
 from . import _courier
 from ._courier import DecisionState, InputError, Profile, Run, Scenario
+# The resolved scenario's digest, for tests: equal to `courier run --resolved`.
+from ._courier import _resolved
 
 for _type in (DecisionState, InputError, Profile, Run, Scenario):
     _type.__module__ = __name__  # courier.Run, not courier._courier.Run

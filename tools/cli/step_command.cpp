@@ -454,15 +454,14 @@ class Stepper {
                                : leg.path_complete ? "complete"
                                : reaches_goal      ? "to the goal (not proven shortest)"
                                                    : "partial";
-      out += fmt::format("deliberation: scheduled {}, realised {}, {} expansions, path {}\n",
-                         std::isinf(leg.scheduled_allotment)
-                             ? std::string("until complete")
-                             : fmt::format("{:.2f}", leg.scheduled_allotment),
-                         deliberated ? fmt::format("{:.2f} (t = {:.2f} .. {:.2f})",
-                                                   leg.realised_deliberation(),
-                                                   leg.deliberation_start, leg.deliberation_end)
-                                     : std::string("-"),
-                         deliberated ? std::to_string(leg.expansions) : std::string("-"), path);
+      out += fmt::format(
+          "deliberation: scheduled {}, realised {}, {} expansions, path {}\n",
+          std::isinf(leg.scheduled_allotment) ? std::string("until complete")
+                                              : fmt::format("{:.2f}", leg.scheduled_allotment),
+          deliberated ? fmt::format("{:.2f} (t = {:.2f} .. {:.2f})", leg.realised_deliberation(),
+                                    leg.deliberation_start, leg.deliberation_end)
+                      : std::string("-"),
+          deliberated ? std::to_string(leg.expansions) : std::string("-"), path);
       out += fmt::format(
           "travel: {} planned cells, {} fallback cells; predicted begin {:.2f} end {:.2f}; "
           "simulated begin {} end {}\n",

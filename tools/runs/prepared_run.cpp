@@ -118,11 +118,10 @@ bool improves_tour(const PreparedRun& run) {
 std::string prediction_legend(const PreparedRun& run, bool tour_improved) {
   const Execution& e = *run.execution;
   const scheduling::SchedulerTraits* t = &scheduling::traits(run.schedule.scheduler);
-  std::string out =
-      improves_tour(run) && tour_improved
-          ? "predicted begin and end: after tour improvement, Sched-1 re-planned on "
-            "the improved tour (the up-front schedule's legs: courier plan)"
-          : fmt::format("predicted begin and end: up front, {}'s schedule", t->name);
+  std::string out = improves_tour(run) && tour_improved
+                        ? "predicted begin and end: after tour improvement, Sched-1 re-planned on "
+                          "the improved tour (the up-front schedule's legs: courier plan)"
+                        : fmt::format("predicted begin and end: up front, {}'s schedule", t->name);
   bool waits = false;
   for (std::size_t i = 1; i < e.legs().size(); ++i)
     waits = waits || e.legs()[i].predicted_begin > e.legs()[i - 1].predicted_end + 1e-9;

@@ -28,20 +28,20 @@ Json trace_header(const PreparedRun& run) {
   Json deliveries = Json::array();
   for (const Cell& c : w.deliveries) deliveries.push_back(to_json(c));
   Json header{{"format", "courier trace"},
-          {"version", 1},
-          {"scenario", s.name},
-          {"seed", s.seed},
-          {"scheduler", std::string(scheduling::traits(run.schedule.scheduler).name)},
-          {"profile", to_json(profile_used(s))},
-          {"width", w.grid.width()},
-          {"height", w.grid.height()},
-          {"start", to_json(w.start)},
-          {"deliveries", deliveries},
-          {"speed", s.speed},
-          {"expansion_cost", s.expansion_cost},
-          {"exchange_cost", s.exchange_cost},
-          {"carry_over", s.carry_over},
-          {"plan", schedule_json(run.schedule, run.interval)}};
+              {"version", 1},
+              {"scenario", s.name},
+              {"seed", s.seed},
+              {"scheduler", std::string(scheduling::traits(run.schedule.scheduler).name)},
+              {"profile", to_json(profile_used(s))},
+              {"width", w.grid.width()},
+              {"height", w.grid.height()},
+              {"start", to_json(w.start)},
+              {"deliveries", deliveries},
+              {"speed", s.speed},
+              {"expansion_cost", s.expansion_cost},
+              {"exchange_cost", s.exchange_cost},
+              {"carry_over", s.carry_over},
+              {"plan", schedule_json(run.schedule, run.interval)}};
   // The map's file name only (not its folder), so that a trace reads the
   // same wherever the scenario was run.
   if (s.world && !s.world->map_file.empty())

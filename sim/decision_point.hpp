@@ -10,10 +10,14 @@
 #include <functional>
 #include <vector>
 
+#include "sim/grid.hpp"
+
 namespace courier {
 
 struct DecisionPoint {
   double now = 0;
+  Cell robot;   // where the robot stands
+  int leg = 0;  // the leg it is on (1-based; 0 before it first departs)
   // Travel the robot has before it stands at the first open leg's start: the
   // rest of the leg it is on, then each planned leg it has not begun. Per
   // leg: cells still to go along its planned path, and the Manhattan

@@ -280,6 +280,8 @@ void Execution::resize_slice(double allotment, double overhead) {
 DecisionPoint Execution::decision_point() const {
   DecisionPoint point;
   point.now = sim_.now();
+  point.robot = robot_.position();
+  point.leg = leg_;
   const auto k = static_cast<int>(order_.size());
   const int first_open = this->first_open();
   point.first_open = static_cast<std::size_t>(first_open);

@@ -66,6 +66,17 @@ def test_decide_is_called_at_every_decision_point_of_the_trace(tmp_path):
     calls = [s.now for s in decide.states]
     assert 0 < len(decided) <= len(calls)
     assert all(t in calls for t in decided) and decided == sorted(decided)
+    # Where the robot stood and which leg it was on, as the trace says at
+    # that event (an event's robot is its cell after the event).
+    on_leg = 0  # the leg of the last departure so far
+    states = iter(decide.states)
+    for e in events[1:]:
+        if e["kind"] == "depart":
+            on_leg = e["leg"]
+        if "predicted_completion" in e:
+            state = next(s for s in states if s.now == e["time"])  # the calls, in order
+            assert state.robot == tuple(e["robot"]), (e, state)
+            assert state.leg == on_leg, (e, state)
     # Counted by the execution itself: every decision point, one call each.
     decide.states.clear()
     assert courier.simulate(CORRIDOR, scheduler="py-counted").decisions == len(calls)

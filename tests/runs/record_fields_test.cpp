@@ -5,12 +5,13 @@
 // records by field name (every name it reads is a table's).
 #include <doctest/doctest.h>
 
+#include <cctype>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/leg_record.hpp"
@@ -131,6 +132,33 @@ TEST_CASE("the run schema's leg properties are exactly the leg record's table") 
   check_types(legs["properties"], leg_record_fields());
 }
 
+// Every NAME the page reads as e.NAME, ev.NAME, mv.NAME or rec.NAME, each a
+// whole word (the regex \b(?:e|ev|mv|rec)\.([A-Za-z_]+)\b, scanned by hand:
+// g++ 12 warns falsely inside std::regex under the sanitizers).
+namespace {
+
+std::vector<std::string> record_reads(const std::string& page) {
+  const auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  const auto letter = [](char c) {
+    return std::isalpha(static_cast<unsigned char>(c)) || c == '_';
+  };
+  std::vector<std::string> reads;
+  for (std::size_t i = 0; i < page.size(); ++i) {
+    if (i > 0 && word(page[i - 1])) continue;
+    for (const std::string_view record : {"e.", "ev.", "mv.", "rec."}) {
+      if (page.compare(i, record.size(), record) != 0) continue;
+      const std::size_t begin = i + record.size();
+      std::size_t end = begin;
+      while (end < page.size() && letter(page[end])) ++end;
+      if (end > begin && (end == page.size() || !word(page[end])))
+        reads.push_back(page.substr(begin, end - begin));
+    }
+  }
+  return reads;
+}
+
+}  // namespace
+
 TEST_CASE("every trace field the replay page reads is a field of a trace table") {
   const std::string page = read("tools/runs/replay_page.html");
   // Records are read as e.NAME (E's events), ev.NAME, mv.NAME and rec.NAME;
@@ -139,11 +167,8 @@ TEST_CASE("every trace field the replay page reads is a field of a trace table")
   const Names fields = names(trace_event_fields()) + names(path_slice_end_fields()) +
                        names(tour_slice_end_fields()) + names(departure_fields()) +
                        names(move_fields()) + names(arrival_fields());
-  const std::regex read_of(R"(\b(?:e|ev|mv|rec)\.([A-Za-z_]+)\b)");
   std::size_t reads = 0;
-  for (auto it = std::sregex_iterator(page.begin(), page.end(), read_of);
-       it != std::sregex_iterator(); ++it) {
-    const std::string name = (*it)[1];
+  for (const std::string& name : record_reads(page)) {
     if (dom.contains(name)) continue;
     CAPTURE(name);
     CHECK(fields.contains(name));

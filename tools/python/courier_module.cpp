@@ -547,6 +547,8 @@ struct PythonRun {
 struct DecisionState {
   explicit DecisionState(PathProfile p) : profile(std::move(p)) {}
   double now = 0;
+  std::pair<int, int> robot;  // the robot's cell (x, y)
+  int leg = 0;                // the leg it is on (1-based; 0 before it first departs)
   std::size_t legs_done = 0;  // legs whose planning is over (the first open leg's index)
   double work_done = 0;   // seconds the first open leg has been planned (its slice is under way)
   double robot_busy = 0;  // seconds before the robot stands at the first open leg's start
@@ -627,6 +629,8 @@ Rescheduler python_rescheduler(std::shared_ptr<PythonRun> run) {
     const PythonCallable& c = *run->callable;
     DecisionState state(run->profile);
     state.now = point.now;
+    state.robot = {point.robot.x, point.robot.y};
+    state.leg = point.leg;
     state.legs_done = point.first_open;
     state.work_done = point.work_done;
     state.robot_busy = run_state(run->profile, run->scenario.speed, point).robot_busy;
@@ -914,6 +918,9 @@ PYBIND11_MODULE(_courier, m) {
   py::class_<DecisionState>(m, "DecisionState",
                             "What a closed-loop decide(state) sees at a decision point")
       .def_readonly("now", &DecisionState::now, "Simulated seconds")
+      .def_readonly("robot", &DecisionState::robot, "The robot's cell, (x, y)")
+      .def_readonly("leg", &DecisionState::leg,
+                    "The leg the robot is on (1-based; 0 before it first departs)")
       .def_readonly("legs_done", &DecisionState::legs_done,
                     "Legs whose planning is over; the first open leg is leg legs_done + 1")
       .def_readonly("work_done", &DecisionState::work_done,

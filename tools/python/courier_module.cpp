@@ -335,23 +335,13 @@ class Columns {
     return columns_.push_back({name, type, std::vector<FieldValue>(rows_)}), columns_.back().values;
   }
 
+  // One value per row (numbers(), above), `missing` where a row lacks it.
   template <class T>
   static py::object numbers(const std::vector<FieldValue>& values, T missing) {
-    if (!have_numpy()) {
-      py::list list;
-      for (const FieldValue& value : values) {
-        const T* v = std::get_if<T>(&value);
-        list.append(v != nullptr ? *v : missing);
-      }
-      return list;
-    }
-    py::array_t<T> a(static_cast<py::ssize_t>(values.size()));
-    auto m = a.template mutable_unchecked<1>();
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      const T* v = std::get_if<T>(&values[i]);
-      m(static_cast<py::ssize_t>(i)) = v != nullptr ? *v : missing;
-    }
-    return a;
+    return courier::numbers<T>(values, [missing](const FieldValue& value) {
+      const T* v = std::get_if<T>(&value);
+      return v != nullptr ? *v : missing;
+    });
   }
 
   static py::object array(const Column& c) {

@@ -117,11 +117,11 @@ bool improves_tour(const PreparedRun& run) {
 // loop's allotments as last decided; and what a gap between legs is.
 std::string prediction_legend(const PreparedRun& run, bool tour_improved) {
   const Execution& e = *run.execution;
-  const scheduling::SchedulerTraits* t = &scheduling::traits(run.schedule.scheduler);
+  const scheduling::SchedulerTraits& t = scheduling::traits(run.schedule.scheduler);
   std::string out = improves_tour(run) && tour_improved
                         ? "predicted begin and end: after tour improvement, Sched-1 re-planned on "
                           "the improved tour (the up-front schedule's legs: courier plan)"
-                        : fmt::format("predicted begin and end: up front, {}'s schedule", t->name);
+                        : fmt::format("predicted begin and end: up front, {}'s schedule", t.name);
   bool waits = false;
   for (std::size_t i = 1; i < e.legs().size(); ++i)
     waits = waits || e.legs()[i].predicted_begin > e.legs()[i - 1].predicted_end + 1e-9;
@@ -131,7 +131,7 @@ std::string prediction_legend(const PreparedRun& run, bool tour_improved) {
       out += " (as long as the measured spread of legs expects)";
   }
   out += '\n';
-  if (t != nullptr && t->closed_loop())
+  if (t.closed_loop())
     out += fmt::format(
         "scheduled: the closed loop's latest allotment ({} decision{}, each deciding again the "
         "legs not yet planned)\n",

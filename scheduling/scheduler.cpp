@@ -151,8 +151,6 @@ Registry& registry() {
   return r;
 }
 
-constexpr int kFirstRegisteredId = 1000;
-
 bool valid_name(std::string_view name) {
   if (name.empty()) return false;
   for (const char c : name)
@@ -239,10 +237,17 @@ Schedule make_schedule(std::string_view scheduler, const PathProfile& profile,
     throw SchedulingError(
         SchedulingError::Code::unknown_scheduler,
         "unknown scheduler '" + std::string(scheduler) + "' (known: " + scheduler_list() + ")");
+  return make_schedule(*t, profile, legs, tour, given_order, leg_profiles);
+}
+
+Schedule make_schedule(const SchedulerTraits& scheduler, const PathProfile& profile,
+                       std::span<const double> legs, const std::optional<TourProfile>& tour,
+                       const PathProfile* given_order, std::span<const PathProfile> leg_profiles) {
+  const SchedulerTraits* t = &scheduler;
   if (t->needs_tour_profile && !tour)
     throw SchedulingError(
         SchedulingError::Code::needs_tour_profile,
-        "scheduler " + std::string(scheduler) + " needs a tour profile (tour_profile)");
+        "scheduler " + std::string(t->name) + " needs a tour profile (tour_profile)");
   if (!leg_profiles.empty() && leg_profiles.size() != legs.size())
     throw SchedulingError(SchedulingError::Code::bad_argument,
                           "make_schedule: one profile per leg, or none");

@@ -126,5 +126,11 @@ Schedule make_schedule(std::string_view scheduler, const PathProfile& profile,
                        std::span<const double> legs, const std::optional<TourProfile>& tour,
                        const PathProfile* given_order = nullptr,
                        std::span<const PathProfile> leg_profiles = {});
+// The same for a row already found (what a resolved scenario holds): no
+// lookup by name.
+Schedule make_schedule(const SchedulerTraits& scheduler, const PathProfile& profile,
+                       std::span<const double> legs, const std::optional<TourProfile>& tour,
+                       const PathProfile* given_order = nullptr,
+                       std::span<const PathProfile> leg_profiles = {});
 
 }  // namespace courier::scheduling

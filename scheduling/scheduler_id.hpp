@@ -21,4 +21,9 @@ enum class SchedulerId : int {
   pr1_voc
 };
 
+// Registered rows (register_scheduler) are numbered from here.
+inline constexpr int kFirstRegisteredId = 1000;
+// A row of the sources' table, not one registered at run time.
+constexpr bool built_in(SchedulerId id) { return static_cast<int>(id) < kFirstRegisteredId; }
+
 }  // namespace courier::scheduling

@@ -7,6 +7,7 @@
 #include <unistd.h>
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -18,6 +19,7 @@
 
 #include "../scratch_dir.hpp"
 #include "cli_support.hpp"
+#include "scheduling/scheduler.hpp"
 #include "tools/cli/app.hpp"
 #include "tools/scenario/tsplib.hpp"
 
@@ -75,6 +77,42 @@ TEST_CASE("every scheduler runs on the default scenario") {
         CHECK(leg["path_complete"] == true);
     }
   }
+}
+
+TEST_CASE("courier schedulers lists the scheduler table, with each row's closed-loop twin") {
+  const Result r = run_courier({"schedulers", "--json"});
+  REQUIRE(r.status == 0);
+  const auto rows = nlohmann::json::parse(r.out);
+  const auto table = courier::scheduling::schedulers();
+  REQUIRE(rows.size() == table.size());
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const auto& t = table[i];
+    const auto& row = rows[i];
+    CAPTURE(t.name);
+    CHECK(row["name"] == std::string(t.name));
+    CHECK(row["help"] == std::string(t.help));
+    CHECK(row["closed_loop"] == t.closed_loop());
+    CHECK(row["improves_tour"] == t.needs_tour_profile);
+    CHECK(row["baseline"] == t.baseline);
+    if (t.closed_loop())
+      CHECK(row["closed_loop_of"] ==
+            std::string(courier::scheduling::traits(*t.closed_loop_of).name));
+    else
+      CHECK(row["closed_loop_of"].is_null());
+  }
+  // Known rows, independently of the table: pr1-dp monitors pr1 by DP.
+  const auto dp = std::find_if(rows.begin(), rows.end(),
+                               [](const auto& row) { return row["name"] == "pr1-dp"; });
+  REQUIRE(dp != rows.end());
+  CHECK((*dp)["closed_loop_of"] == "pr1");
+  CHECK((*dp)["monitor"] == "dp");
+  CHECK((*dp)["kind"] == "monitored closed loop");
+  // The text form: a line per row, its name first.
+  const Result text = run_courier({"schedulers"});
+  REQUIRE(text.status == 0);
+  CHECK(std::count(text.out.begin(), text.out.end(), '\n') ==
+        static_cast<std::ptrdiff_t>(table.size()));
+  CHECK(text.out.rfind("none ", 0) == 0);
 }
 
 TEST_CASE("the same scenario and seed give the same output byte for byte") {

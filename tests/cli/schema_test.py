@@ -49,16 +49,20 @@ def errors(cls, schema, instance, ref=None):
     return [e.message for e in cls(schema).iter_errors(instance)]
 
 
-CLOSED_LOOPS = {"pr1-cl", "pr1-dp", "pr1-voc", "pr2-cl", "pr3-cl"}
+def closed_loops(courier):
+    """The closed-loop schedulers, from the scheduler table itself."""
+    rows = json.loads(subprocess.run([courier, "schedulers", "--json"], capture_output=True,
+                                     text=True, check=True).stdout)
+    return {row["name"] for row in rows if row["closed_loop"]}
 
 
-def decision_problems(records):
+def decision_problems(records, closed_loop_names):
     """Where a trace's predicted_completion is missing or extra (docs/model.md,
     "Closed loop": a decision at every slice end and every arrival but the
     last; before a tour improvement ends only Pr-III's prefix decides, which
     this leaves unchecked)."""
     header, events = records[0], records[1:]
-    closed = header["scheduler"] in CLOSED_LOOPS
+    closed = header["scheduler"] in closed_loop_names
     improving = any(e.get("slice") == "tour" for e in events)
     arrivals = sum(1 for e in events if e["kind"] == "arrival")
     seen, problems = 0, []
@@ -90,9 +94,12 @@ def main():
                   for f in ("corridor.yaml", "tour-improvement.yaml", "expensive-planning.yaml")]
     failures = []
     kinds = set()
+    closed_names = closed_loops(courier)
+    if "pr1-cl" not in closed_names or "pr1" in closed_names:
+        failures.append("courier schedulers --json: closed loops %s" % sorted(closed_names))
 
     def check_trace(lines, name):
-        for message in decision_problems([json.loads(l) for l in lines]):
+        for message in decision_problems([json.loads(l) for l in lines], closed_names):
             failures.append("%s: %s" % (name, message))
         header = json.loads(lines[0])
         for message in errors(trace_cls, trace_schema, header, "header"):
@@ -153,7 +160,7 @@ def main():
         failures.append("the pinned pr1-cl trace has no decision")
     else:
         del decided[len(decided) // 2]["predicted_completion"]
-        if not decision_problems(closed):
+        if not decision_problems(closed, closed_names):
             failures.append("the decision check accepted a decision without its prediction")
     run = json.loads(subprocess.run([courier, "run", scenarios[0], "--json"], capture_output=True,
                                     text=True, check=True).stdout)

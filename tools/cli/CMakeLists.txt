@@ -11,7 +11,8 @@ add_library(courier_cli
   calibrate_command.cpp
   compare_command.cpp
   view_command.cpp
-  world_command.cpp)
+  world_command.cpp
+  schedulers_command.cpp)
 add_library(courier::cli ALIAS courier_cli)
 target_include_directories(courier_cli PUBLIC ${PROJECT_SOURCE_DIR})
 # libedit (BSD licence): the stepper's line editing and history on a terminal.

@@ -225,6 +225,7 @@ int courier_main(const std::vector<std::string>& args, std::ostream& out, std::o
   add_step_command(app, io);
   add_view_command(app, io);
   add_world_command(app, io);
+  add_schedulers_command(app, io);
 
   refuse_negative_unsigned(app);
 

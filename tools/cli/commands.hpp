@@ -77,5 +77,6 @@ void add_compare_command(CLI::App& app, Streams io);
 void add_step_command(CLI::App& app, Streams io);
 void add_view_command(CLI::App& app, Streams io);
 void add_world_command(CLI::App& app, Streams io);
+void add_schedulers_command(CLI::App& app, Streams io);
 
 }  // namespace courier

@@ -29,7 +29,8 @@ SchedulerSpec parse_scheduler_spec(const std::string& text) {
     spec.scheduler = text.substr(0, text.size() - 6);
     spec.paper_profile = true;
   }
-  if (scheduling::find_scheduler(spec.scheduler) != nullptr) return spec;
+  spec.row = scheduling::find_scheduler(spec.scheduler);
+  if (spec.row != nullptr) return spec;
   throw std::invalid_argument("unknown scheduler `" + text + "`: expected one of " +
                               scheduling::scheduler_list() + ", optionally with :paper");
 }

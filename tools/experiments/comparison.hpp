@@ -29,11 +29,10 @@ namespace courier {
 struct SchedulerSpec {
   std::string scheduler;  // a name in the scheduler table
   bool paper_profile = false;
+  const scheduling::SchedulerTraits* row = nullptr;  // its row, found once by parse_scheduler_spec
   std::string label() const { return paper_profile ? scheduler + ":paper" : scheduler; }
-  // Its row of the table. Precondition: `scheduler` is in it (parse_scheduler_spec checks).
-  const scheduling::SchedulerTraits& traits() const {
-    return *scheduling::find_scheduler(scheduler);
-  }
+  // Its row of the table. Precondition: made by parse_scheduler_spec.
+  const scheduling::SchedulerTraits& traits() const { return *row; }
 };
 
 // Throws std::invalid_argument for an unknown name.

@@ -172,7 +172,8 @@ OpenedScenario open_template(Scenario s, const ScenarioOverrides& overrides,
   if (!simulation.empty()) require_world(s, simulation);
   OpenedScenario opened;
   if (!s.abstract()) opened.world = build_world(s);
-  resolve_profile(s, opened.world ? &*opened.world : nullptr);
+  if (overrides.calibrate_by_default || s.auto_profile)
+    resolve_profile(s, opened.world ? &*opened.world : nullptr);
   opened.scenario = std::move(s);
   return opened;
 }

@@ -1,7 +1,7 @@
 // A scenario opened for one run: the one path `run`, `plan`, `step`,
 // `compare` (its templates) and Python take from a file to what they plan
-// and simulate. (The soak resolves its random scenarios without `profile:
-// auto`: tools/soak/soak.cpp.)
+// and simulate; the soak (tools/soak/soak.cpp) opens its random scenarios
+// by it too.
 //
 // Its overrides are applied first, so that everything checked after (the
 // world, the profile) is the scenario as it will run; its world is built
@@ -29,6 +29,11 @@ struct ScenarioOverrides {
   // to VALUE read as YAML (`0.3`, `[1, 2]`), so the normal parser validates
   // the result. Applies to a scenario opened from a file.
   std::vector<std::string> set;
+  // False: a grid world that does not ask for `profile: auto` plans with the
+  // built-in profile, rescaled, even where its world lies outside that
+  // profile's domain (where it would otherwise be calibrated): the soak's
+  // thousands of random worlds. An explicit `profile: auto` is resolved.
+  bool calibrate_by_default = true;
 };
 
 // From a command's --seed, --scheduler (empty: none) and --set.

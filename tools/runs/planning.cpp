@@ -172,10 +172,10 @@ std::vector<double> tour_spanning_trees(Cell start, const std::vector<Cell>& del
   return trees;
 }
 
-std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, std::size_t legs,
-                                                             const World* world) {
-  const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);
-  if (s.tour_profile || t == nullptr || !t->needs_tour_profile) return s.tour_profile;
+std::optional<scheduling::TourProfile> scenario_tour_profile(
+    const scheduling::SchedulerTraits& scheduler, const Scenario& s, std::size_t legs,
+    const World* world) {
+  if (s.tour_profile || !scheduler.needs_tour_profile) return s.tour_profile;
   if (world == nullptr)
     throw InputError(s.file, 0, 0,
                      "scheduler " + s.scheduler +
@@ -256,7 +256,7 @@ scheduling::Schedule plan_scenario(const ResolvedScenario& r) {
   }
   scheduling::Schedule schedule;
   try {
-    schedule = scheduling::make_schedule(s.scheduler, r.model().profile, r.legs(), r.tour(),
+    schedule = scheduling::make_schedule(r.traits(), r.model().profile, r.legs(), r.tour(),
                                          &r.model(scheduling::ProfileVariant::given_order).profile,
                                          leg_profiles);
   } catch (const scheduling::SchedulingError& e) {
@@ -312,7 +312,7 @@ std::shared_ptr<const scheduling::ClosedLoopModel> closed_loop_model(
 Rescheduler rescheduler_for(const ResolvedScenario& r) {
   const scheduling::SchedulerTraits* t = &r.traits();
   // A closed loop registered from outside (user_rescheduler.hpp).
-  if (const ReschedulerFactory user = registered_rescheduler(t->name)) return user(r);
+  if (const ReschedulerFactory user = registered_rescheduler(t->id)) return user(r);
   if (!t->closed_loop()) return nullptr;
   // The given order's measured legs for every decision: what a search still
   // incomplete can expect is better sampled there (2-opt's short legs are

@@ -27,12 +27,15 @@ namespace courier {
 // prefix it keeps in the given order with the given-order profile.
 scheduling::PathProfile scenario_profile(const Scenario& s, scheduling::ProfileVariant variant);
 
-// The tour profile pr2 and pr3 plan with: the scenario's, or for grid
-// scenarios (`world` is their built world; null for abstract ones) the
-// calibrated model for `legs` + 1 locations, conditioned on where they are
-// (the spanning trees of the tour's suffixes, tour_spanning_trees).
-std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, std::size_t legs,
-                                                             const World* world);
+// The tour profile `scheduler` (the scenario's row) plans with: none for a
+// row that keeps the given tour (the scenario's tour_profile, if any), else
+// the scenario's, or for grid scenarios (`world` is their built world; null
+// for abstract ones) the calibrated model for `legs` + 1 locations,
+// conditioned on where they are (the spanning trees of the tour's suffixes,
+// tour_spanning_trees).
+std::optional<scheduling::TourProfile> scenario_tour_profile(
+    const scheduling::SchedulerTraits& scheduler, const Scenario& s, std::size_t legs,
+    const World* world);
 // [n]: the length of the minimum spanning tree (Manhattan) of the last n of
 // the tour's locations, the start first (n = 0 .. deliveries + 1).
 std::vector<double> tour_spanning_trees(Cell start, const std::vector<Cell>& deliveries);

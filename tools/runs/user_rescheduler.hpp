@@ -9,6 +9,7 @@
 #include <functional>
 #include <string_view>
 
+#include "scheduling/scheduler_id.hpp"
 #include "sim/execution.hpp"
 #include "tools/runs/resolved_scenario.hpp"
 
@@ -22,7 +23,7 @@ using ReschedulerFactory = std::function<Rescheduler(const ResolvedScenario&)>;
 // A name registered again gets the new factory. Thread-safe.
 void register_rescheduler(std::string_view scheduler, ReschedulerFactory factory);
 
-// The factory registered for `scheduler`, or null.
-ReschedulerFactory registered_rescheduler(std::string_view scheduler);
+// The factory registered for the row `scheduler` (its id), or null.
+ReschedulerFactory registered_rescheduler(scheduling::SchedulerId scheduler);
 
 }  // namespace courier

@@ -3,10 +3,10 @@
 //
 // Each scenario is drawn from its own seed (splitmix of --seed and its
 // index), written as scenario YAML and read back with parse_scenario, then
-// run as `courier run --scheduler S` does (prepare_run, Execution::run) under
-// every scheduler of scheduling/scheduler.hpp's table (none, plan-first,
-// greedy, pr1, pr2, pr3 and the closed-loop pr1-cl, pr2-cl, pr3-cl). Checked
-// per run, one function each:
+// run as `courier run --scheduler S` does (open_scenario, prepare_run,
+// Execution::run) under every scheduler of scheduling/scheduler.hpp's table
+// (none, plan-first, greedy, pr1, pr2, pr3 and the closed loops and
+// monitors). Checked per run, one function each:
 //   execution   the execution's own checks (sim/execution.hpp) found nothing
 //   feasible    scheduling::check_feasible accepts the schedule
 //   tour        the final tour is a permutation of the deliveries, the legs
@@ -65,6 +65,7 @@
 #include "sim/input_error.hpp"
 #include "sim/navigator.hpp"
 #include "sim/rng.hpp"
+#include "tools/experiments/opened_scenario.hpp"
 #include "tools/runs/planning.hpp"
 #include "tools/runs/prepared_run.hpp"
 #include "tools/scenario/default_profile.hpp"
@@ -235,11 +236,14 @@ std::unique_ptr<PreparedRun> prepare(Case& c, const scheduling::SchedulerTraits&
   const Findings fail(r.violations);
   try {
     Scenario s = *c.scenario;
-    s.scheduler = std::string(scheduler.name);
     if (c.prefill && !s.profile) s.profile = c.default_profile(scheduler);
-    // Resolved as run resolves a scenario, but without `profile: auto`: the
-    // soak's random worlds plan with the built-in profile, rescaled.
-    return prepare_run(ResolvedScenario(std::move(s)));
+    // Opened as `courier run --scheduler S` opens a scenario, but its random
+    // worlds are not calibrated: they plan with the built-in profile,
+    // rescaled (and none asks for `profile: auto`).
+    ScenarioOverrides overrides;
+    overrides.scheduler = std::string(scheduler.name);
+    overrides.calibrate_by_default = false;
+    return prepare_run(open_scenario(std::move(s), overrides, "use 'courier plan'"));
   } catch (const InputError& e) {
     if (const auto reason = expected_rejection(e, scheduler)) {
       r.rejected = true;

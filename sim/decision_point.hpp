@@ -20,8 +20,9 @@ struct DecisionPoint {
   int leg = 0;  // the leg it is on (1-based; 0 before it first departs)
   // Travel the robot has before it stands at the first open leg's start: the
   // rest of the leg it is on, then each planned leg it has not begun. Per
-  // leg: cells still to go along its planned path, and the Manhattan
-  // distance from where that path ends to the leg's goal (0 when complete).
+  // leg: cells still to go along its planned path, and the distance (the
+  // execution's metric: Manhattan, or the landmark bound on maps) from where
+  // that path ends to the leg's goal (0 when complete).
   struct Travel {
     int planned_cells = 0;
     int unplanned_distance = 0;
@@ -29,7 +30,7 @@ struct DecisionPoint {
   std::vector<Travel> ahead;
   std::size_t first_open = 0;  // 0-based: the first leg whose planning is not over
   double work_done = 0;        // seconds it has been planned (its slice is under way), else 0
-  std::vector<double> open_distances;  // Manhattan d of the open legs, in tour order
+  std::vector<double> open_distances;  // d of the open legs (the metric's), in tour order
   // The open legs keep the given order (a Pr-III prefix, or a Pr-III that
   // plans the whole tour as given); else they are the improved tour's.
   bool given_order = false;

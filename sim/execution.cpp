@@ -87,7 +87,7 @@ void Execution::set_legs(std::size_t first, const std::vector<LegAllotment>& all
     LegRecord& leg = legs_[i];
     leg.from = from;
     leg.to = order_[i];
-    leg.distance = manhattan(from, order_[i]);
+    leg.distance = config_.metric(from, order_[i]);
     leg.scheduled_allotment = a.deliberation;
     leg.predicted_begin = t0 + a.predicted_begin;
     leg.predicted_end = t0 + a.predicted_end;
@@ -160,7 +160,7 @@ void Execution::finish_tour_improvement(std::vector<Cell> improved) {
   std::vector<double> distances;
   Cell from = first == 0 ? world_->start : order_[first - 1];
   for (std::size_t i = first; i < order_.size(); ++i) {
-    distances.push_back(manhattan(from, order_[i]));
+    distances.push_back(config_.metric(from, order_[i]));
     from = order_[i];
   }
   std::vector<LegAllotment> rest(plan_.legs.begin() + static_cast<std::ptrdiff_t>(first),
@@ -290,13 +290,13 @@ DecisionPoint Execution::decision_point() const {
         sim_.now() - legs_[slice->leg].deliberation_start - legs_[slice->leg].monitoring;
   // The leg the robot is on, from where it stands; then the planned legs after it.
   if (leg_ >= 1 && legs_[leg_ - 1].started && !legs_[leg_ - 1].finished)
-    point.ahead.push_back(robot_.travel_left());
+    point.ahead.push_back(robot_.travel_left(config_.metric));
   for (int i = leg_; i < first_open && i < k; ++i) {
     const std::vector<Cell>& path = planned_[i];
     DecisionPoint::Travel travel;
     if (!path.empty() && path.front() == legs_[i].from) {
       travel.planned_cells = static_cast<int>(path.size() - 1);
-      travel.unplanned_distance = manhattan(path.back(), legs_[i].to);
+      travel.unplanned_distance = config_.metric(path.back(), legs_[i].to);
     } else {
       travel.unplanned_distance = legs_[i].distance;
     }

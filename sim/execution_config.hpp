@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "sim/landmarks.hpp"
+#include "sim/leg_metric.hpp"
 #include "sim/motion_model.hpp"
 #include "sim/navigator.hpp"
 #include "sim/path_planner.hpp"
@@ -25,6 +26,10 @@ struct ExecutionConfig {
   // The world's landmark table, attached to the environment every search
   // gets (the planners that read one, sim/alt_planner.hpp); null: none.
   std::shared_ptr<const Landmarks> landmarks;
+  // The distance legs are judged by (sim/leg_metric.hpp): each leg's
+  // `distance`, the re-planner's and the rescheduler's legs and the
+  // unplanned rest of a leg. Default: Manhattan.
+  LegMetric metric;
 };
 
 }  // namespace courier

@@ -18,7 +18,7 @@ namespace courier {
 
 struct LegRecord {
   Cell from, to;
-  int distance = 0;                // Manhattan d
+  int distance = 0;                // d: Manhattan, or the landmark bound on maps
   double scheduled_allotment = 0;  // what the plan gave
   double allotted = 0;             // what the processor could give (work-conserving)
   double deliberation_start = 0, deliberation_end = 0;

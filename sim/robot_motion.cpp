@@ -28,13 +28,13 @@ std::optional<RobotMotion::Step> RobotMotion::next_step() {
               false};
 }
 
-DecisionPoint::Travel RobotMotion::travel_left() const {
+DecisionPoint::Travel RobotMotion::travel_left(const LegMetric& metric) const {
   DecisionPoint::Travel rest;
   if (path_index_ + 1 < path_.size()) {
     rest.planned_cells = static_cast<int>(path_.size() - 1 - path_index_);
-    rest.unplanned_distance = manhattan(path_.back(), goal_);
+    rest.unplanned_distance = metric(path_.back(), goal_);
   } else {
-    rest.unplanned_distance = manhattan(position_, goal_);
+    rest.unplanned_distance = metric(position_, goal_);
   }
   return rest;
 }

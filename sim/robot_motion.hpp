@@ -11,6 +11,7 @@
 
 #include "sim/decision_point.hpp"
 #include "sim/grid.hpp"
+#include "sim/leg_metric.hpp"
 #include "sim/motion_model.hpp"
 #include "sim/navigator.hpp"
 
@@ -41,8 +42,9 @@ class RobotMotion {
   // the navigator is stuck. Precondition: a leg is under way, not yet at its goal.
   std::optional<Step> next_step();
 
-  // The rest of the leg under way, from where the robot stands.
-  DecisionPoint::Travel travel_left() const;
+  // The rest of the leg under way, from where the robot stands; its
+  // unplanned part measured by `metric` (the execution's).
+  DecisionPoint::Travel travel_left(const LegMetric& metric) const;
 
  private:
   const Grid* grid_;

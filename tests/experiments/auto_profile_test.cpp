@@ -22,6 +22,7 @@
 #include "tools/io/text_file.hpp"
 #include "tools/runs/planning.hpp"
 #include "tools/scenario/scenario.hpp"
+#include "tools/scenario/scenario_metric.hpp"
 
 namespace {
 
@@ -76,6 +77,38 @@ TEST_CASE("the cache key changes with every input the calibration depends on, an
   };
   CHECK(map_key("a.map") == map_key("b.map"));
   CHECK(map_key("a.map") != map_key("c.map"));
+}
+
+TEST_CASE("the cache key covers the landmark metric: whether it is on, and its table's count") {
+  const ScratchDir dir("courier_auto_profile_test");
+  dir.write("m.map", "type octile\nheight 4\nwidth 6\nmap\n......\n.@@@@.\n......\n......\n");
+  auto map_key = [&](const std::string& extra) {
+    const fs::path file = dir.write("s.yaml", "world: {map: m.map}\ndeliveries: 2\n" + extra);
+    const Scenario s = load_scenario(file.string());
+    const CalibrationSetup setup = scenario_calibration_setup(s, kAutoLegs, kAutoTourTrials);
+    // The setup measures legs by the bound exactly when the scenario's legs are.
+    CHECK(setup.path.landmark_metric == uses_landmark_metric(s));
+    return auto_profile_key(setup);
+  };
+  // A map: on by default, off with landmarks: 0; each count its own key.
+  const std::string on = map_key(""), off = map_key("planning: {landmarks: 0}\n");
+  const std::string four = map_key("planning: {landmarks: 4}\n"),
+                    eight = map_key("planning: {landmarks: 8}\n");
+  CHECK(on.find("metric=landmarks") != std::string::npos);
+  CHECK(off.find("metric=") == std::string::npos);
+  for (const std::string* k : {&off, &four, &eight}) CHECK(*k != on);
+  CHECK(four != eight);
+  CHECK(four != off);
+  CHECK(map_key("planning: {landmarks: 4}\n") == four);
+  // The metric, not the planner, for astar; alt with the same table differs by its planner.
+  CHECK(map_key("planner: alt\nplanning: {landmarks: 4}\n") != four);
+  // A generated world: Manhattan, the key it always had, unless landmarks are given.
+  const std::string plain = key_of(kBase);
+  CHECK(key_of(kBase + "planning: {landmarks: 0}\n") == plain);
+  CHECK(plain.find("metric=") == std::string::npos);
+  const std::string given = key_of(kBase + "planning: {landmarks: 6}\n");
+  CHECK(given != plain);
+  CHECK(given.find("metric=landmarks:6") != std::string::npos);
 }
 
 TEST_CASE(

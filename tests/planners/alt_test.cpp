@@ -200,9 +200,8 @@ TEST_CASE("planning.landmarks: read, checked, and the run's table") {
     }
     return std::string("no error");
   };
-  const std::string refused = error(maze_scenario("astar", ", landmarks: 8"));
-  CHECK(refused.find("s.yaml:6") != std::string::npos);
-  CHECK(refused.find("planner astar uses no landmarks") != std::string::npos);
+  // astar takes them too: they set the legs' metric (scenario_metric.hpp).
+  CHECK(parse_scenario(maze_scenario("astar", ", landmarks: 8"), "s.yaml").landmarks == 8);
   CHECK(error(maze_scenario("alt", ", landmarks: 65")).find("s.yaml:6") != std::string::npos);
   CHECK(error(maze_scenario("alt", ", landmarks: -1")).find("s.yaml:6") != std::string::npos);
   CHECK(error(maze_scenario("alt", ", landmarks: many")).find("s.yaml:6") != std::string::npos);

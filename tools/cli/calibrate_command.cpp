@@ -197,11 +197,9 @@ void run_calibrate(CalibrateOptions o, Streams io) {
                          "' (expected one of: " + path_planner_list() + ")",
                      InputError::Kind::usage);
   if (o.landmarks) {
-    if (*o.landmarks > 0 && !find_path_planner(o.setup.path.planner)->landmarks)
-      throw InputError("--landmarks", 0, 0,
-                       "planner " + o.setup.path.planner + " uses no landmarks (alt does)",
-                       InputError::Kind::usage);
+    // Any planner: the legs are then measured by the landmark bound (d_L).
     o.setup.path.landmarks = o.landmarks;
+    o.setup.path.landmark_metric = *o.landmarks > 0;
   }
   std::vector<ScenarioInput> inputs;  // the scenario's files, for the fingerprint
   if (!o.scenario.empty()) {
@@ -272,8 +270,10 @@ void add_calibrate_command(CLI::App& app, Streams io) {
           ->capture_default_str();
   planner->excludes(scenario);
   cmd->add_option("--landmarks", o->landmarks,
-                  fmt::format("Landmarks of the table a planner that reads one gets (alt), 0 "
-                              "to {}; default {}, fewer where the table would pass 64 MiB",
+                  fmt::format("Landmarks of the world's table, 0 to {}: above 0 each leg is "
+                              "measured by its landmark bound d_L, and a planner that reads "
+                              "one (alt) gets it; default {}, fewer where the table would "
+                              "pass 64 MiB",
                               kMaxLandmarks, kDefaultLandmarks))
       ->check(range_check(0, kMaxLandmarks))
       ->type_name("K")

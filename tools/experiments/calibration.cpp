@@ -15,6 +15,7 @@
 #include "sim/grid_environment.hpp"
 #include "sim/input_error.hpp"
 #include "sim/landmarks.hpp"
+#include "sim/leg_metric.hpp"
 #include "sim/path_planner.hpp"
 #include "sim/rng.hpp"
 #include "sim/world_generator.hpp"
@@ -119,11 +120,15 @@ std::string measure_path_unit(const PathCalibrationOptions& o, std::size_t world
         "unknown path planner '" + o.planner + "' (expected one of: " + path_planner_list() + ")",
         InputError::Kind::usage);
   GridEnvironment env(w.grid);
-  if (planner->landmarks) env.attach_landmarks(world_landmarks(w.grid, o.landmarks));
+  // One table for the metric and the planner (a map's: built once, shared).
+  const std::shared_ptr<const Landmarks> table =
+      o.landmark_metric || planner->landmarks ? world_landmarks(w.grid, o.landmarks) : nullptr;
+  if (planner->landmarks) env.attach_landmarks(table);
+  const LegMetric metric = o.landmark_metric ? LegMetric(table) : LegMetric();
   Cell from = w.start;
   for (int leg = 0; leg < legs; ++leg) {
     const Cell to = w.deliveries[static_cast<std::size_t>(leg)];
-    const double d = manhattan(from, to);
+    const double d = metric(from, to);
     s.distance += d;
     s.legs += 1;
     s.leg_distance.push_back(d);

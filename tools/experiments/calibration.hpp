@@ -76,10 +76,14 @@ struct PathCalibrationOptions {
   // The anytime path planner measured, by its registered name
   // (sim/path_planner.hpp): a user's planner gets its own profile.
   std::string planner = "astar";
-  // Its landmarks, when it reads a table (sim/landmarks.hpp, world_landmarks):
-  // absent, its default.
+  // The world's landmark table (sim/landmarks.hpp, world_landmarks), read by
+  // a planner that uses one and by the landmark metric: absent, the default.
   std::optional<int> landmarks;
-  // Budgets in expansions per cell of Manhattan distance, increasing; the
+  // Each leg's d is its landmark bound d_L (sim/leg_metric.hpp), so that the
+  // profile, the classes and the spread are per d_L cell, as the schedulers
+  // judge a map's legs (tools/scenario/scenario_metric.hpp); else Manhattan.
+  bool landmark_metric = false;
+  // Budgets in expansions per cell of d, increasing; the
   // last should complete nearly every leg (reported: `complete_fraction`).
   std::vector<double> expansions_per_cell{0, 0.25, 0.5, 0.75, 1,  1.5, 2,  2.5, 3,  4, 5,
                                           6, 8,    10,  12,   16, 20,  24, 32,  48, 64};

@@ -112,7 +112,7 @@ void add_metrics(const PreparedRun& run, TrialRecord& r) {
   for (const LegRecord& leg : run.execution->legs()) {
     r.expansions += static_cast<double>(leg.expansions);
     r.fallback_cells += leg.fallback_cells;
-    r.tour_driven += leg.distance;
+    r.tour_driven += manhattan(leg.from, leg.to);  // (leg.distance is the metric's)
   }
   Cell at = run.world.start;
   for (const Cell& next : run.world.deliveries) {

@@ -7,8 +7,10 @@
 #include <sstream>
 
 #include "sim/input_error.hpp"
+#include "sim/landmarks.hpp"
 #include "tools/io/text_file.hpp"
 #include "tools/scenario/map_files.hpp"
+#include "tools/scenario/scenario_metric.hpp"
 
 namespace courier {
 namespace {
@@ -38,6 +40,7 @@ CalibrationSetup scenario_calibration_setup(const Scenario& s, int legs, int tou
   CalibrationSetup setup;
   setup.path.planner = s.planner;
   setup.path.landmarks = s.landmarks;
+  setup.path.landmark_metric = uses_landmark_metric(s);
   const WorldSpec& w = *s.world;
   if (!w.map_file.empty()) {
     const std::string bytes = read_scenario_map(s);
@@ -101,7 +104,11 @@ std::string calibration_fingerprint(const CalibrationSetup& setup) {
          // and so are its landmarks when given.
          (p.planner == "astar" ? std::string() : " planner=" + p.planner) +
          (p.planner == "astar" || !p.landmarks ? std::string()
-                                               : fmt::format(" landmarks={}", *p.landmarks));
+                                               : fmt::format(" landmarks={}", *p.landmarks)) +
+         // Legs by the landmark bound, and its table (a map's hash is above).
+         (p.landmark_metric ? fmt::format(" metric=landmarks:{}", p.landmarks ? std::to_string(*p.landmarks)
+                                                         : fmt::format("default{}", kDefaultLandmarks))
+                            : std::string());
 }
 
 namespace {

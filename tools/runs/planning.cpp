@@ -147,11 +147,12 @@ std::vector<double> schedule_distances(const scheduling::Schedule& schedule) {
   return d;
 }
 
-std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour) {
+std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour,
+                                  const LegMetric& metric) {
   std::vector<double> legs;
   Cell from = start;
   for (Cell to : tour) {
-    legs.push_back(manhattan(from, to));
+    legs.push_back(metric(from, to));
     from = to;
   }
   return legs;

@@ -13,6 +13,7 @@
 #include "scheduling/schedule.hpp"
 #include "scheduling/scheduler.hpp"
 #include "sim/execution.hpp"
+#include "sim/leg_metric.hpp"
 #include "tools/io/json.hpp"
 #include "tools/runs/resolved_scenario.hpp"
 #include "tools/scenario/profile_classes.hpp"
@@ -72,8 +73,10 @@ Prediction scenario_prediction(const ResolvedScenario& r, scheduling::Schedule s
 // The distances of a schedule's legs, in order.
 std::vector<double> schedule_distances(const scheduling::Schedule& schedule);
 
-// Leg distances d_i (Manhattan) of a tour from `start` through `tour`.
-std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour);
+// Leg distances d_i of a tour from `start` through `tour`, by `metric`
+// (Manhattan, or the landmark bound on maps: scenario_metric.hpp).
+std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour,
+                                  const LegMetric& metric = {});
 
 // The schedule for the resolved scenario's legs (an abstract scenario's, or
 // its world's initial tour's). Throws InputError for lambda outside its

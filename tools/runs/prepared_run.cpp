@@ -50,8 +50,12 @@ std::unique_ptr<PreparedRun> prepare_run(ResolvedScenario resolved) {
         s.file, 0, 0,
         "unknown path planner '" + s.planner + "' (expected one of: " + path_planner_list() + ")");
   config.planner = planner->make;
+  config.metric = run->resolved.metric();
   if (planner->landmarks) {
-    config.landmarks = world_landmarks(run->world.grid, s.landmarks);
+    // The metric's table when it has one (the same world_landmarks).
+    config.landmarks = config.metric.uses_landmarks()
+                           ? config.metric.landmarks()
+                           : world_landmarks(run->world.grid, s.landmarks);
     if (config.landmarks)
       log_debug("{}: {} landmarks, {} bytes of distances", s.file, config.landmarks->count(),
                 config.landmarks->memory_bytes());

@@ -8,6 +8,7 @@
 #include "sim/input_error.hpp"
 #include "tools/io/file_cache.hpp"
 #include "tools/runs/planning.hpp"
+#include "tools/scenario/scenario_metric.hpp"
 
 namespace courier {
 namespace {
@@ -34,7 +35,8 @@ ResolvedScenario::ResolvedScenario(Scenario s, std::optional<World> world)
         "unknown scheduler '" + sc.scheduler + "' (known: " + scheduling::scheduler_list() + ")");
   if (!sc.abstract()) {
     world_ = world ? std::move(world) : build_world(sc);
-    legs_ = leg_distances(world_->start, world_->deliveries);
+    metric_ = scenario_leg_metric(sc, world_->grid);
+    legs_ = leg_distances(world_->start, world_->deliveries, metric_);
   } else {
     legs_ = sc.legs;
   }
@@ -128,6 +130,10 @@ std::string describe(const ResolvedScenario& r) {
   out += fmt::format("seed {}, planner {}, expansion cost {}, speed {}\n", s.seed, s.planner,
                      s.expansion_cost, s.speed);
   out += r.world() != nullptr ? world_text(*r.world()) : "world: none (abstract)\n";
+  const LegMetric& metric = r.metric();
+  out += metric.uses_landmarks()
+             ? fmt::format("metric: landmarks ({})\n", metric.landmarks()->count())
+             : std::string("metric: manhattan\n");
   out += fmt::format("legs: {}\n", numbers(r.legs()));
   for (const auto variant :
        {scheduling::ProfileVariant::given_order, scheduling::ProfileVariant::improved_order}) {

@@ -17,6 +17,7 @@
 #include "scheduling/path_profile.hpp"
 #include "scheduling/scheduler.hpp"
 #include "scheduling/tour_profile.hpp"
+#include "sim/leg_metric.hpp"
 #include "sim/world.hpp"
 #include "tools/scenario/leg_spread.hpp"
 #include "tools/scenario/profile_classes.hpp"
@@ -45,6 +46,9 @@ class ResolvedScenario {
   const Scenario& scenario() const { return scenario_; }
   const scheduling::SchedulerTraits& traits() const { return *traits_; }
   const World* world() const { return world_ ? &*world_ : nullptr; }
+  // The distance its legs are judged by (tools/scenario/scenario_metric.hpp):
+  // the landmark bound on maps, else Manhattan; Manhattan when abstract.
+  const LegMetric& metric() const { return metric_; }
   // The legs it plans: an abstract scenario's, or its world's initial tour's.
   const std::vector<double>& legs() const { return legs_; }
   // Resolved for the given order and the scheduler's own (traits().profile);
@@ -60,6 +64,7 @@ class ResolvedScenario {
   Scenario scenario_;
   const scheduling::SchedulerTraits* traits_;
   std::optional<World> world_;
+  LegMetric metric_;
   std::vector<double> legs_;
   std::array<std::optional<LegOrderModel>, 2> models_;  // by ProfileVariant
   std::optional<scheduling::TourProfile> tour_;

@@ -16,7 +16,8 @@ add_library(courier_scenario
   scen_file.cpp
   number_table.cpp
   tsplib.cpp
-  world_source.cpp)
+  world_source.cpp
+  scenario_metric.cpp)
 add_library(courier::scenario ALIAS courier_scenario)
 target_include_directories(courier_scenario PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(courier_scenario PUBLIC courier::io courier::world courier::planners

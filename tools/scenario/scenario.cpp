@@ -123,8 +123,6 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     if (planning.has("landmarks")) {
       const YamlReader v = planning["landmarks"];
       s.landmarks = static_cast<int>(v.as_int(0, kMaxLandmarks));
-      if (*s.landmarks > 0 && !find_path_planner(s.planner)->landmarks)
-        v.fail("planner " + s.planner + " uses no landmarks (planner: alt does)");
     }
     if (planning.has("monitoring_cost")) {
       const YamlReader v = planning["monitoring_cost"];

@@ -56,9 +56,10 @@ struct Scenario {
   // The anytime path planner of every leg (sim/path_planner.hpp): "astar",
   // or one registered with register_path_planner.
   std::string planner = "astar";
-  // `planning.landmarks`: the landmarks of the world's table, for planners
-  // that read one (alt; sim/landmarks.hpp). Absent: their default (16,
-  // fewer where the table would pass 64 MiB); 0 for the others.
+  // `planning.landmarks`: the landmarks of the world's table (sim/landmarks.hpp),
+  // read by the legs' metric (scenario_metric.hpp: on by default on maps)
+  // and by planners that use one (alt). Absent: the default (16, fewer
+  // where the table would pass 64 MiB); 0: none, Manhattan legs.
   std::optional<int> landmarks;
 
   // Planning costs in simulated seconds per unit of work.

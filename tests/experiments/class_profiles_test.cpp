@@ -17,12 +17,12 @@
 
 #include "../scratch_dir.hpp"
 #include "scheduling/feasibility.hpp"
-#include "sim/rng.hpp"
-#include "tools/experiments/profile_calibration.hpp"
-#include "tools/runs/prepared_run.hpp"
 #include "sim/input_error.hpp"
+#include "sim/rng.hpp"
 #include "tools/experiments/calibration.hpp"
+#include "tools/experiments/profile_calibration.hpp"
 #include "tools/runs/planning.hpp"
+#include "tools/runs/prepared_run.hpp"
 #include "tools/scenario/default_profile.hpp"
 #include "tools/scenario/profile_yaml.hpp"
 #include "tools/scenario/scenario.hpp"
@@ -96,9 +96,9 @@ double per_leg_error(const scheduling::PathProfile& p, const PathCalibration& he
     const double d = held_out.leg_distance[i];
     if (d <= 0 || (c != std::string::npos && classes.class_of(d) != c)) continue;
     for (std::size_t j = 0; j < held_out.expansions_per_cell.size(); ++j)
-      error += std::pow(d * p.per_cell_travel(held_out.expansions_per_cell[j] * cost) -
-                            held_out.leg_travel[i][j],
-                        2);
+      error += std::pow(
+          d * p.per_cell_travel(held_out.expansions_per_cell[j] * cost) - held_out.leg_travel[i][j],
+          2);
   }
   return error;
 }
@@ -177,13 +177,15 @@ std::string maze_map(int rooms, int width, std::uint64_t seed) {
     const int to = next[static_cast<std::size_t>(rng.below(next.size()))];
     const int tx = to % rooms, ty = to / rooms;
     // The wall between the two rooms, opened across the corridor's width.
-    if (tx != x) open(corner(std::max(x, tx)) - 1, corner(y), 1, width);
-    else open(corner(x), corner(std::max(y, ty)) - 1, width, 1);
+    if (tx != x)
+      open(corner(std::max(x, tx)) - 1, corner(y), 1, width);
+    else
+      open(corner(x), corner(std::max(y, ty)) - 1, width, 1);
     seen[static_cast<std::size_t>(to)] = true;
     stack.push_back(to);
   }
-  std::string text = "type octile\nheight " + std::to_string(side) + "\nwidth " +
-                     std::to_string(side) + "\nmap\n";
+  std::string text =
+      "type octile\nheight " + std::to_string(side) + "\nwidth " + std::to_string(side) + "\nmap\n";
   for (const std::string& r : rows) text += r + "\n";
   return text;
 }

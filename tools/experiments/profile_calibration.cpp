@@ -106,8 +106,9 @@ std::string calibration_fingerprint(const CalibrationSetup& setup) {
          (p.planner == "astar" || !p.landmarks ? std::string()
                                                : fmt::format(" landmarks={}", *p.landmarks)) +
          // Legs by the landmark bound, and its table (a map's hash is above).
-         (p.landmark_metric ? fmt::format(" metric=landmarks:{}", p.landmarks ? std::to_string(*p.landmarks)
-                                                         : fmt::format("default{}", kDefaultLandmarks))
+         (p.landmark_metric ? fmt::format(" metric=landmarks:{}",
+                                          p.landmarks ? std::to_string(*p.landmarks)
+                                                      : fmt::format("default{}", kDefaultLandmarks))
                             : std::string());
 }
 

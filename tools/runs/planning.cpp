@@ -15,6 +15,7 @@
 #include "tools/runs/prediction_interval.hpp"
 #include "tools/runs/user_rescheduler.hpp"
 #include "tools/scenario/default_profile.hpp"
+#include "tools/scenario/scenario_metric.hpp"
 
 namespace courier {
 
@@ -158,15 +159,16 @@ std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour,
   return legs;
 }
 
-std::vector<double> tour_spanning_trees(Cell start, const std::vector<Cell>& deliveries) {
+std::vector<double> tour_spanning_trees(Cell start, const std::vector<Cell>& deliveries,
+                                        const LegMetric& metric) {
   std::vector<Cell> tour{start};
   tour.insert(tour.end(), deliveries.begin(), deliveries.end());
   std::vector<double> trees(tour.size() + 1, 0.0);
   for (std::size_t n = 2; n <= tour.size(); ++n) {
     const std::size_t first = tour.size() - n;
     const DistanceMatrix d = DistanceMatrix::from(static_cast<int>(n), [&](int i, int j) {
-      return manhattan(tour[first + static_cast<std::size_t>(i)],
-                       tour[first + static_cast<std::size_t>(j)]);
+      return metric(tour[first + static_cast<std::size_t>(i)],
+                    tour[first + static_cast<std::size_t>(j)]);
     });
     trees[n] = spanning_tree_length(d);
   }
@@ -183,8 +185,9 @@ std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, 
                          " needs a 'tour_profile' {optimal_length, lambda, exchange_time}");
   const int locations = static_cast<int>(legs) + 1;
   const Grid& grid = world->grid;
-  TourKnowledge known{grid.width(), grid.height(),
-                      tour_spanning_trees(world->start, world->deliveries)};
+  TourKnowledge known{
+      grid.width(), grid.height(),
+      tour_spanning_trees(world->start, world->deliveries, scenario_leg_metric(s, grid))};
   // A profile file's tour model: `tour_profile: {file}`, or auto's.
   for (const auto& file : {s.tour_file, s.profile_file}) {
     if (!file || file->kappa.empty()) continue;

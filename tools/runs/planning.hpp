@@ -34,9 +34,12 @@ scheduling::PathProfile scenario_profile(const Scenario& s, scheduling::ProfileV
 // (the spanning trees of the tour's suffixes, tour_spanning_trees).
 std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, std::size_t legs,
                                                              const World* world);
-// [n]: the length of the minimum spanning tree (Manhattan) of the last n of
-// the tour's locations, the start first (n = 0 .. deliveries + 1).
-std::vector<double> tour_spanning_trees(Cell start, const std::vector<Cell>& deliveries);
+// [n]: the length of the minimum spanning tree of the last n of the tour's
+// locations, the start first (n = 0 .. deliveries + 1), by `metric`: the
+// world's (scenario_metric.hpp), so that on a map D* (a ratio times the
+// tree) is in the unit of the legs, d_L, as Sched-2's D_S is.
+std::vector<double> tour_spanning_trees(Cell start, const std::vector<Cell>& deliveries,
+                                        const LegMetric& metric = {});
 
 // The profiles conditioned on leg length that go with scenario_profile (its
 // profile file's classes, or the built-in's), rescaled as it is; nothing for

@@ -86,15 +86,14 @@ TEST_CASE("each class's profile predicts held-out legs of its class better than 
 
 namespace {
 
-// Per-leg error: the sum over held-out legs of class c (every class when c
-// is npos) and budgets of (d y(e cost) - T)^2, T the leg's simulated travel
-// (squared: a profile predicts the expected travel, which minimises it).
+// Per-leg error: the sum over held-out legs of class c and budgets of (d y(e cost) - T)^2, T the
+// leg's simulated travel (squared: a profile predicts the expected travel, which minimises it).
 double per_leg_error(const scheduling::PathProfile& p, const PathCalibration& held_out,
                      const ProfileClasses& classes, std::size_t c, double cost) {
   double error = 0;
   for (std::size_t i = 0; i < held_out.leg_distance.size(); ++i) {
     const double d = held_out.leg_distance[i];
-    if (d <= 0 || (c != std::string::npos && classes.class_of(d) != c)) continue;
+    if (d <= 0 || classes.class_of(d) != c) continue;
     for (std::size_t j = 0; j < held_out.expansions_per_cell.size(); ++j)
       error += std::pow(
           d * p.per_cell_travel(held_out.expansions_per_cell[j] * cost) - held_out.leg_travel[i][j],

@@ -13,6 +13,7 @@
 #include "scheduling/schedule.hpp"
 #include "scheduling/scheduler.hpp"
 #include "sim/execution.hpp"
+#include "sim/leg_metric.hpp"
 #include "tools/io/json.hpp"
 #include "tools/runs/resolved_scenario.hpp"
 #include "tools/scenario/profile_classes.hpp"
@@ -36,9 +37,12 @@ scheduling::PathProfile scenario_profile(const Scenario& s, scheduling::ProfileV
 std::optional<scheduling::TourProfile> scenario_tour_profile(
     const scheduling::SchedulerTraits& scheduler, const Scenario& s, std::size_t legs,
     const World* world);
-// [n]: the length of the minimum spanning tree (Manhattan) of the last n of
-// the tour's locations, the start first (n = 0 .. deliveries + 1).
-std::vector<double> tour_spanning_trees(Cell start, const std::vector<Cell>& deliveries);
+// [n]: the length of the minimum spanning tree of the last n of the tour's
+// locations, the start first (n = 0 .. deliveries + 1), by `metric`: the
+// world's (scenario_metric.hpp), so that on a map D* (a ratio times the
+// tree) is in the unit of the legs, d_L, as Sched-2's D_S is.
+std::vector<double> tour_spanning_trees(Cell start, const std::vector<Cell>& deliveries,
+                                        const LegMetric& metric = {});
 
 // The profiles conditioned on leg length that go with scenario_profile (its
 // profile file's classes, or the built-in's), rescaled as it is; nothing for
@@ -75,8 +79,10 @@ Prediction scenario_prediction(const ResolvedScenario& r, scheduling::Schedule s
 // The distances of a schedule's legs, in order.
 std::vector<double> schedule_distances(const scheduling::Schedule& schedule);
 
-// Leg distances d_i (Manhattan) of a tour from `start` through `tour`.
-std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour);
+// Leg distances d_i of a tour from `start` through `tour`, by `metric`
+// (Manhattan, or the landmark bound on maps: scenario_metric.hpp).
+std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour,
+                                  const LegMetric& metric = {});
 
 // The schedule for the resolved scenario's legs (an abstract scenario's, or
 // its world's initial tour's). Throws InputError for lambda outside its

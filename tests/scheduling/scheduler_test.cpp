@@ -161,9 +161,12 @@ TEST_CASE("make_schedule dispatches by name and refuses unknown names and a miss
                        "scheduler pr2 needs a tour profile (tour_profile)", std::invalid_argument);
   CHECK_THROWS_WITH_AS(make_schedule("pr3", kPaper, kLegs, std::nullopt),
                        "scheduler pr3 needs a tour profile (tour_profile)", std::invalid_argument);
+  // The message lists the table (a row added later is listed too).
+  const std::string known = scheduler_list();
+  CHECK(known.rfind("none, plan-first, greedy, pr1, pr2, pr3, pr1-cl, pr2-cl, pr3-cl, pr1-dp", 0) ==
+        0);
   CHECK_THROWS_WITH_AS(make_schedule("sched9", kPaper, kLegs, tour),
-                       "unknown scheduler 'sched9' (known: none, plan-first, greedy, pr1, pr2, "
-                       "pr3, pr1-cl, pr2-cl, pr3-cl, pr1-dp, pr1-voc)",
+                       ("unknown scheduler 'sched9' (known: " + known + ")").c_str(),
                        std::invalid_argument);
   CHECK_THROWS_AS(make_schedule("pr1", kPaper, std::vector<double>{}, tour), std::invalid_argument);
   CHECK_THROWS_WITH_AS(make_schedule("pr1", kPaper, std::vector<double>{3, -1}, tour),

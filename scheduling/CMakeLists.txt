@@ -18,7 +18,9 @@ add_library(courier_scheduling
   search_outlook.cpp
   incomplete_profile.cpp
   expected_use.cpp
-  closed_loop_model.cpp)
+  closed_loop_model.cpp
+  closed_loop_policy.cpp
+  policy_replay.cpp)
 add_library(courier::scheduling ALIAS courier_scheduling)
 target_include_directories(courier_scheduling PUBLIC ${PROJECT_SOURCE_DIR})
 courier_warnings(courier_scheduling)

@@ -65,11 +65,15 @@ PathProfile ClosedLoopModel::incomplete(double d, double work) const {
   return class_profile(d).after(work / d);
 }
 
-std::optional<SearchOutlook> ClosedLoopModel::outlook(double d) const {
-  if (!in_.spread) return std::nullopt;
-  SearchOutlook o = search_outlook(*in_.spread, in_.profile, in_.expansion_cost, d);
-  if (o.work.empty()) return std::nullopt;
-  return o;
+const SearchOutlook* ClosedLoopModel::outlook(double d) const {
+  if (!in_.spread) return nullptr;
+  const std::lock_guard<std::mutex> lock(outlooks_->mutex);
+  auto [at, added] = outlooks_->by_distance.try_emplace(d);
+  if (added) {
+    SearchOutlook o = search_outlook(*in_.spread, in_.profile, in_.expansion_cost, d);
+    if (!o.work.empty()) at->second = std::make_unique<const SearchOutlook>(std::move(o));
+  }
+  return at->second.get();
 }
 
 double ClosedLoopModel::travel(int planned_cells, int unplanned_distance) const {

@@ -20,7 +20,9 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -68,9 +70,11 @@ class ClosedLoopModel {
   // The profile, from now on, of a leg of d cells still incomplete after
   // `work` seconds.
   PathProfile incomplete(double d, double work) const;
-  // The outlook of a search on a leg of d cells; nothing without measured
+  // The outlook of a search on a leg of d cells; null without measured
   // legs or monitoring points (the leg is then planned as pr1-cl would).
-  std::optional<SearchOutlook> outlook(double d) const;
+  // Computed once per d (every decision on the leg asks), and valid as long
+  // as the model.
+  const SearchOutlook* outlook(double d) const;
   // The robot's travel along `planned_cells` of a planned path and then
   // `unplanned_distance` cells on no plan.
   double travel(int planned_cells, int unplanned_distance) const;
@@ -93,6 +97,12 @@ class ClosedLoopModel {
   std::vector<std::vector<PathProfile>> table_;
   // [spread class]: its legs' complete costs, sorted; empty unless expected_use.
   std::vector<std::vector<double>> sorted_needs_;
+  // The outlooks asked for so far, by d (null: none).
+  struct Outlooks {
+    std::mutex mutex;
+    std::map<double, std::unique_ptr<const SearchOutlook>> by_distance;
+  };
+  std::shared_ptr<Outlooks> outlooks_ = std::make_shared<Outlooks>();
 };
 
 }  // namespace courier::scheduling

@@ -16,7 +16,8 @@ std::optional<PathProfile> incomplete_profile(const LegSpread& spread, const Pat
   if (left.size() < kMinIncomplete) return std::nullopt;
   auto y_at = [&](double e) {
     double sum = 0;
-    for (const LegSpread::Leg* leg : left) sum += spread.travel_at(*leg, e);
+    const LegSpread::Budget at_e = spread.at(e);
+    for (const LegSpread::Leg* leg : left) sum += spread.travel_at(*leg, at_e);
     return pooled.per_cell_travel(e * expansion_cost) * sum / static_cast<double>(left.size());
   };
   std::vector<Breakpoint> points{{0.0, y_at(e0)}};

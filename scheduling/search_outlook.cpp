@@ -52,14 +52,15 @@ SearchOutlook search_outlook(const LegSpread& spread, const PathProfile& pooled,
     const double next = last ? std::numeric_limits<double>::infinity() : budgets[j + 1];
     std::size_t completing = 0;
     double stop = 0, work = 0, travel = 0, most = 0;
+    const LegSpread::Budget at_e = spread.at(e), at_full = spread.at(full);
     for (const LegSpread::Leg& leg : sample) {
       if (!(leg.complete > e)) continue;
-      stop += spread.travel_at(leg, e);
+      stop += spread.travel_at(leg, at_e);
       if (leg.complete <= next) {
         ++completing;
         work += leg.complete;
         most = std::max(most, leg.complete);
-        travel += spread.travel_at(leg, full);
+        travel += spread.travel_at(leg, at_full);
       }
     }
     const auto n = static_cast<double>(left[j]);

@@ -27,6 +27,14 @@ void validate_legs(std::span<const double> legs) {
                             "legs[" + std::to_string(i) + "]: must be a finite distance >= 0");
 }
 
+void TimelineBuilder::restart(double processor, double robot) {
+  schedule_.legs.clear();
+  schedule_.processor.clear();
+  schedule_.tour_improvement = 0;
+  processor_ = processor;
+  robot_ = robot;
+}
+
 void TimelineBuilder::processor_waits_for_robot() { processor_ = std::max(processor_, robot_); }
 
 void TimelineBuilder::add_tour_improvement(double seconds) {
@@ -52,6 +60,13 @@ void TimelineBuilder::add_complete_leg(double distance) {
   leg.deliberation = profile_->complete_deliberation(distance);
   leg.until_complete = true;
   place(std::move(leg), profile_->planned_travel(distance));
+}
+
+void TimelineBuilder::add_measured_leg(double distance, double deliberation, double travel) {
+  LegPlan leg;
+  leg.distance = distance;
+  leg.deliberation = deliberation;
+  place(std::move(leg), travel);
 }
 
 void TimelineBuilder::place(LegPlan leg, double travel) {

@@ -37,6 +37,9 @@ class TimelineBuilder {
   // The schedule continues a run: the processor is free from `processor`,
   // the robot from `robot` (closed-loop rescheduling, scheduling/run_state.hpp).
   void resume_at(double processor, double robot) { processor_ = processor, robot_ = robot; }
+  // A new schedule from `processor` and `robot`, keeping the memory: the
+  // prediction interval replays each of its draws through one builder.
+  void restart(double processor, double robot);
   double processor_time() const { return processor_; }
   double robot_time() const { return robot_; }
   // The processor idles until the robot has arrived (the greedy baseline).
@@ -47,6 +50,11 @@ class TimelineBuilder {
   void add_leg(double distance, double deliberation, bool expected = false);
   // A leg planned until complete (LegPlan::until_complete).
   void add_complete_leg(double distance);
+  // A leg whose planning and travel are known (one draw of the interval):
+  // `deliberation` seconds as the processor's next slice, then `travel`.
+  void add_measured_leg(double distance, double deliberation, double travel);
+  // The legs placed so far.
+  const std::vector<LegPlan>& legs() const { return schedule_.legs; }
   Schedule finish(std::size_t prefix = 0);
 
  private:

@@ -150,12 +150,14 @@ TEST_CASE(
 }
 
 TEST_CASE("change detectors: today's coverage counts and biases on seeds 5001-5040, exactly") {
-  // Not statistics: pins of the deterministic figures (1f8fcc5) so that any
-  // change of predictions or simulations on held-out worlds shows here.
+  // Not statistics: pins of the deterministic figures (1f8fcc5; pr1-cl's
+  // bias re-pinned when its up-front prediction became its own policy's
+  // forecast, tools/runs/closed_loop_forecast.hpp) so that any change of
+  // predictions or simulations on held-out worlds shows here.
   const auto by = held_out(40, "plan-first,greedy,pr1,pr1-cl,pr2,pr3");
   const std::map<std::string, std::pair<int, double>> pinned{
       {"plan-first", {34, -0.041448368631017876}}, {"greedy", {34, -0.041448368631017876}},
-      {"pr1", {37, -0.01448932788510179}},         {"pr1-cl", {34, -0.08441821495226964}},
+      {"pr1", {37, -0.01448932788510179}},         {"pr1-cl", {34, -0.06272610207770263}},
       {"pr2", {35, -0.01674108731599109}},         {"pr3", {35, -0.01673880026583822}}};
   for (const auto& [s, pin] : pinned) {
     CAPTURE(s);

@@ -126,8 +126,9 @@ TEST_CASE("the model's outlook is the measured legs' search outlook") {
   const ClosedLoopModel model(inputs(true));
   for (const double d : {10.0, 30.0}) {
     const SearchOutlook want = search_outlook(*two_class_spread(), pooled(), kCost, d);
-    const std::optional<SearchOutlook> got = model.outlook(d);
-    REQUIRE(got);
+    const SearchOutlook* got = model.outlook(d);
+    REQUIRE(got != nullptr);
+    CHECK(model.outlook(d) == got);  // computed once
     CHECK(got->work == want.work);
     CHECK(got->stop_travel == want.stop_travel);
     CHECK(got->complete_by_next == want.complete_by_next);

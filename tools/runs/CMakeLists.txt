@@ -11,6 +11,7 @@ add_library(courier_runs
   resolved_scenario.cpp
   prepared_run.cpp
   prediction_interval.cpp
+  closed_loop_forecast.cpp
   trace_record.cpp
   leg_table.cpp
   replay_page.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <span>
 #include <stdexcept>
 
 #include "planners/spanning_tree.hpp"
@@ -12,6 +13,7 @@
 #include "sim/deliberation_plan.hpp"
 #include "sim/input_error.hpp"
 #include "tools/io/scheduling_failure.hpp"
+#include "tools/runs/closed_loop_forecast.hpp"
 #include "tools/runs/prediction_interval.hpp"
 #include "tools/runs/user_rescheduler.hpp"
 #include "tools/scenario/default_profile.hpp"
@@ -113,12 +115,39 @@ std::vector<double> tour_residuals(const Scenario& s, int locations) {
 
 }  // namespace
 
+namespace {
+
+// A closed loop's up-front figures: the mean of its policy replayed on the
+// draws, each leg's mean begin and end (closed_loop_forecast.hpp).
+std::optional<Prediction> closed_loop_prediction(const ResolvedScenario& r,
+                                                 scheduling::Schedule& schedule,
+                                                 std::span<const double> residuals) {
+  const LegSpread* spread = r.model().spread;
+  const std::shared_ptr<const scheduling::ClosedLoopPolicy> policy = closed_loop_policy(r);
+  if (policy == nullptr || spread == nullptr) return std::nullopt;
+  const int draws =
+      policy->rule().monitor == scheduling::Monitor::none ? kForecastDraws : kMonitorForecastDraws;
+  const std::optional<ClosedLoopForecast> forecast = closed_loop_forecast(
+      *policy, schedule, *spread, r.model().profile, r.scenario().expansion_cost, residuals, draws);
+  if (!forecast) return std::nullopt;
+  for (std::size_t i = 0; i < schedule.legs.size(); ++i) {
+    schedule.legs[i].begin = forecast->begin[i];
+    schedule.legs[i].end = forecast->end[i];
+  }
+  schedule.predicted_completion = forecast->completion;
+  return Prediction{std::move(schedule), forecast->interval};
+}
+
+}  // namespace
+
 Prediction scenario_prediction(const ResolvedScenario& r, scheduling::Schedule schedule) {
   const Scenario& s = r.scenario();
   const auto expected = std::count_if(schedule.legs.begin(), schedule.legs.end(),
                                       [](const scheduling::LegPlan& leg) { return leg.expected; });
   const std::vector<double> residuals =
       expected > 0 ? tour_residuals(s, static_cast<int>(expected) + 1) : std::vector<double>{};
+  if (std::optional<Prediction> closed = closed_loop_prediction(r, schedule, residuals))
+    return std::move(*closed);
   const scheduling::SchedulerTraits* traits = &r.traits();
   const LegSpread* spread = r.model().spread;
   const std::optional<CompletionDraws> draws =
@@ -309,11 +338,9 @@ std::shared_ptr<const scheduling::ClosedLoopModel> closed_loop_model(
 
 }  // namespace
 
-Rescheduler rescheduler_for(const ResolvedScenario& r) {
+std::shared_ptr<const scheduling::ClosedLoopPolicy> closed_loop_policy(const ResolvedScenario& r) {
   const scheduling::SchedulerTraits* t = &r.traits();
-  // A closed loop registered from outside (user_rescheduler.hpp).
-  if (const ReschedulerFactory user = registered_rescheduler(t->name)) return user(r);
-  if (!t->closed_loop()) return nullptr;
+  if (!t->closed_loop() || registered_rescheduler(t->name)) return nullptr;
   // The given order's measured legs for every decision: what a search still
   // incomplete can expect is better sampled there (2-opt's short legs are
   // mostly complete early; with its legs pr2-cl and pr3-cl did worse).
@@ -322,13 +349,22 @@ Rescheduler rescheduler_for(const ResolvedScenario& r) {
   std::shared_ptr<const LegSpread> spread;
   if (measured != nullptr && !measured->empty())
     spread = std::make_shared<const LegSpread>(*measured);
-  const ClosedLoopPolicy policy{.monitor = t->monitor,
-                                .monitoring_cost = r.scenario().monitoring_cost};
+  const ClosedLoopPolicy rule{.monitor = t->monitor,
+                              .monitoring_cost = r.scenario().monitoring_cost};
   auto own = closed_loop_model(r, t->profile, spread);
   // pr2-cl, pr3-cl: a Pr-III prefix (or a whole tour planned as given) keeps
   // the given order, and its legs their profile.
   auto given = t->profile == given_order ? nullptr : closed_loop_model(r, given_order, spread);
-  return ClosedLoopRescheduler(std::move(own), policy, std::move(given));
+  return std::make_shared<const scheduling::ClosedLoopPolicy>(std::move(own), rule,
+                                                              std::move(given));
+}
+
+Rescheduler rescheduler_for(const ResolvedScenario& r) {
+  // A closed loop registered from outside (user_rescheduler.hpp).
+  if (const ReschedulerFactory user = registered_rescheduler(r.traits().name)) return user(r);
+  if (std::shared_ptr<const scheduling::ClosedLoopPolicy> policy = closed_loop_policy(r))
+    return ClosedLoopRescheduler(std::move(policy));
+  return nullptr;
 }
 
 Json schedule_json(const scheduling::Schedule& s,

@@ -6,9 +6,11 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <vector>
 
+#include "scheduling/closed_loop_policy.hpp"
 #include "scheduling/path_profile.hpp"
 #include "scheduling/schedule.hpp"
 #include "scheduling/scheduler.hpp"
@@ -90,6 +92,9 @@ Replanner replanner_for(const ResolvedScenario& r);
 // registered scheduler's own closed loop (user_rescheduler.hpp); null for
 // the others.
 Rescheduler rescheduler_for(const ResolvedScenario& r);
+// The built-in closed loop's policy the rescheduler asks (and the up-front
+// forecast replays: closed_loop_forecast.hpp); null for other schedulers.
+std::shared_ptr<const scheduling::ClosedLoopPolicy> closed_loop_policy(const ResolvedScenario& r);
 
 // The schedule's object (docs/contracts.md), with its prediction interval
 // (prediction_interval.hpp) when there is one.

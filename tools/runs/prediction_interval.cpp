@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "scheduling/departure.hpp"
+#include "scheduling/detail/timeline.hpp"
 #include "scheduling/scheduler.hpp"
 #include "sim/rng.hpp"
 #include "tools/scenario/quantile.hpp"
@@ -112,13 +112,16 @@ std::optional<CompletionDraws> completion_draws(
   // (Sched-1 on a per-cell profile gives real legs about the same).
   const bool unequal = expected_total > 0 && spread->has_distances();
   Rng rng(0x1b7e4a9d2c3f5e61ULL);
-  std::vector<double> completion, slice_end(k), travel_of(k), wait_sum(k, 0.0);
+  std::vector<double> completion, used(k), travel_of(k), wait_sum(k, 0.0);
   completion.reserve(kIntervalDraws);
   std::vector<const LegSpread::Leg*> picked(k, nullptr);
   std::vector<PlannedLeg> planned(k);
   for (std::size_t i = 0; i < k; ++i)
     planned[i] = planned_leg(legs[i], *spread, allotment[i], expansion_cost, profile,
                              leg_profiles.empty() ? profile : leg_profiles[i]);
+  // Each draw's timeline is the schedulers' (a leg departs once the robot
+  // has arrived and its planning has ended), built anew in one builder.
+  scheduling::detail::TimelineBuilder timeline(profile, schedule.scheduler, k);
   for (int draw = 0; draw < kIntervalDraws; ++draw) {
     // (One uniform a draw for the residual, with or without a model's.)
     const double u = expected_total > 0 ? rng.uniform() : 0.0;
@@ -133,7 +136,6 @@ std::optional<CompletionDraws> completion_draws(
     // Each leg drawn from its class: the planning it needs, and its travel
     // given what it gets; a slice ends when its path is complete, and the
     // next starts at once.
-    double processor = planning_start;
     for (std::size_t i = 0; i < k; ++i) {
       const scheduling::LegPlan& leg = legs[i];
       const LegSpread::Leg& measured =
@@ -144,23 +146,25 @@ std::optional<CompletionDraws> completion_draws(
       const double allotted =
           leg.expected && leg.distance > 0 ? allotment[i] * d / leg.distance : allotment[i];
       const LegOutcome o = outcome(leg, planned[i], *spread, measured, d, allotted, expansion_cost);
+      used[i] = o.used;
       travel_of[i] = o.travel;
-      slice_end[i] = processor + o.used;
-      if (!on_arrival) processor = slice_end[i];
     }
-    // The timeline: a leg departs once the robot has arrived and its
-    // planning has ended (greedy plans only on arrival; plan-first departs
-    // once everything is planned).
-    double arrival = 0;
+    // Greedy plans a leg only once the robot stands at its start; plan-first
+    // departs once everything is planned.
+    timeline.restart(planning_start, 0);
+    if (everything_first) {
+      double planning_end = planning_start;
+      for (const double seconds : used) planning_end += seconds;
+      timeline.robot_waits_until(planning_end);
+    }
     for (std::size_t i = 0; i < k; ++i) {
-      double ready = slice_end[i];
-      if (on_arrival) ready = arrival + (slice_end[i] - planning_start);
-      if (everything_first && i == 0) ready = slice_end[k - 1];
-      const double begin = scheduling::departure(arrival, ready);
-      wait_sum[i] += begin - arrival;
-      arrival = begin + travel_of[i];
+      if (on_arrival) timeline.processor_waits_for_robot();
+      timeline.add_measured_leg(legs[i].distance, used[i], travel_of[i]);
     }
-    completion.push_back(arrival);
+    const std::vector<scheduling::LegPlan>& drawn = timeline.legs();
+    for (std::size_t i = 0; i < k; ++i)
+      wait_sum[i] += drawn[i].begin - (i == 0 ? 0.0 : drawn[i - 1].end);
+    completion.push_back(timeline.robot_time());
   }
   std::sort(completion.begin(), completion.end());
   CompletionDraws draws{{at_quantile(completion, 0.05), at_quantile(completion, 0.95)}, {}};

@@ -318,7 +318,9 @@ namespace {
 // The closed-loop model of the scenario's scheduler for legs whose profile is
 // `variant`, from the scenario's resolved values: the profile and classes of
 // that order, and `spread`, the measured legs every decision's statistics
-// come from.
+// come from. Every closed loop prices the legs it has not begun by the
+// planning they are expected to use, as it gets back what a complete plan
+// leaves of an allotment (pr2-cl and pr3-cl on the improved tour's legs too).
 std::shared_ptr<const scheduling::ClosedLoopModel> closed_loop_model(
     const ResolvedScenario& r, scheduling::ProfileVariant variant,
     const std::shared_ptr<const LegSpread>& spread) {
@@ -328,7 +330,7 @@ std::shared_ptr<const scheduling::ClosedLoopModel> closed_loop_model(
                                          .spread = spread,
                                          .expansion_cost = s.expansion_cost,
                                          .speed = s.speed,
-                                         .expected_use = spread && plans_expected_use(&r.traits())};
+                                         .expected_use = spread != nullptr};
   if (model.classes) {
     in.class_bounds = model.classes->bounds;
     in.class_profiles = model.classes->profiles;

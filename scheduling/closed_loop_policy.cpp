@@ -100,7 +100,8 @@ std::pair<bool, double> choose(const StoppingChain& c, const SearchOutlook& o, M
 void monitor_search(const ClosedLoopModel& model, const RunState& state,
                     const ClosedLoopPoint& point, const SearchOutlook& o, const MonitorRule& rule,
                     ClosedLoopDecision& decision) {
-  const StoppingChain chain = stopping_chain(model.profile(), state, o, point, rule.monitoring_cost);
+  const StoppingChain chain =
+      stopping_chain(model.profile(), state, o, point, rule.monitoring_cost);
   const auto [continue_now, value] = choose(chain, o, rule.monitor);
   // The search goes on to the next monitoring point (from the last, on to
   // completion), or stops now.

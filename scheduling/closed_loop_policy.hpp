@@ -26,13 +26,13 @@ namespace courier::scheduling {
 // What a closed-loop run knows at one decision point, in the model's terms.
 struct ClosedLoopPoint {
   double now = 0;
-  double robot_busy = 0;      // seconds before the robot stands at the first open leg's start
-  std::vector<double> open;   // Manhattan d of the open legs, in tour order
-  double work_done = 0;       // seconds the first open leg's search under way has had, else 0
-  bool given_order = false;   // the open legs keep the given order (a Pr-III prefix)
-  double window = 0;          // Pr-III before its improvement: the plan's window and rest
-  double rest = 0;            // (sim/decision_point.hpp)
-  double monitoring = 0;      // processor seconds this decision costs the search under way
+  double robot_busy = 0;     // seconds before the robot stands at the first open leg's start
+  std::vector<double> open;  // Manhattan d of the open legs, in tour order
+  double work_done = 0;      // seconds the first open leg's search under way has had, else 0
+  bool given_order = false;  // the open legs keep the given order (a Pr-III prefix)
+  double window = 0;         // Pr-III before its improvement: the plan's window and rest
+  double rest = 0;           // (sim/decision_point.hpp)
+  double monitoring = 0;     // processor seconds this decision costs the search under way
 };
 
 // Per open leg its total deliberation (work done included), and the

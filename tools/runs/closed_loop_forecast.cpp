@@ -54,8 +54,8 @@ class LegDraws {
       const sch::LegPlan& leg = legs_[i];
       const bool picked = unequal_ && leg.expected;
       if (!picked) drawn_[i].measured = &spread_.draw(leg.distance, rng.uniform());
-      double d = picked ? drawn_[i].measured->distance * expected_total_ / drawn_total
-                        : leg.distance;
+      double d =
+          picked ? drawn_[i].measured->distance * expected_total_ / drawn_total : leg.distance;
       if (leg.expected) d *= residual;
       drawn_[i].distance = d;
       drawn_[i].need = drawn_[i].measured->complete * cost_ * d;
@@ -84,13 +84,10 @@ double covering(double p, int n) {
 
 }  // namespace
 
-std::optional<ClosedLoopForecast> closed_loop_forecast(const sch::ClosedLoopPolicy& policy,
-                                                       const sch::Schedule& schedule,
-                                                       const sch::LegSpread& spread,
-                                                       const sch::PathProfile& pooled,
-                                                       double expansion_cost,
-                                                       std::span<const double> tour_residuals,
-                                                       int draws) {
+std::optional<ClosedLoopForecast> closed_loop_forecast(
+    const sch::ClosedLoopPolicy& policy, const sch::Schedule& schedule,
+    const sch::LegSpread& spread, const sch::PathProfile& pooled, double expansion_cost,
+    std::span<const double> tour_residuals, int draws) {
   if (spread.empty() || schedule.legs.empty() || draws < 1) return std::nullopt;
   const std::optional<sch::ReplayStart> start = replay_start(schedule);
   if (!start) return std::nullopt;
@@ -105,8 +102,8 @@ std::optional<ClosedLoopForecast> closed_loop_forecast(const sch::ClosedLoopPoli
   std::vector<double> completion;
   completion.reserve(static_cast<std::size_t>(draws));
   for (int n = 0; n < draws; ++n) {
-    const sch::PolicyRun run =
-        sch::replay_policy(policy, legs.draw(rng), allotments, spread, pooled, expansion_cost, *start);
+    const sch::PolicyRun run = sch::replay_policy(policy, legs.draw(rng), allotments, spread,
+                                                  pooled, expansion_cost, *start);
     for (std::size_t i = 0; i < k; ++i) {
       forecast.begin[i] += run.begin[i] / draws;
       forecast.end[i] += run.end[i] / draws;

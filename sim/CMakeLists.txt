@@ -30,6 +30,7 @@ courier_warnings(courier_world)
 # Schedule to it (sim/ may use scheduling/, never the reverse).
 add_library(courier_execution
   execution.cpp
+  improved_tour.cpp
   robot_motion.cpp
   leg_record.cpp
   trace_event.cpp

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <span>
 #include <stdexcept>
 
-#include "planners/tour.hpp"
-#include "planners/two_opt.hpp"
+#include "sim/improved_tour.hpp"
 
 namespace courier {
 namespace {
@@ -114,23 +114,18 @@ double Execution::planned_wait() const {
 }
 
 // 2-opt for `budget` exchanges (fewer at a local optimum) over an open tour
-// from l_prefix through the deliveries after it, on Manhattan d_ij (the robot
-// need not return, and plans on distances it knows); its end is scheduled.
+// from l_prefix through the deliveries after it, on the config's tour metric
+// (Manhattan unless a landmark table is given: the robot need not return,
+// and plans on distances it knows); its end is scheduled.
 void Execution::improve(std::uint64_t budget) {
   ProcessorImproving& improving = std::get<ProcessorImproving>(processor_);
   const std::size_t first = plan_.prefix;
-  const int n = static_cast<int>(order_.size() - first) + 1;
   const Cell origin = first == 0 ? world_->start : order_[first - 1];
-  auto city = [&](int i) { return i == 0 ? origin : order_[first + i - 1]; };
-  const DistanceMatrix d =
-      DistanceMatrix::from(n, [&](int i, int j) { return manhattan(city(i), city(j)); });
-  Tour initial(n);
-  for (int i = 0; i < n; ++i) initial[i] = i;
-  TwoOpt<DistanceMatrix> improver(d, initial, TourKind::open);
-  improver.step(budget);
-  tour_exchanges_ = improver.work_done();
+  const auto rest = std::span<const Cell>(order_).subspan(first);
+  ImprovedTour tour = improved_tour(origin, rest, config_.tour_metric, budget);
+  tour_exchanges_ = tour.exchanges;
   std::vector<Cell> improved(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(first));
-  for (int k = 1; k < n; ++k) improved.push_back(city(improver.best()[k]));
+  improved.insert(improved.end(), tour.order.begin(), tour.order.end());
   const double end = improving.start + static_cast<double>(tour_exchanges_) * config_.exchange_cost;
   improving.end =
       sim_.schedule_at(std::max(end, sim_.now()), static_cast<int>(EventKind::slice_end),

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "sim/landmarks.hpp"
+#include "sim/leg_metric.hpp"
 #include "sim/motion_model.hpp"
 #include "sim/navigator.hpp"
 #include "sim/path_planner.hpp"
@@ -25,6 +26,10 @@ struct ExecutionConfig {
   // The world's landmark table, attached to the environment every search
   // gets (the planners that read one, sim/alt_planner.hpp); null: none.
   std::shared_ptr<const Landmarks> landmarks;
+  // The distance tour improvement's 2-opt measures the tour in
+  // (sim/improved_tour.hpp): Manhattan by default, the landmark bound when
+  // the scenario tours in landmark distance (tools/scenario/tour_distance.hpp).
+  LegMetric tour_metric;
 };
 
 }  // namespace courier

@@ -13,6 +13,7 @@
 #include "planners/two_opt.hpp"
 #include "scheduling/lower_hull.hpp"
 #include "sim/grid_environment.hpp"
+#include "sim/improved_tour.hpp"
 #include "sim/input_error.hpp"
 #include "sim/landmarks.hpp"
 #include "sim/path_planner.hpp"
@@ -78,20 +79,11 @@ World calibration_world(const std::shared_ptr<const Grid>& map, int width, int h
   return place_locations(*map, deliveries, rng);
 }
 
-// The deliveries in the order of 2-opt's local optimum from the random order.
-std::vector<Cell> two_opt_order(Cell start, const std::vector<Cell>& deliveries) {
-  const int n = static_cast<int>(deliveries.size()) + 1;
-  auto city = [&](int i) { return i == 0 ? start : deliveries[static_cast<std::size_t>(i - 1)]; };
-  const DistanceMatrix d =
-      DistanceMatrix::from(n, [&](int i, int j) { return manhattan(city(i), city(j)); });
-  Tour initial(n);
-  for (int i = 0; i < n; ++i) initial[i] = i;
-  TwoOpt<DistanceMatrix> search(d, initial, TourKind::open);
-  search.step(std::numeric_limits<std::uint64_t>::max());
-  std::vector<Cell> order;
-  for (int i : search.best())
-    if (i != 0) order.push_back(city(i));
-  return order;
+// The deliveries in the order of 2-opt's local optimum from the random
+// order, in the metric the execution's 2-opt uses.
+std::vector<Cell> two_opt_order(Cell start, const std::vector<Cell>& deliveries,
+                                const LegMetric& metric) {
+  return improved_tour(start, deliveries, metric, std::numeric_limits<std::uint64_t>::max()).order;
 }
 
 }  // namespace
@@ -111,7 +103,9 @@ std::string measure_path_unit(const PathCalibrationOptions& o, std::size_t world
   const std::size_t step_limit = static_cast<std::size_t>(o.width) * o.height * 64;
   World w =
       calibration_world(o.map, o.width, o.height, o.density, per, o.seed * 1000003 + world_index);
-  if (o.improved_order) w.deliveries = two_opt_order(w.start, w.deliveries);
+  if (o.improved_order)
+    w.deliveries =
+        two_opt_order(w.start, w.deliveries, tour_metric(o.tour_distance, w.grid, o.landmarks));
   const NamedPathPlanner* planner = find_path_planner(o.planner);
   if (planner == nullptr)
     throw InputError(
@@ -344,6 +338,14 @@ double fit_lambda(const std::vector<double>& fraction) {
   return (lo + hi) / 2;
 }
 
+// The metric of the options' tours, on the grid tour_cells draws from.
+LegMetric tour_unit_metric(const TourCalibrationOptions& o) {
+  if (o.distance == TourDistance::manhattan) return LegMetric{};
+  if (o.map) return tour_metric(o.distance, *o.map, o.landmarks);
+  return tour_metric(o.distance, random_grid(o.width, o.height, o.density, o.seed * 7919),
+                     o.landmarks);
+}
+
 int locations_of(const TourCalibrationOptions& o, std::size_t unit) {
   return o.min_locations + static_cast<int>(unit / static_cast<std::size_t>(o.trials));
 }
@@ -399,9 +401,7 @@ std::string measure_tour_unit(const TourCalibrationOptions& o, std::size_t unit)
     const Cell c = (*cells)[static_cast<std::size_t>(rng.below(cells->size()))];
     if (std::find(drawn.begin(), drawn.end(), c) == drawn.end()) drawn.push_back(c);
   }
-  auto city = [&](int i) { return drawn[static_cast<std::size_t>(i)]; };
-  const DistanceMatrix d =
-      DistanceMatrix::from(n, [&](int i, int j) { return manhattan(city(i), city(j)); });
+  const DistanceMatrix d = tour_distances(drawn, tour_unit_metric(o));
   Tour initial(n);
   for (int i = 0; i < n; ++i) initial[i] = i;  // the random draw order is the random tour
   TwoOpt<DistanceMatrix> search(d, initial, TourKind::open);

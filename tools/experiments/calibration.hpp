@@ -52,6 +52,7 @@
 #include "tools/experiments/estimate.hpp"
 #include "tools/scenario/leg_spread.hpp"
 #include "tools/scenario/profile_classes.hpp"
+#include "tools/scenario/tour_distance.hpp"
 
 namespace courier {
 
@@ -69,6 +70,9 @@ struct PathCalibrationOptions {
   // the robot drives after tour improvement (pr2, pr3) are shorter, and the
   // per-cell profile is not quite scale-free.
   bool improved_order = false;
+  // What that 2-opt measures the tour in (tools/scenario/tour_distance.hpp):
+  // the scenario's tour distance, so that these are the legs it drives.
+  TourDistance tour_distance = TourDistance::manhattan;
   std::uint64_t seed = 1;
   double speed = 1.0;
   MotionModel motion;
@@ -146,13 +150,18 @@ struct TourCalibrationOptions {
   // measuring, since a big world's components take a while. When null each
   // unit computes them itself.
   std::shared_ptr<const std::vector<Cell>> cells;
+  // What tours are measured in (2-opt, the optimum, the spanning tree): the
+  // scenario's tour distance; landmark distance over the world's table of
+  // `landmarks` landmarks (absent: the default count).
+  TourDistance distance = TourDistance::manhattan;
+  std::optional<int> landmarks;
 };
 
 // The cells tour trials draw their locations from: the free cells of the
 // largest 4-connected component of the map, or of one random world of the
-// options' size and density. Tours are measured in Manhattan distance, which
-// sees no obstacles, so one world serves every trial and a huge world is
-// built once, not once a trial.
+// options' size and density. One world serves every trial (a huge world is
+// built once, not once a trial): in Manhattan distance, which sees no
+// obstacles, or in landmark distance over that world's table.
 std::vector<Cell> tour_cells(const TourCalibrationOptions& options);
 
 inline constexpr int kExactTourMaxLocations = 16;  // Held-Karp's reach here

@@ -71,6 +71,8 @@ CalibrationSetup scenario_calibration_setup(const Scenario& s, int legs, int tou
   setup.path.motion = s.motion;
   setup.expansion_cost = s.expansion_cost;
   setup.tour.trials = tour_trials;
+  setup.tour.distance = setup.path.tour_distance = tour_distance_of(s);
+  setup.tour.landmarks = s.landmarks;
   // (Up to 30 locations the same as earlier versions, so their cache keys stand.)
   setup.tour.max_locations =
       std::clamp(deliveries + 1, setup.tour.min_locations, kMaxScenarioTourLocations);
@@ -101,7 +103,9 @@ std::string calibration_fingerprint(const CalibrationSetup& setup) {
          // and so are its landmarks when given.
          (p.planner == "astar" ? std::string() : " planner=" + p.planner) +
          (p.planner == "astar" || !p.landmarks ? std::string()
-                                               : fmt::format(" landmarks={}", *p.landmarks));
+                                               : fmt::format(" landmarks={}", *p.landmarks)) +
+         // Manhattan tours keep their keys; landmark ones are measured apart.
+         (setup.tour.distance == TourDistance::manhattan ? std::string() : " tours=landmark");
 }
 
 namespace {

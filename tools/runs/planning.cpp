@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <span>
 #include <stdexcept>
 
 #include "planners/spanning_tree.hpp"
@@ -10,11 +11,13 @@
 #include "scheduling/scheduler.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/deliberation_plan.hpp"
+#include "sim/improved_tour.hpp"
 #include "sim/input_error.hpp"
 #include "tools/io/scheduling_failure.hpp"
 #include "tools/runs/prediction_interval.hpp"
 #include "tools/runs/user_rescheduler.hpp"
 #include "tools/scenario/default_profile.hpp"
+#include "tools/scenario/tour_distance.hpp"
 
 namespace courier {
 
@@ -157,20 +160,43 @@ std::vector<double> leg_distances(Cell start, const std::vector<Cell>& tour) {
   return legs;
 }
 
-std::vector<double> tour_spanning_trees(Cell start, const std::vector<Cell>& deliveries) {
+std::vector<double> tour_spanning_trees(Cell start, const std::vector<Cell>& deliveries,
+                                        const LegMetric& metric) {
   std::vector<Cell> tour{start};
   tour.insert(tour.end(), deliveries.begin(), deliveries.end());
   std::vector<double> trees(tour.size() + 1, 0.0);
   for (std::size_t n = 2; n <= tour.size(); ++n) {
     const std::size_t first = tour.size() - n;
-    const DistanceMatrix d = DistanceMatrix::from(static_cast<int>(n), [&](int i, int j) {
-      return manhattan(tour[first + static_cast<std::size_t>(i)],
-                       tour[first + static_cast<std::size_t>(j)]);
-    });
-    trees[n] = spanning_tree_length(d);
+    trees[n] =
+        spanning_tree_length(tour_distances(std::span<const Cell>(tour).subspan(first), metric));
   }
   return trees;
 }
+
+namespace {
+
+// The suffix trees of a tour measured in landmark distance, in the units of
+// the schedulers' legs (leg_distances): each times its suffix's length in
+// leg units over its length in the tour metric, so that D* (the tree times
+// the calibrated ratio) compares with the legs' D_S. Unchanged when the
+// tour metric is Manhattan, the legs' own.
+std::vector<double> trees_in_leg_units(std::vector<double> trees, Cell start,
+                                       const std::vector<Cell>& deliveries,
+                                       const LegMetric& metric) {
+  if (!metric.uses_landmarks()) return trees;
+  const std::vector<double> legs = leg_distances(start, deliveries);
+  double in_legs = 0, in_metric = 0;
+  for (std::size_t n = 2; n < trees.size(); ++n) {  // the suffix gains leg k - n + 1
+    const std::size_t leg = legs.size() + 1 - n;
+    const Cell from = leg == 0 ? start : deliveries[leg - 1];
+    in_legs += legs[leg];
+    in_metric += metric(from, deliveries[leg]);
+    if (in_metric > 0) trees[n] *= in_legs / in_metric;
+  }
+  return trees;
+}
+
+}  // namespace
 
 std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, std::size_t legs,
                                                              const World* world) {
@@ -182,8 +208,11 @@ std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, 
                          " needs a 'tour_profile' {optimal_length, lambda, exchange_time}");
   const int locations = static_cast<int>(legs) + 1;
   const Grid& grid = world->grid;
-  TourKnowledge known{grid.width(), grid.height(),
-                      tour_spanning_trees(world->start, world->deliveries)};
+  const LegMetric metric = scenario_tour_metric(s, grid);
+  TourKnowledge known{
+      grid.width(), grid.height(),
+      trees_in_leg_units(tour_spanning_trees(world->start, world->deliveries, metric), world->start,
+                         world->deliveries, metric)};
   // A profile file's tour model: `tour_profile: {file}`, or auto's.
   for (const auto& file : {s.tour_file, s.profile_file}) {
     if (!file || file->kappa.empty()) continue;

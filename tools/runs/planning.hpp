@@ -13,6 +13,7 @@
 #include "scheduling/schedule.hpp"
 #include "scheduling/scheduler.hpp"
 #include "sim/execution.hpp"
+#include "sim/leg_metric.hpp"
 #include "tools/io/json.hpp"
 #include "tools/runs/resolved_scenario.hpp"
 #include "tools/scenario/profile_classes.hpp"
@@ -33,9 +34,11 @@ scheduling::PathProfile scenario_profile(const Scenario& s, scheduling::ProfileV
 // (the spanning trees of the tour's suffixes, tour_spanning_trees).
 std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, std::size_t legs,
                                                              const World* world);
-// [n]: the length of the minimum spanning tree (Manhattan) of the last n of
-// the tour's locations, the start first (n = 0 .. deliveries + 1).
-std::vector<double> tour_spanning_trees(Cell start, const std::vector<Cell>& deliveries);
+// [n]: the length of the minimum spanning tree of the last n of the tour's
+// locations, the start first (n = 0 .. deliveries + 1), in `metric`
+// (Manhattan by default; the scenario's tour metric, tour_distance.hpp).
+std::vector<double> tour_spanning_trees(Cell start, const std::vector<Cell>& deliveries,
+                                        const LegMetric& metric = {});
 
 // The profiles conditioned on leg length that go with scenario_profile (its
 // profile file's classes, or the built-in's), rescaled as it is; nothing for

@@ -15,6 +15,7 @@
 #include "tools/runs/planning.hpp"
 #include "tools/runs/prediction_interval.hpp"
 #include "tools/scenario/profile_used.hpp"
+#include "tools/scenario/tour_distance.hpp"
 
 namespace courier {
 
@@ -56,6 +57,10 @@ std::unique_ptr<PreparedRun> prepare_run(ResolvedScenario resolved) {
       log_debug("{}: {} landmarks, {} bytes of distances", s.file, config.landmarks->count(),
                 config.landmarks->memory_bytes());
   }
+  // Only a schedule that improves the tour measures one (a landmark table
+  // is then built, or shared, for its 2-opt).
+  if (run->schedule.tour_improvement > 0)
+    config.tour_metric = scenario_tour_metric(s, run->world.grid);
   run->execution =
       std::make_unique<Execution>(run->world, deliberation_plan(run->schedule), config,
                                   replanner_for(run->resolved), rescheduler_for(run->resolved));

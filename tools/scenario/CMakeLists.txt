@@ -8,6 +8,7 @@ configure_file(default_profile_text.cpp.in default_profile_text.cpp @ONLY)
 add_library(courier_scenario
   yaml_reader.cpp
   scenario.cpp
+  tour_distance.cpp
   profile_used.cpp
   profile_yaml.cpp
   default_profile.cpp

@@ -88,13 +88,31 @@ WorldSpec read_world(const YamlReader& node, const std::string& scenario_file) {
   return world;
 }
 
+// `tour: {distance: manhattan | landmark}` (tour_distance.hpp). Landmark
+// distance needs a landmark table: refused with `planning.landmarks: 0`.
+void read_tour(const YamlReader& node, Scenario& s) {
+  node.expect_map();
+  node.allow_only({"distance"});
+  if (!node.has("distance")) return;
+  const YamlReader v = node["distance"];
+  const std::string name = v.as_string();
+  if (name == "manhattan")
+    s.tour_distance = TourDistance::manhattan;
+  else if (name == "landmark")
+    s.tour_distance = TourDistance::landmark;
+  else
+    v.fail("unknown tour distance '" + name + "' (expected manhattan or landmark)");
+  if (s.tour_distance == TourDistance::landmark && s.landmarks == 0)
+    v.fail("landmark distance needs landmarks, and planning.landmarks is 0");
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& text, const std::string& file) {
   const YamlReader root = YamlReader::parse(text, file);
   if (!root.is_map()) root.fail("a scenario must be a mapping of keys (name, seed, world, ...)");
   root.allow_only({"name", "seed", "world", "robot", "deliveries", "legs", "scheduler", "planner",
-                   "planning", "motion", "profile", "tour_profile"});
+                   "planning", "motion", "profile", "tour_profile", "tour"});
 
   Scenario s;
   s.file = file;
@@ -189,7 +207,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     root.fail("a scenario needs either 'world' (a grid scenario) or 'legs' (an abstract one)");
 
   if (root.has("legs")) {
-    for (const char* key : {"robot", "deliveries"})
+    for (const char* key : {"robot", "deliveries", "tour"})
       if (root.has(key))
         root[key].fail("an abstract scenario (with 'legs') has no '" + std::string(key) + "'");
     const YamlReader legs = root["legs"];
@@ -205,6 +223,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   }
 
   s.world = read_world(root["world"], file);
+  if (root.has("tour")) read_tour(root["tour"], s);
   if (root.has("robot")) {
     const YamlReader robot = root["robot"];
     robot.allow_only({"start", "speed"});

@@ -18,6 +18,7 @@
 #include "sim/motion_model.hpp"
 #include "sim/world.hpp"
 #include "tools/scenario/profile_yaml.hpp"
+#include "tools/scenario/tour_distance.hpp"
 
 namespace courier {
 
@@ -60,6 +61,9 @@ struct Scenario {
   // that read one (alt; sim/landmarks.hpp). Absent: their default (16,
   // fewer where the table would pass 64 MiB); 0 for the others.
   std::optional<int> landmarks;
+  // `tour.distance`: what 2-opt and the tour model measure a tour in
+  // (tour_distance.hpp); absent: the default tour_distance_of decides.
+  std::optional<TourDistance> tour_distance;
 
   // Planning costs in simulated seconds per unit of work.
   // Defaults put standard worlds where planning pays: the calibrated

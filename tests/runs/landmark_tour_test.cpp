@@ -4,8 +4,8 @@
 // over a bound recomputed from the table's columns; on a map built so that
 // Manhattan pairs cells a wall keeps apart, it differs from the Manhattan
 // tour and is shorter along the map; a run drives exactly that tour,
-// deterministically; the key's parsing and errors; the tour model and its
-// calibration measure in the same distance.
+// deterministically; the key's parsing and errors; the calibration of the
+// tour model searches in it and measures in the legs' distance.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -216,7 +216,7 @@ TEST_CASE("tour.distance: read, defaulted, and its errors name the line") {
         std::string::npos);
 }
 
-TEST_CASE("the tour model and its calibration measure in the scenario's tour distance") {
+TEST_CASE("tour calibration: 2-opt in the tour distance, lengths in the legs' distance") {
   Scenario s = parse_scenario("world: {map: " + data("maze/maze512-32-9.map").string() +
                                   "}\ndeliveries: 12\ntour: {distance: landmark}\n",
                               "s.yaml");
@@ -227,22 +227,31 @@ TEST_CASE("the tour model and its calibration measure in the scenario's tour dis
   CHECK(landmark.path.tour_distance == TourDistance::landmark);
   // Landmark tours are calibrated apart; Manhattan ones keep their keys.
   CHECK(calibration_fingerprint(landmark) == calibration_fingerprint(plain) + " tours=landmark");
-  // A tour unit's spanning tree and 2-opt optimum are in landmark distance:
-  // never below Manhattan's, above it in all on the maze.
+  // A tour unit searches in landmark distance and records in the tour
+  // model's (Manhattan, the legs'): the same draw, optimum and tree as the
+  // Manhattan unit, the same random tour, and a local optimum that is
+  // longer in Manhattan distance (2-opt minimised another), in all.
   TourCalibrationOptions o = landmark.tour;
   o.min_locations = o.max_locations = 12;
-  o.trials = 4;
+  o.trials = 6;
   TourCalibrationOptions m = o;
   m.distance = TourDistance::manhattan;
-  double landmark_trees = 0, manhattan_trees = 0;
+  double landmark_final = 0, manhattan_final = 0;
+  int differ = 0;
   for (std::size_t u = 0; u < tour_units(o); ++u) {
     const std::vector<double> a = parse_numbers(measure_tour_unit(o, u));
     const std::vector<double> b = parse_numbers(measure_tour_unit(m, u));
     REQUIRE(a.size() >= 4);
     REQUIRE(b.size() >= 4);
-    CHECK(a[2] >= b[2]);  // n, optimum, spanning tree, lengths ...
-    landmark_trees += a[2];
-    manhattan_trees += b[2];
+    CHECK(a[0] == b[0]);  // n, optimum, spanning tree, lengths after 0, 1, ... exchanges
+    CHECK(a[1] == b[1]);
+    CHECK(a[2] == b[2]);
+    CHECK(a[3] == b[3]);
+    CHECK(b.back() >= b[1]);  // no 2-opt beats the optimum in its own distance
+    differ += a.back() != b.back() ? 1 : 0;
+    landmark_final += a.back();
+    manhattan_final += b.back();
   }
-  CHECK(landmark_trees > 1.5 * manhattan_trees);
+  CHECK(differ > 0);
+  CHECK(landmark_final > manhattan_final);
 }

@@ -401,15 +401,26 @@ std::string measure_tour_unit(const TourCalibrationOptions& o, std::size_t unit)
     const Cell c = (*cells)[static_cast<std::size_t>(rng.below(cells->size()))];
     if (std::find(drawn.begin(), drawn.end(), c) == drawn.end()) drawn.push_back(c);
   }
-  const DistanceMatrix d = tour_distances(drawn, tour_unit_metric(o));
+  // 2-opt minimises the tour distance; every length recorded (the curve, the
+  // optimum, the spanning tree) is in the tour model's (tour_model_metric):
+  // what the schedulers will measure of the tour 2-opt finds.
+  const LegMetric searched = tour_unit_metric(o);
+  const DistanceMatrix d = tour_distances(drawn, tour_model_metric());
+  const DistanceMatrix by_search =
+      searched.uses_landmarks() ? tour_distances(drawn, searched) : DistanceMatrix{};
   Tour initial(n);
   for (int i = 0; i < n; ++i) initial[i] = i;  // the random draw order is the random tour
-  TwoOpt<DistanceMatrix> search(d, initial, TourKind::open);
-  std::vector<double> lengths{search.best_length()};
+  TwoOpt<DistanceMatrix> search(searched.uses_landmarks() ? by_search : d, initial,
+                                TourKind::open);
+  const auto length = [&] {
+    return searched.uses_landmarks() ? tour_length(d, search.best(), TourKind::open)
+                                     : search.best_length();
+  };
+  std::vector<double> lengths{length()};
   for (;;) {
     const std::uint64_t before = search.work_done();
     const Outcome outcome = search.step(1);
-    if (search.work_done() > before) lengths.push_back(search.best_length());
+    if (search.work_done() > before) lengths.push_back(length());
     if (outcome == Outcome::complete) break;
   }
   const double best = n <= kExactTourMaxLocations

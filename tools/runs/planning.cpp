@@ -173,30 +173,6 @@ std::vector<double> tour_spanning_trees(Cell start, const std::vector<Cell>& del
   return trees;
 }
 
-namespace {
-
-// The suffix trees of a tour measured in landmark distance, in the units of
-// the schedulers' legs (leg_distances): each times its suffix's length in
-// leg units over its length in the tour metric, so that D* (the tree times
-// the calibrated ratio) compares with the legs' D_S. Unchanged when the
-// tour metric is Manhattan, the legs' own.
-std::vector<double> trees_in_leg_units(std::vector<double> trees, Cell start,
-                                       const std::vector<Cell>& deliveries,
-                                       const LegMetric& metric) {
-  if (!metric.uses_landmarks()) return trees;
-  const std::vector<double> legs = leg_distances(start, deliveries);
-  double in_legs = 0, in_metric = 0;
-  for (std::size_t n = 2; n < trees.size(); ++n) {  // the suffix gains leg k - n + 1
-    const std::size_t leg = legs.size() + 1 - n;
-    const Cell from = leg == 0 ? start : deliveries[leg - 1];
-    in_legs += legs[leg];
-    in_metric += metric(from, deliveries[leg]);
-    if (in_metric > 0) trees[n] *= in_legs / in_metric;
-  }
-  return trees;
-}
-
-}  // namespace
 
 std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, std::size_t legs,
                                                              const World* world) {
@@ -208,11 +184,9 @@ std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, 
                          " needs a 'tour_profile' {optimal_length, lambda, exchange_time}");
   const int locations = static_cast<int>(legs) + 1;
   const Grid& grid = world->grid;
-  const LegMetric metric = scenario_tour_metric(s, grid);
-  TourKnowledge known{
-      grid.width(), grid.height(),
-      trees_in_leg_units(tour_spanning_trees(world->start, world->deliveries, metric), world->start,
-                         world->deliveries, metric)};
+  // In the tour model's distance (tour_distance.hpp), whatever 2-opt minimises.
+  TourKnowledge known{grid.width(), grid.height(),
+                      tour_spanning_trees(world->start, world->deliveries, tour_model_metric())};
   // A profile file's tour model: `tour_profile: {file}`, or auto's.
   for (const auto& file : {s.tour_file, s.profile_file}) {
     if (!file || file->kappa.empty()) continue;

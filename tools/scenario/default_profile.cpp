@@ -63,8 +63,10 @@ bool measured_by_default_profile(const Scenario& s) {
   if (s.abstract() || !s.world->map_file.empty()) return false;
   const ProfileFile::Domain& d = builtin().domain;
   const MotionModel standard;
-  // Measured with A*: another planner gets its own calibration.
-  return s.planner == "astar" && s.world->width == d.width && s.world->height == d.height &&
+  // Measured with A* and Manhattan tours: another planner, or tours in
+  // landmark distance (tour_distance.hpp), get their own calibration.
+  return s.planner == "astar" && tour_distance_of(s) == TourDistance::manhattan &&
+         s.world->width == d.width && s.world->height == d.height &&
          s.world->obstacle_density == d.density &&
          s.motion.unplanned_speed_factor == standard.unplanned_speed_factor &&
          s.motion.wall_following_speed_factor == standard.wall_following_speed_factor;

@@ -1,12 +1,12 @@
 // TourDistance: the distance a scenario's tours are improved and modelled in
 // (`tour: {distance: manhattan | landmark}`, scenarios/README.md).
 //
-// 2-opt in the execution, the improved order that calibration measures and
-// the tour model pr2 and pr3 plan with (its spanning trees, D*) all judge a
-// tour by one LegMetric (sim/leg_metric.hpp): Manhattan, the paper's, or the
-// landmark bound over the world's shared table (sim/landmarks.hpp). On a map
-// with detours they are different tours: on a maze, Manhattan pairs cells
-// that a wall keeps hundreds of moves apart.
+// 2-opt in the execution, in the improved order that calibration measures
+// and in the calibration of the tour model pr2 and pr3 plan with all
+// minimise one LegMetric (sim/leg_metric.hpp): Manhattan, the paper's, or
+// the landmark bound over the world's shared table (sim/landmarks.hpp). On
+// a map with detours they are different tours: on a maze, Manhattan pairs
+// cells that a wall keeps hundreds of moves apart.
 #pragma once
 
 #include <optional>
@@ -32,6 +32,13 @@ LegMetric tour_metric(TourDistance distance, const Grid& grid, std::optional<int
 
 // The scenario's own tour metric on its world's grid.
 LegMetric scenario_tour_metric(const Scenario& s, const Grid& grid);
+
+// The distance the tour model's lengths are in (D_S, D*, the spanning trees
+// it conditions on, the calibrated curve): the schedulers' legs'
+// (tools/runs/planning.hpp, leg_distances), Manhattan, whatever distance
+// 2-opt minimises. So the model predicts what the schedulers will measure of
+// the tour 2-opt finds, and D* compares with the legs' D_S.
+inline LegMetric tour_model_metric() { return LegMetric{}; }
 
 // "manhattan" or "landmark".
 const char* tour_distance_name(TourDistance distance);

@@ -5,8 +5,9 @@
 namespace courier {
 
 DistanceMatrix tour_distances(std::span<const Cell> cells, const LegMetric& metric) {
-  return DistanceMatrix::from(static_cast<int>(cells.size()),
-                              [&](int i, int j) { return metric(cells[static_cast<std::size_t>(i)], cells[static_cast<std::size_t>(j)]); });
+  return DistanceMatrix::from(static_cast<int>(cells.size()), [&](int i, int j) {
+    return metric(cells[static_cast<std::size_t>(i)], cells[static_cast<std::size_t>(j)]);
+  });
 }
 
 ImprovedTour improved_tour(Cell origin, std::span<const Cell> cells, const LegMetric& metric,
@@ -21,7 +22,8 @@ ImprovedTour improved_tour(Cell origin, std::span<const Cell> cells, const LegMe
   ImprovedTour result;
   result.local_optimum = improver.step(budget) == Outcome::complete;
   result.exchanges = improver.work_done();
-  for (int k = 1; k < n; ++k) result.order.push_back(all[static_cast<std::size_t>(improver.best()[k])]);
+  for (int k = 1; k < n; ++k)
+    result.order.push_back(all[static_cast<std::size_t>(improver.best()[k])]);
   return result;
 }
 

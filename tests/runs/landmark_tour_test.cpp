@@ -103,8 +103,8 @@ TEST_CASE("landmark 2-opt: a local optimum under the landmark bound, not Manhatt
   const ImprovedTour by_manhattan = improved_tour(kStart, kDeliveries, LegMetric{}, kAll);
   REQUIRE(by_landmark.local_optimum);
   REQUIRE(by_manhattan.local_optimum);
-  CHECK(std::is_permutation(by_landmark.order.begin(), by_landmark.order.end(),
-                            kDeliveries.begin()));
+  CHECK(
+      std::is_permutation(by_landmark.order.begin(), by_landmark.order.end(), kDeliveries.begin()));
   const auto landmark_d = [&](Cell a, Cell b) { return bound(*table, a, b); };
   CHECK(two_opt_local_optimum(kStart, by_landmark.order, landmark_d));
   CHECK(two_opt_local_optimum(kStart, by_manhattan.order, manhattan));
@@ -161,10 +161,15 @@ TEST_CASE("a pr2 run on the maze drives the landmark tour, deterministically") {
   const Execution& m = *manhattan_run->execution;
   CHECK(m.tour() == improved_tour(w.start, w.deliveries, LegMetric{}, m.tour_exchanges()).order);
   CHECK(e.tour() != m.tour());
-  // Shorter along the maze, and the default is the Manhattan tour.
+  // Shorter along the maze, and the default on a map is the landmark tour
+  // (Manhattan with landmarks off).
   const auto true_d = [&](Cell a, Cell b) { return bfs_distance(w.grid, a, b); };
   CHECK(open_length(w.start, e.tour(), true_d) < open_length(w.start, m.tour(), true_d));
-  CHECK(defaulted->execution->tour() == m.tour());
+  CHECK(defaulted->execution->tour() == e.tour());
+  const std::string off = "planning: {expansion_cost: 0.01, landmarks: 0}";
+  std::string text = maze_pr2("");
+  text.replace(text.find("planning: {expansion_cost: 0.01}"), 32, off);
+  CHECK(run_of(text)->execution->tour() == m.tour());
   // The same scenario and seed: the same run.
   const auto again = run_of(maze_pr2("tour: {distance: landmark}\n"));
   CHECK(again->execution->tour() == e.tour());
@@ -194,6 +199,13 @@ const std::string kWorld = "world: {width: 16, height: 16}\ndeliveries: 4\n";
 TEST_CASE("tour.distance: read, defaulted, and its errors name the line") {
   CHECK(!parse_scenario(kWorld, "s.yaml").tour_distance);
   CHECK(tour_distance_of(parse_scenario(kWorld, "s.yaml")) == TourDistance::manhattan);
+  const std::string maze = "world: {map: " + data("maze/maze512-32-9.map").string() + "}\n";
+  CHECK(tour_distance_of(parse_scenario(maze + "deliveries: 4\n", "s.yaml")) ==
+        TourDistance::landmark);
+  CHECK(tour_distance_of(parse_scenario(maze + "deliveries: 4\nplanning: {landmarks: 0}\n",
+                                        "s.yaml")) == TourDistance::manhattan);
+  CHECK(tour_distance_of(parse_scenario(maze + "deliveries: 4\ntour: {distance: manhattan}\n",
+                                        "s.yaml")) == TourDistance::manhattan);
   CHECK(tour_distance_of(parse_scenario(kWorld + "tour: {distance: landmark}\n", "s.yaml")) ==
         TourDistance::landmark);
   CHECK(tour_distance_of(parse_scenario(kWorld + "tour: {distance: manhattan}\n", "s.yaml")) ==
@@ -206,8 +218,7 @@ TEST_CASE("tour.distance: read, defaulted, and its errors name the line") {
         std::string::npos);
   CHECK(error_of(kWorld + "tour: {metric: landmark}\n").find("s.yaml:3:") != std::string::npos);
   CHECK(error_of(kWorld + "tour: landmark\n").find("s.yaml:3:") != std::string::npos);
-  CHECK(error_of(kWorld + "tour: {distance: [landmark]}\n").find("s.yaml:3:") !=
-        std::string::npos);
+  CHECK(error_of(kWorld + "tour: {distance: [landmark]}\n").find("s.yaml:3:") != std::string::npos);
   const std::string no_table =
       error_of(kWorld + "planning: {landmarks: 0}\ntour: {distance: landmark}\n");
   CHECK(no_table.find("s.yaml:4:") != std::string::npos);

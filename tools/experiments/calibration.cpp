@@ -410,8 +410,7 @@ std::string measure_tour_unit(const TourCalibrationOptions& o, std::size_t unit)
       searched.uses_landmarks() ? tour_distances(drawn, searched) : DistanceMatrix{};
   Tour initial(n);
   for (int i = 0; i < n; ++i) initial[i] = i;  // the random draw order is the random tour
-  TwoOpt<DistanceMatrix> search(searched.uses_landmarks() ? by_search : d, initial,
-                                TourKind::open);
+  TwoOpt<DistanceMatrix> search(searched.uses_landmarks() ? by_search : d, initial, TourKind::open);
   const auto length = [&] {
     return searched.uses_landmarks() ? tour_length(d, search.best(), TourKind::open)
                                      : search.best_length();

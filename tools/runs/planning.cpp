@@ -173,7 +173,6 @@ std::vector<double> tour_spanning_trees(Cell start, const std::vector<Cell>& del
   return trees;
 }
 
-
 std::optional<scheduling::TourProfile> scenario_tour_profile(const Scenario& s, std::size_t legs,
                                                              const World* world) {
   const scheduling::SchedulerTraits* t = scheduling::find_scheduler(s.scheduler);

@@ -126,6 +126,11 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
       scheduler.fail("unknown scheduler '" + s.scheduler +
                      "' (expected one of: " + scheduling::scheduler_list() + ")");
   }
+  // Chosen by measurement (docs/model.md, "Defaults on maps"): a world read
+  // from a map plans with alt unless the scenario names a planner.
+  if (!root.has("planner") && root.has("world") && root["world"].is_map() &&
+      root["world"].has("map"))
+    s.planner = kMapDefaultPlanner;
   if (root.has("planner")) {
     const YamlReader planner = root["planner"];
     s.planner = planner.as_string();

@@ -31,6 +31,10 @@ struct WorldSpec {
   int map_column = 0;
 };
 
+// The planner of a world read from a map when the scenario names none: A*
+// with landmark distances (docs/model.md, "Defaults on maps").
+inline constexpr const char* kMapDefaultPlanner = "alt";
+
 struct Scenario {
   std::string file;  // where it came from, for messages
   std::string name;
@@ -55,7 +59,8 @@ struct Scenario {
 
   std::string scheduler = "pr1";
   // The anytime path planner of every leg (sim/path_planner.hpp): "astar",
-  // or one registered with register_path_planner.
+  // or one registered with register_path_planner. Absent from the file:
+  // astar on a generated world, kMapDefaultPlanner on a map.
   std::string planner = "astar";
   // `planning.landmarks`: the landmarks of the world's table, for planners
   // that read one (alt; sim/landmarks.hpp). Absent: their default (16,
@@ -103,7 +108,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file);
 // of any map world,
 //     world: {map: FILE}
 //     deliveries: 12          (kMapScenarioDeliveries)
-// named for the map, seed 1, scheduler pr1, `profile: auto`; so a map can be
+// named for the map, seed 1, scheduler pr1, `profile: auto` (and, as on any
+// map world, planner alt and landmark tours); so a map can be
 // given wherever a scenario is (`courier compare maps/*.map --set
 // deliveries=25`). A map that cannot be read is an InputError naming it.
 inline constexpr int kMapScenarioDeliveries = 12;

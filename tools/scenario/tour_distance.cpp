@@ -7,7 +7,10 @@ namespace courier {
 
 TourDistance tour_distance_of(const Scenario& s) {
   if (s.tour_distance) return *s.tour_distance;
-  return TourDistance::manhattan;
+  // Chosen by measurement (docs/model.md, "Tours in landmark distance"): on
+  // maps, landmark tours, unless the scenario turns landmarks off.
+  const bool map = s.world && !s.world->map_file.empty();
+  return map && s.landmarks != 0 ? TourDistance::landmark : TourDistance::manhattan;
 }
 
 LegMetric tour_metric(TourDistance distance, const Grid& grid, std::optional<int> landmarks) {

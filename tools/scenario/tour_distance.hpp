@@ -22,7 +22,8 @@ enum class TourDistance { manhattan, landmark };
 struct Scenario;
 
 // The tour distance a scenario decides: `tour.distance` when given, else
-// Manhattan (every world).
+// landmark on a world read from a map (unless `planning.landmarks: 0`) and
+// Manhattan on generated worlds.
 TourDistance tour_distance_of(const Scenario& s);
 
 // The metric of that distance on a grid: Manhattan, or the landmark bound

@@ -279,6 +279,14 @@ const BadScenario kBadScenarios[] = {
      ":2:", "convex"},
     {"a profile of the wrong type", "world: {width: 8, height: 8}\nprofile: fast\ndeliveries: 2\n",
      ":2:10:", "expected a mapping"},
+    {"an unknown tour distance",
+     "world: {width: 8, height: 8}\ndeliveries: 2\n"
+     "tour: {distance: euclid}\n",
+     ":3:18:", "tour.distance: unknown tour distance 'euclid' (expected manhattan or landmark)"},
+    {"landmark tours without landmarks",
+     "world: {map: walled.map}\ndeliveries: 2\nplanning: {landmarks: 0}\n"
+     "tour: {distance: landmark}\n",
+     ":4:18:", "tour.distance: landmark distance needs landmarks, and planning.landmarks is 0"},
 };
 
 // The files the scenarios above refer to, next to them.

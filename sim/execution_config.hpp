@@ -30,6 +30,10 @@ struct ExecutionConfig {
   // `distance`, the re-planner's and the rescheduler's legs and the
   // unplanned rest of a leg. Default: Manhattan.
   LegMetric metric;
+  // The distance tour improvement's 2-opt measures the tour in
+  // (sim/improved_tour.hpp): Manhattan by default, the landmark bound when
+  // the scenario tours in landmark distance (tools/scenario/tour_distance.hpp).
+  LegMetric tour_metric;
 };
 
 }  // namespace courier

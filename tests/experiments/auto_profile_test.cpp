@@ -100,8 +100,10 @@ TEST_CASE("the cache key covers the landmark metric: whether it is on, and its t
   CHECK(four != eight);
   CHECK(four != off);
   CHECK(map_key("planning: {landmarks: 4}\n") == four);
-  // The metric, not the planner, for astar; alt with the same table differs by its planner.
-  CHECK(map_key("planner: alt\nplanning: {landmarks: 4}\n") != four);
+  // The metric, not the planner: alt (a map's default) and astar with the
+  // same table differ by their planner.
+  CHECK(map_key("planner: astar\nplanning: {landmarks: 4}\n") != four);
+  CHECK(map_key("planner: alt\nplanning: {landmarks: 4}\n") == four);
   // A generated world: Manhattan, the key it always had, unless landmarks are given.
   const std::string plain = key_of(kBase);
   CHECK(key_of(kBase + "planning: {landmarks: 0}\n") == plain);

@@ -13,6 +13,7 @@
 #include "planners/two_opt.hpp"
 #include "scheduling/lower_hull.hpp"
 #include "sim/grid_environment.hpp"
+#include "sim/improved_tour.hpp"
 #include "sim/input_error.hpp"
 #include "sim/landmarks.hpp"
 #include "sim/leg_metric.hpp"
@@ -79,20 +80,11 @@ World calibration_world(const std::shared_ptr<const Grid>& map, int width, int h
   return place_locations(*map, deliveries, rng);
 }
 
-// The deliveries in the order of 2-opt's local optimum from the random order.
-std::vector<Cell> two_opt_order(Cell start, const std::vector<Cell>& deliveries) {
-  const int n = static_cast<int>(deliveries.size()) + 1;
-  auto city = [&](int i) { return i == 0 ? start : deliveries[static_cast<std::size_t>(i - 1)]; };
-  const DistanceMatrix d =
-      DistanceMatrix::from(n, [&](int i, int j) { return manhattan(city(i), city(j)); });
-  Tour initial(n);
-  for (int i = 0; i < n; ++i) initial[i] = i;
-  TwoOpt<DistanceMatrix> search(d, initial, TourKind::open);
-  search.step(std::numeric_limits<std::uint64_t>::max());
-  std::vector<Cell> order;
-  for (int i : search.best())
-    if (i != 0) order.push_back(city(i));
-  return order;
+// The deliveries in the order of 2-opt's local optimum from the random
+// order, in the metric the execution's 2-opt uses.
+std::vector<Cell> two_opt_order(Cell start, const std::vector<Cell>& deliveries,
+                                const LegMetric& metric) {
+  return improved_tour(start, deliveries, metric, std::numeric_limits<std::uint64_t>::max()).order;
 }
 
 }  // namespace
@@ -112,7 +104,9 @@ std::string measure_path_unit(const PathCalibrationOptions& o, std::size_t world
   const std::size_t step_limit = static_cast<std::size_t>(o.width) * o.height * 64;
   World w =
       calibration_world(o.map, o.width, o.height, o.density, per, o.seed * 1000003 + world_index);
-  if (o.improved_order) w.deliveries = two_opt_order(w.start, w.deliveries);
+  if (o.improved_order)
+    w.deliveries =
+        two_opt_order(w.start, w.deliveries, tour_metric(o.tour_distance, w.grid, o.landmarks));
   const NamedPathPlanner* planner = find_path_planner(o.planner);
   if (planner == nullptr)
     throw InputError(
@@ -349,6 +343,22 @@ double fit_lambda(const std::vector<double>& fraction) {
   return (lo + hi) / 2;
 }
 
+// The metric of the options' tours, on the grid tour_cells draws from.
+LegMetric tour_unit_metric(const TourCalibrationOptions& o) {
+  if (o.distance == TourDistance::manhattan) return LegMetric{};
+  if (o.map) return tour_metric(o.distance, *o.map, o.landmarks);
+  return tour_metric(o.distance, random_grid(o.width, o.height, o.density, o.seed * 7919),
+                     o.landmarks);
+}
+
+// What the lengths are recorded in: the legs' metric (tour_distance.hpp).
+LegMetric tour_model_metric(const TourCalibrationOptions& o) {
+  if (!o.landmark_metric) return LegMetric{};
+  if (o.map) return tour_metric(TourDistance::landmark, *o.map, o.landmarks);
+  return tour_metric(TourDistance::landmark,
+                     random_grid(o.width, o.height, o.density, o.seed * 7919), o.landmarks);
+}
+
 int locations_of(const TourCalibrationOptions& o, std::size_t unit) {
   return o.min_locations + static_cast<int>(unit / static_cast<std::size_t>(o.trials));
 }
@@ -404,17 +414,24 @@ std::string measure_tour_unit(const TourCalibrationOptions& o, std::size_t unit)
     const Cell c = (*cells)[static_cast<std::size_t>(rng.below(cells->size()))];
     if (std::find(drawn.begin(), drawn.end(), c) == drawn.end()) drawn.push_back(c);
   }
-  auto city = [&](int i) { return drawn[static_cast<std::size_t>(i)]; };
-  const DistanceMatrix d =
-      DistanceMatrix::from(n, [&](int i, int j) { return manhattan(city(i), city(j)); });
+  // 2-opt minimises the tour distance; every length recorded (the curve, the
+  // optimum, the spanning tree) is in the tour model's (tour_model_metric):
+  // what the schedulers will measure of the tour 2-opt finds.
+  const LegMetric searched = tour_unit_metric(o);
+  const DistanceMatrix d = tour_distances(drawn, tour_model_metric(o));
+  const bool apart = searched.uses_landmarks() != o.landmark_metric;  // two distances
+  const DistanceMatrix by_search = apart ? tour_distances(drawn, searched) : DistanceMatrix{};
   Tour initial(n);
   for (int i = 0; i < n; ++i) initial[i] = i;  // the random draw order is the random tour
-  TwoOpt<DistanceMatrix> search(d, initial, TourKind::open);
-  std::vector<double> lengths{search.best_length()};
+  TwoOpt<DistanceMatrix> search(apart ? by_search : d, initial, TourKind::open);
+  const auto length = [&] {
+    return apart ? tour_length(d, search.best(), TourKind::open) : search.best_length();
+  };
+  std::vector<double> lengths{length()};
   for (;;) {
     const std::uint64_t before = search.work_done();
     const Outcome outcome = search.step(1);
-    if (search.work_done() > before) lengths.push_back(search.best_length());
+    if (search.work_done() > before) lengths.push_back(length());
     if (outcome == Outcome::complete) break;
   }
   const double best = n <= kExactTourMaxLocations

@@ -74,6 +74,9 @@ CalibrationSetup scenario_calibration_setup(const Scenario& s, int legs, int tou
   setup.path.motion = s.motion;
   setup.expansion_cost = s.expansion_cost;
   setup.tour.trials = tour_trials;
+  setup.tour.distance = setup.path.tour_distance = tour_distance_of(s);
+  setup.tour.landmarks = s.landmarks;
+  setup.tour.landmark_metric = setup.path.landmark_metric;
   // (Up to 30 locations the same as earlier versions, so their cache keys stand.)
   setup.tour.max_locations =
       std::clamp(deliveries + 1, setup.tour.min_locations, kMaxScenarioTourLocations);
@@ -109,7 +112,9 @@ std::string calibration_fingerprint(const CalibrationSetup& setup) {
          (p.landmark_metric ? fmt::format(" metric=landmarks:{}",
                                           p.landmarks ? std::to_string(*p.landmarks)
                                                       : fmt::format("default{}", kDefaultLandmarks))
-                            : std::string());
+                            : std::string()) +
+         // Manhattan tours keep their keys; landmark ones are measured apart.
+         (setup.tour.distance == TourDistance::manhattan ? std::string() : " tours=landmark");
 }
 
 namespace {

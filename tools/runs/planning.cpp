@@ -11,6 +11,7 @@
 #include "scheduling/scheduler.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/deliberation_plan.hpp"
+#include "sim/improved_tour.hpp"
 #include "sim/input_error.hpp"
 #include "tools/io/scheduling_failure.hpp"
 #include "tools/runs/closed_loop_forecast.hpp"
@@ -18,6 +19,7 @@
 #include "tools/runs/user_rescheduler.hpp"
 #include "tools/scenario/default_profile.hpp"
 #include "tools/scenario/scenario_metric.hpp"
+#include "tools/scenario/tour_distance.hpp"
 
 namespace courier {
 
@@ -195,11 +197,8 @@ std::vector<double> tour_spanning_trees(Cell start, const std::vector<Cell>& del
   std::vector<double> trees(tour.size() + 1, 0.0);
   for (std::size_t n = 2; n <= tour.size(); ++n) {
     const std::size_t first = tour.size() - n;
-    const DistanceMatrix d = DistanceMatrix::from(static_cast<int>(n), [&](int i, int j) {
-      return metric(tour[first + static_cast<std::size_t>(i)],
-                    tour[first + static_cast<std::size_t>(j)]);
-    });
-    trees[n] = spanning_tree_length(d);
+    trees[n] =
+        spanning_tree_length(tour_distances(std::span<const Cell>(tour).subspan(first), metric));
   }
   return trees;
 }

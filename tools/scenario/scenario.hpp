@@ -18,6 +18,7 @@
 #include "sim/motion_model.hpp"
 #include "sim/world.hpp"
 #include "tools/scenario/profile_yaml.hpp"
+#include "tools/scenario/tour_distance.hpp"
 
 namespace courier {
 
@@ -29,6 +30,10 @@ struct WorldSpec {
   int map_line = 0;      // where `map` was written in the scenario, for messages
   int map_column = 0;
 };
+
+// The planner of a world read from a map when the scenario names none: A*
+// with landmark distances (docs/model.md, "Defaults on maps").
+inline constexpr const char* kMapDefaultPlanner = "alt";
 
 struct Scenario {
   std::string file;  // where it came from, for messages
@@ -54,13 +59,17 @@ struct Scenario {
 
   std::string scheduler = "pr1";
   // The anytime path planner of every leg (sim/path_planner.hpp): "astar",
-  // or one registered with register_path_planner.
+  // or one registered with register_path_planner. Absent from the file:
+  // astar on a generated world, kMapDefaultPlanner on a map.
   std::string planner = "astar";
   // `planning.landmarks`: the landmarks of the world's table (sim/landmarks.hpp),
   // read by the legs' metric (scenario_metric.hpp: on by default on maps)
   // and by planners that use one (alt). Absent: the default (16, fewer
   // where the table would pass 64 MiB); 0: none, Manhattan legs.
   std::optional<int> landmarks;
+  // `tour.distance`: what 2-opt and the tour model measure a tour in
+  // (tour_distance.hpp); absent: the default tour_distance_of decides.
+  std::optional<TourDistance> tour_distance;
 
   // Planning costs in simulated seconds per unit of work.
   // Defaults put standard worlds where planning pays: the calibrated
@@ -100,7 +109,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file);
 // of any map world,
 //     world: {map: FILE}
 //     deliveries: 12          (kMapScenarioDeliveries)
-// named for the map, seed 1, scheduler pr1, `profile: auto`; so a map can be
+// named for the map, seed 1, scheduler pr1, `profile: auto` (and, as on any
+// map world, planner alt and landmark tours); so a map can be
 // given wherever a scenario is (`courier compare maps/*.map --set
 // deliveries=25`). A map that cannot be read is an InputError naming it.
 inline constexpr int kMapScenarioDeliveries = 12;

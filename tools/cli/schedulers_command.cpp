@@ -50,8 +50,8 @@ Json row_json(const scheduling::SchedulerTraits& t) {
   j["plans_until_complete"] = t.plans_until_complete;
   j["departs_after_arrival"] = t.departs_after_arrival;
   j["plans_everything_first"] = t.plans_everything_first;
-  j["profile"] = t.profile == scheduling::ProfileVariant::given_order ? "given_order"
-                                                                       : "improved_order";
+  j["profile"] =
+      t.profile == scheduling::ProfileVariant::given_order ? "given_order" : "improved_order";
   return j;
 }
 

@@ -27,20 +27,10 @@ void validate_legs(std::span<const double> legs) {
                             "legs[" + std::to_string(i) + "]: must be a finite distance >= 0");
 }
 
-void TimelineBuilder::restart(double processor, double robot) {
-  schedule_.legs.clear();
-  schedule_.processor.clear();
-  schedule_.tour_improvement = 0;
-  processor_ = processor;
-  robot_ = robot;
-}
-
-void TimelineBuilder::processor_waits_for_robot() { processor_ = std::max(processor_, robot_); }
-
 void TimelineBuilder::add_tour_improvement(double seconds) {
   if (seconds <= 0) return;
-  schedule_.processor.push_back({SliceKind::tour, 0, processor_, processor_ + seconds});
-  processor_ += seconds;
+  schedule_.processor.push_back({SliceKind::tour, 0, clock_.processor, clock_.processor + seconds});
+  clock_.processor += seconds;
   schedule_.tour_improvement += seconds;
 }
 
@@ -62,29 +52,19 @@ void TimelineBuilder::add_complete_leg(double distance) {
   place(std::move(leg), profile_->planned_travel(distance));
 }
 
-void TimelineBuilder::add_measured_leg(double distance, double deliberation, double travel) {
-  LegPlan leg;
-  leg.distance = distance;
-  leg.deliberation = deliberation;
-  place(std::move(leg), travel);
-}
-
 void TimelineBuilder::place(LegPlan leg, double travel) {
-  if (leg.deliberation > 0) {
-    schedule_.processor.push_back(
-        {SliceKind::path, schedule_.legs.size(), processor_, processor_ + leg.deliberation});
-    processor_ += leg.deliberation;
-  }
+  if (leg.deliberation > 0)
+    schedule_.processor.push_back({SliceKind::path, schedule_.legs.size(), clock_.processor,
+                                   clock_.processor + leg.deliberation});
   // A tour-improvement slice blocks the robot too: the next location is not
   // known until it ends, so expected legs wait for the processor.
-  leg.begin = departure(robot_, processor_);
-  leg.end = leg.begin + travel;
-  robot_ = leg.end;
+  leg.begin = clock_.place(leg.deliberation, travel);
+  leg.end = clock_.robot;
   schedule_.legs.push_back(std::move(leg));
 }
 
 Schedule TimelineBuilder::finish(std::size_t prefix) {
-  schedule_.predicted_completion = robot_;
+  schedule_.predicted_completion = clock_.robot;
   schedule_.prefix = prefix;
   return std::move(schedule_);
 }

@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "scheduling/departure.hpp"
 #include "scheduling/path_profile.hpp"
 #include "scheduling/schedule.hpp"
 
@@ -21,6 +22,29 @@ std::vector<double> split_by_segment(const PathProfile& profile, double distance
 
 // Throws std::invalid_argument unless legs is non-empty, finite and >= 0.
 void validate_legs(std::span<const double> legs);
+
+// The timeline's clock: when the processor and the robot are next free. A
+// leg's planning is the processor's next slice, and the leg departs at the
+// later of the robot's arrival and that slice's end (departure.hpp). The
+// builder below places every scheduler's legs by it; the prediction interval
+// replays each of its draws by it, without recording the legs
+// (tools/runs/prediction_interval.cpp).
+struct TimelineClock {
+  double processor = 0;
+  double robot = 0;
+  // Places a leg planned for `deliberation` seconds that takes `travel`:
+  // returns its begin; the robot is then free at its end.
+  double place(double deliberation, double travel) {
+    if (deliberation > 0) processor += deliberation;
+    const double begin = departure(robot, processor);
+    robot = begin + travel;
+    return begin;
+  }
+  // The processor idles until the robot has arrived (the greedy baseline).
+  void processor_waits_for_robot() { processor = std::max(processor, robot); }
+  // The robot stays where it is until time t (the plan-first baseline).
+  void robot_waits_until(double t) { robot = std::max(robot, t); }
+};
 
 class TimelineBuilder {
  public:
@@ -36,25 +60,15 @@ class TimelineBuilder {
   void use_profile(const PathProfile& profile) { profile_ = &profile; }
   // The schedule continues a run: the processor is free from `processor`,
   // the robot from `robot` (closed-loop rescheduling, scheduling/run_state.hpp).
-  void resume_at(double processor, double robot) { processor_ = processor, robot_ = robot; }
-  // A new schedule from `processor` and `robot`, keeping the memory: the
-  // prediction interval replays each of its draws through one builder.
-  void restart(double processor, double robot);
-  double processor_time() const { return processor_; }
-  double robot_time() const { return robot_; }
-  // The processor idles until the robot has arrived (the greedy baseline).
-  void processor_waits_for_robot();
-  // The robot stays where it is until time t (the plan-first baseline).
-  void robot_waits_until(double t) { robot_ = std::max(robot_, t); }
+  void resume_at(double processor, double robot) { clock_ = {processor, robot}; }
+  double processor_time() const { return clock_.processor; }
+  double robot_time() const { return clock_.robot; }
+  void processor_waits_for_robot() { clock_.processor_waits_for_robot(); }
+  void robot_waits_until(double t) { clock_.robot_waits_until(t); }
   void add_tour_improvement(double seconds);
   void add_leg(double distance, double deliberation, bool expected = false);
   // A leg planned until complete (LegPlan::until_complete).
   void add_complete_leg(double distance);
-  // A leg whose planning and travel are known (one draw of the interval):
-  // `deliberation` seconds as the processor's next slice, then `travel`.
-  void add_measured_leg(double distance, double deliberation, double travel);
-  // The legs placed so far.
-  const std::vector<LegPlan>& legs() const { return schedule_.legs; }
   Schedule finish(std::size_t prefix = 0);
 
  private:
@@ -63,8 +77,7 @@ class TimelineBuilder {
 
   const PathProfile* profile_;
   Schedule schedule_;
-  double processor_ = 0;
-  double robot_ = 0;
+  TimelineClock clock_;
 };
 
 }  // namespace courier::scheduling::detail

@@ -119,9 +119,6 @@ std::optional<CompletionDraws> completion_draws(
   for (std::size_t i = 0; i < k; ++i)
     planned[i] = planned_leg(legs[i], *spread, allotment[i], expansion_cost, profile,
                              leg_profiles.empty() ? profile : leg_profiles[i]);
-  // Each draw's timeline is the schedulers' (a leg departs once the robot
-  // has arrived and its planning has ended), built anew in one builder.
-  scheduling::detail::TimelineBuilder timeline(profile, schedule.scheduler, k);
   for (int draw = 0; draw < kIntervalDraws; ++draw) {
     // (One uniform a draw for the residual, with or without a model's.)
     const double u = expected_total > 0 ? rng.uniform() : 0.0;
@@ -151,20 +148,20 @@ std::optional<CompletionDraws> completion_draws(
     }
     // Greedy plans a leg only once the robot stands at its start; plan-first
     // departs once everything is planned.
-    timeline.restart(planning_start, 0);
+    // Each draw's timeline by the schedulers' clock (a leg departs once the
+    // robot has arrived and its planning has ended; detail/timeline.hpp).
+    scheduling::detail::TimelineClock clock{.processor = planning_start, .robot = 0};
     if (everything_first) {
       double planning_end = planning_start;
       for (const double seconds : used) planning_end += seconds;
-      timeline.robot_waits_until(planning_end);
+      clock.robot_waits_until(planning_end);
     }
     for (std::size_t i = 0; i < k; ++i) {
-      if (on_arrival) timeline.processor_waits_for_robot();
-      timeline.add_measured_leg(legs[i].distance, used[i], travel_of[i]);
+      if (on_arrival) clock.processor_waits_for_robot();
+      const double arrival = i == 0 ? 0.0 : clock.robot;
+      wait_sum[i] += clock.place(used[i], travel_of[i]) - arrival;
     }
-    const std::vector<scheduling::LegPlan>& drawn = timeline.legs();
-    for (std::size_t i = 0; i < k; ++i)
-      wait_sum[i] += drawn[i].begin - (i == 0 ? 0.0 : drawn[i - 1].end);
-    completion.push_back(timeline.robot_time());
+    completion.push_back(clock.robot);
   }
   std::sort(completion.begin(), completion.end());
   CompletionDraws draws{{at_quantile(completion, 0.05), at_quantile(completion, 0.95)}, {}};

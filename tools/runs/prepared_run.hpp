@@ -32,7 +32,8 @@ struct PreparedRun {
   const World& world;              // resolved's
   scheduling::Schedule scheduled;  // the scheduler's plan, as it made it (check_feasible holds)
   // The prediction: `scheduled` with its legs re-timed by the waits their
-  // spread expects (scenario_prediction, planning.hpp); the same slices.
+  // spread expects (scenario_prediction, planning.hpp), or for a closed loop
+  // its policy's forecast (closed_loop_forecast.hpp); the same slices.
   scheduling::Schedule schedule;
   std::optional<std::array<double, 2>> interval;  // its central 90% interval, if measured
   std::unique_ptr<Execution> execution;           // refers to `world`: keep them together

@@ -375,14 +375,23 @@ void check_feasibility(const PreparedRun& run, const scheduling::PathProfile& pr
   const auto bad = per_leg.empty() ? scheduling::check_feasible(run.scheduled, profile, given)
                                    : scheduling::check_feasible(run.scheduled, per_leg);
   if (bad) fail("feasible", *bad);
-  // The prediction re-times the legs by expected waits and nothing else.
+  // An open loop's prediction re-times the legs by expected waits and
+  // nothing else; a closed loop's is its policy's forecast (each leg's mean
+  // begin and end over its replays, tools/runs/closed_loop_forecast.hpp),
+  // whose legs still follow one another, one per scheduled leg.
   const scheduling::Schedule& predicted = run.schedule;
+  const bool forecast = run.resolved.traits().closed_loop();
+  if (predicted.legs.size() != run.scheduled.legs.size())
+    fail("feasible", fmt::format("{} predicted legs against {} scheduled", predicted.legs.size(),
+                                 run.scheduled.legs.size()));
   double arrival = 0;
-  for (std::size_t i = 0; i < predicted.legs.size(); ++i) {
+  for (std::size_t i = 0; i < std::min(predicted.legs.size(), run.scheduled.legs.size()); ++i) {
     const scheduling::LegPlan& a = predicted.legs[i];
     const scheduling::LegPlan& b = run.scheduled.legs[i];
-    if (a.begin < arrival - 1e-9 * std::max(1.0, arrival) ||
-        !close(a.end - a.begin, b.end - b.begin) || a.deliberation != b.deliberation)
+    const bool retimed = forecast ? a.end >= a.begin
+                                  : close(a.end - a.begin, b.end - b.begin) &&
+                                        a.deliberation == b.deliberation;
+    if (a.begin < arrival - 1e-9 * std::max(1.0, arrival) || !retimed)
       fail("feasible", fmt::format("predicted leg {} [{}, {}] against scheduled [{}, {}]", i + 1,
                                    a.begin, a.end, b.begin, b.end));
     arrival = a.end;

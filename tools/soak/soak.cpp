@@ -388,9 +388,9 @@ void check_feasibility(const PreparedRun& run, const scheduling::PathProfile& pr
   for (std::size_t i = 0; i < std::min(predicted.legs.size(), run.scheduled.legs.size()); ++i) {
     const scheduling::LegPlan& a = predicted.legs[i];
     const scheduling::LegPlan& b = run.scheduled.legs[i];
-    const bool retimed = forecast ? a.end >= a.begin
-                                  : close(a.end - a.begin, b.end - b.begin) &&
-                                        a.deliberation == b.deliberation;
+    const bool retimed =
+        forecast ? a.end >= a.begin
+                 : close(a.end - a.begin, b.end - b.begin) && a.deliberation == b.deliberation;
     if (a.begin < arrival - 1e-9 * std::max(1.0, arrival) || !retimed)
       fail("feasible", fmt::format("predicted leg {} [{}, {}] against scheduled [{}, {}]", i + 1,
                                    a.begin, a.end, b.begin, b.end));

@@ -343,17 +343,8 @@ double fit_lambda(const std::vector<double>& fraction) {
   return (lo + hi) / 2;
 }
 
-// The metric of the options' tours, on the grid tour_cells draws from.
-LegMetric tour_unit_metric(const TourCalibrationOptions& o) {
-  if (o.distance == TourDistance::manhattan) return LegMetric{};
-  if (o.map) return tour_metric(o.distance, *o.map, o.landmarks);
-  return tour_metric(o.distance, random_grid(o.width, o.height, o.density, o.seed * 7919),
-                     o.landmarks);
-}
-
-// What the lengths are recorded in: the legs' metric (tour_distance.hpp).
-LegMetric tour_model_metric(const TourCalibrationOptions& o) {
-  if (!o.landmark_metric) return LegMetric{};
+// The landmark bound over the table of the grid tour_cells draws from.
+LegMetric tour_landmarks(const TourCalibrationOptions& o) {
   if (o.map) return tour_metric(TourDistance::landmark, *o.map, o.landmarks);
   return tour_metric(TourDistance::landmark,
                      random_grid(o.width, o.height, o.density, o.seed * 7919), o.landmarks);
@@ -415,10 +406,14 @@ std::string measure_tour_unit(const TourCalibrationOptions& o, std::size_t unit)
     if (std::find(drawn.begin(), drawn.end(), c) == drawn.end()) drawn.push_back(c);
   }
   // 2-opt minimises the tour distance; every length recorded (the curve, the
-  // optimum, the spanning tree) is in the tour model's (tour_model_metric):
-  // what the schedulers will measure of the tour 2-opt finds.
-  const LegMetric searched = tour_unit_metric(o);
-  const DistanceMatrix d = tour_distances(drawn, tour_model_metric(o));
+  // optimum, the spanning tree) is in the tour model's (the legs' metric):
+  // what the schedulers will measure of the tour 2-opt finds. One table
+  // lookup serves both.
+  const bool search_landmarks = o.distance == TourDistance::landmark;
+  const LegMetric landmarks =
+      search_landmarks || o.landmark_metric ? tour_landmarks(o) : LegMetric{};
+  const LegMetric searched = search_landmarks ? landmarks : LegMetric{};
+  const DistanceMatrix d = tour_distances(drawn, o.landmark_metric ? landmarks : LegMetric{});
   const bool apart = searched.uses_landmarks() != o.landmark_metric;  // two distances
   const DistanceMatrix by_search = apart ? tour_distances(drawn, searched) : DistanceMatrix{};
   Tour initial(n);

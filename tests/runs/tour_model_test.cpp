@@ -17,6 +17,7 @@
 #include "tools/runs/prepared_run.hpp"
 #include "tools/scenario/default_profile.hpp"
 #include "tools/scenario/scenario.hpp"
+#include "tools/scenario/scenario_metric.hpp"
 
 namespace {
 
@@ -54,7 +55,8 @@ TEST_CASE("D* from the locations' spanning tree predicts 2-opt's result per worl
     const int n = static_cast<int>(w.deliveries.size()) + 1;
     const double truth = local_optimum(w);
     const auto conditional =
-        scenario_tour_profile(*scheduling::find_scheduler(s.scheduler), s, w.deliveries.size(), &w);
+        scenario_tour_profile(*scheduling::find_scheduler(s.scheduler), s, w.deliveries.size(), &w,
+                              scenario_leg_metric(s, w.grid));
     REQUIRE(conditional);
     const scheduling::TourProfile plain =
         default_tour_profile(n, w.grid.width(), w.grid.height(), s.exchange_cost);
@@ -83,8 +85,8 @@ TEST_CASE("Pr-III's suffixes are priced with their own spanning trees") {
   const DistanceMatrix all = DistanceMatrix::from(
       static_cast<int>(whole), [&](int i, int j) { return manhattan(cells[i], cells[j]); });
   CHECK(trees[whole] == spanning_tree_length(all));
-  const auto tour =
-      scenario_tour_profile(*scheduling::find_scheduler(s.scheduler), s, w.deliveries.size(), &w);
+  const auto tour = scenario_tour_profile(*scheduling::find_scheduler(s.scheduler), s,
+                                          w.deliveries.size(), &w, scenario_leg_metric(s, w.grid));
   REQUIRE(tour);
   const ProfileFile& file = default_profile_file();
   for (std::size_t n = 4; n <= whole; ++n) {
@@ -134,7 +136,8 @@ TEST_CASE("the tour model's residuals cover 2-opt's result around D* as often as
     Scenario s = parse_scenario(standard("pr2", seed), "t.yaml");
     const World w = build_world(s);
     const auto tour =
-        scenario_tour_profile(*scheduling::find_scheduler(s.scheduler), s, w.deliveries.size(), &w);
+        scenario_tour_profile(*scheduling::find_scheduler(s.scheduler), s, w.deliveries.size(), &w,
+                              scenario_leg_metric(s, w.grid));
     REQUIRE(tour);
     const double r = local_optimum(w) / tour->optimal_length();
     inside += q[1] <= r && r <= q[19] ? 1 : 0;  // its 5% and 95% quantiles

@@ -18,7 +18,6 @@
 #include "tools/runs/prediction_interval.hpp"
 #include "tools/runs/user_rescheduler.hpp"
 #include "tools/scenario/default_profile.hpp"
-#include "tools/scenario/scenario_metric.hpp"
 #include "tools/scenario/tour_distance.hpp"
 
 namespace courier {
@@ -205,7 +204,7 @@ std::vector<double> tour_spanning_trees(Cell start, const std::vector<Cell>& del
 
 std::optional<scheduling::TourProfile> scenario_tour_profile(
     const scheduling::SchedulerTraits& scheduler, const Scenario& s, std::size_t legs,
-    const World* world) {
+    const World* world, const LegMetric& metric) {
   if (s.tour_profile || !scheduler.needs_tour_profile) return s.tour_profile;
   if (world == nullptr)
     throw InputError(s.file, 0, 0,
@@ -213,9 +212,8 @@ std::optional<scheduling::TourProfile> scenario_tour_profile(
                          " needs a 'tour_profile' {optimal_length, lambda, exchange_time}");
   const int locations = static_cast<int>(legs) + 1;
   const Grid& grid = world->grid;
-  TourKnowledge known{
-      grid.width(), grid.height(),
-      tour_spanning_trees(world->start, world->deliveries, scenario_leg_metric(s, grid))};
+  TourKnowledge known{grid.width(), grid.height(),
+                      tour_spanning_trees(world->start, world->deliveries, metric)};
   // A profile file's tour model: `tour_profile: {file}`, or auto's.
   for (const auto& file : {s.tour_file, s.profile_file}) {
     if (!file || file->kappa.empty()) continue;

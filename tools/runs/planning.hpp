@@ -35,10 +35,10 @@ scheduling::PathProfile scenario_profile(const Scenario& s, scheduling::ProfileV
 // the scenario's, or for grid scenarios (`world` is their built world; null
 // for abstract ones) the calibrated model for `legs` + 1 locations,
 // conditioned on where they are (the spanning trees of the tour's suffixes,
-// tour_spanning_trees).
+// tour_spanning_trees, by `metric`, the legs' metric on that world).
 std::optional<scheduling::TourProfile> scenario_tour_profile(
     const scheduling::SchedulerTraits& scheduler, const Scenario& s, std::size_t legs,
-    const World* world);
+    const World* world, const LegMetric& metric = {});
 // [n]: the length of the minimum spanning tree of the last n of the tour's
 // locations, the start first (n = 0 .. deliveries + 1), by `metric`: the
 // world's (scenario_metric.hpp), so that on a map D* (a ratio times the

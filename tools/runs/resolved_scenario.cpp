@@ -45,7 +45,7 @@ ResolvedScenario::ResolvedScenario(Scenario s, std::optional<World> world)
     models_[index_of(traits_->profile)] = model_of(sc, traits_->profile);
     const auto given = ProfileVariant::given_order;
     if (!models_[index_of(given)]) models_[index_of(given)] = model_of(sc, given);
-    tour_ = scenario_tour_profile(*traits_, sc, legs_.size(), this->world());
+    tour_ = scenario_tour_profile(*traits_, sc, legs_.size(), this->world(), metric_);
   } catch (const std::invalid_argument& e) {
     throw InputError(sc.file, 0, 0,
                      std::string("the performance profile for this robot speed and these "

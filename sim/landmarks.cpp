@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <deque>
 #include <mutex>
+#include <span>
 #include <utility>
 
 namespace courier {
@@ -138,56 +139,64 @@ Farthest farthest_from(const Grid& grid, const PaddedGrid& g, Cell source) {
   return {grid.cell(best), best_distance};
 }
 
-// BFS from `source` written into one column of a cell-major table whose
-// unreached entries hold the sentinel.
+// BFS from `source` into `column` (a distance per row-major cell; the
+// sentinel where unreached).
 template <class T>
-void bfs_column(const PaddedGrid& g, Cell source, std::vector<T>& table, std::size_t k,
-                std::size_t column) {
+void bfs_column(const PaddedGrid& g, Cell source, std::span<T> column) {
   constexpr T kNone = static_cast<T>(-1);
-  T* const col = table.data() + column;
+  std::fill(column.begin(), column.end(), kNone);
   breadth_first(g, source, [&](std::size_t i, int d) {
-    T& entry = col[i * k];
-    if (entry != kNone) return false;
-    entry = static_cast<T>(d);
+    if (column[i] != kNone) return false;
+    column[i] = static_cast<T>(d);
     return true;
   });
 }
 
-// The component's cell whose least distance to the first `chosen` landmarks
-// is largest (ties: smallest index), as a row-major index.
+// Folds `column` into `least` (each cell's least distance to the landmarks
+// so far) and returns the component's cell where that is largest (ties:
+// smallest index), as a row-major index: the next landmark.
 template <class T>
-std::size_t farthest_from_chosen(const std::vector<T>& table, std::size_t k, std::size_t chosen) {
+std::size_t farthest_from_chosen(std::span<const T> column, std::vector<T>& least) {
   constexpr T kNone = static_cast<T>(-1);
   std::size_t best = 0;
   T best_distance = 0;
-  for (std::size_t i = 0, row = 0; row < table.size(); ++i, row += k) {
-    if (table[row] == kNone) continue;
-    T least = table[row];
-    for (std::size_t j = 1; j < chosen; ++j) least = std::min(least, table[row + j]);
-    if (least > best_distance) best_distance = least, best = i;
+  for (std::size_t c = 0; c < column.size(); ++c) {
+    if (column[c] == kNone) continue;
+    least[c] = std::min(least[c], column[c]);
+    if (least[c] > best_distance) best_distance = least[c], best = c;
   }
   return best;
+}
+
+// The table of k landmarks from `first` on: each column one BFS, each next
+// landmark the farthest from those before. Returns the landmarks. Columns
+// are searched apart and stored in batches of 8 (for k >= 16): written one
+// at a time, each would touch every cache line of the cell-major table.
+template <class T>
+std::vector<Cell> build_table(const Grid& grid, const PaddedGrid& g, Cell first, std::size_t k,
+                              std::vector<T>& table) {
+  const std::size_t n = grid.size();
+  const std::size_t batch = k >= 16 ? 8 : 1;
+  table.resize(n * k);
+  std::vector<T> columns(batch * n), least(n, static_cast<T>(-1));
+  std::vector<Cell> cells;
+  Cell next = first;
+  for (std::size_t i = 0; i < k; ++i) {
+    cells.push_back(next);
+    const std::span<T> column(columns.data() + (i % batch) * n, n);
+    bfs_column(g, next, column);
+    next = grid.cell(farthest_from_chosen<T>(column, least));
+    if ((i + 1) % batch != 0 && i + 1 != k) continue;
+    const std::size_t from = i - i % batch, count = i % batch + 1;
+    for (std::size_t c = 0; c < n; ++c)
+      for (std::size_t j = 0; j < count; ++j) table[c * k + from + j] = columns[j * n + c];
+  }
+  return cells;
 }
 
 std::size_t distance_width(const Farthest& from_seed) {
   // Every distance in the component is at most twice the seed's eccentricity.
   return 2 * static_cast<long long>(from_seed.distance) < 0xFFFF ? 2 : 4;
-}
-
-// The table of k landmarks from `first` on: each column one BFS, each next
-// landmark the farthest from those before. Returns the landmarks.
-template <class T>
-std::vector<Cell> build_table(const Grid& grid, const PaddedGrid& g, Cell first, std::size_t k,
-                              std::vector<T>& table) {
-  table.assign(grid.size() * k, static_cast<T>(-1));
-  std::vector<Cell> cells;
-  Cell next = first;
-  for (std::size_t i = 0; i < k; ++i) {
-    cells.push_back(next);
-    bfs_column(g, next, table, k, i);
-    if (i + 1 < k) next = grid.cell(farthest_from_chosen(table, k, i + 1));
-  }
-  return cells;
 }
 
 }  // namespace

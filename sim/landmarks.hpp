@@ -25,14 +25,15 @@
 // twice the seed's eccentricity (a bound on every distance in the
 // component) fits below the sentinel, else uint32_t; cells outside the
 // component (and blocked cells) hold the sentinel in every column and get
-// Manhattan. Memory: width * height * k * 2 (or 4) bytes: 8 MiB for 16
+// Manhattan. Memory: width * height * k * 2 (or 4) bytes: 32 MiB for 64
 // landmarks on 512 x 512, 32 MiB per landmark on 4096 x 4096.
 //
 // Build cost: one flood of the grid for the components, one BFS from the
-// seed and one per landmark (each O(W * H)), plus O(W * H * k^2) for the
-// farthest-point scans: about 65-70 ms of CPU for 16 landmarks on a 512 x
-// 512 map. Beyond the table it needs a byte per cell (the grid with a
-// blocked border), a bit per cell and the BFS frontier.
+// seed and one per landmark, each O(W * H), and a pass per landmark for the
+// farthest-point choice: about 210 ms of CPU for 64 landmarks on a 512 x
+// 512 map (16: about 70 ms). Beyond the table it needs a byte per cell (the
+// grid with a blocked border), a bit per cell, the BFS frontier and up to 8
+// columns searched apart before they are stored.
 #pragma once
 
 #include <cstddef>
@@ -48,7 +49,7 @@ namespace courier {
 inline constexpr int kMaxLandmarks = 64;
 // `planner: alt` without `planning.landmarks`: this many, fewer when the
 // table would exceed kDefaultLandmarkBytes (2 on a 4096 x 4096 world).
-inline constexpr int kDefaultLandmarks = 16;
+inline constexpr int kDefaultLandmarks = 64;
 inline constexpr std::size_t kDefaultLandmarkBytes = std::size_t{64} << 20;
 // A count given explicitly is capped where its table would exceed this.
 inline constexpr std::size_t kMaxLandmarkBytes = std::size_t{1} << 30;

@@ -435,6 +435,41 @@ TEST_CASE("calibrate warns on stderr below 2,000 legs, and --log-level error sil
   CHECK(quiet.out == r.out);
 }
 
+TEST_CASE("calibrate --tour-distance landmark measures the tours in landmark distance") {
+  // A dense random world, where landmark tours differ from Manhattan ones:
+  // the flag must reach the tour calibration, so the tour profile changes
+  // while the path profile (the same legs, by d_L) does not.
+  const courier::testing::ScratchDir dir{"courier_cli_test"};
+  const std::vector<std::string> base{
+      "--log-level", "error",           "calibrate", "--width",         "48",  "--height",
+      "48",          "--density",       "0.35",      "--legs",          "200", "--tour-trials",
+      "12",          "--min-locations", "8",         "--max-locations", "9",   "--landmarks",
+      "8",           "--threads",       "1"};
+  auto with = [&](const std::string& out, std::vector<std::string> extra) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), {"--out", dir.file(out).string()});
+    args.insert(args.end(), extra.begin(), extra.end());
+    REQUIRE(run_courier(args).status == 0);
+    return std::string(read_file(dir.file(out)));
+  };
+  const std::string manhattan = with("m.yaml", {});
+  const std::string landmark = with("l.yaml", {"--tour-distance", "landmark"});
+  // A top-level key's block: from its line to the next top-level key.
+  const auto section = [](const std::string& text, const std::string& key) {
+    const std::size_t at = text.find("\n" + key + ":\n");
+    REQUIRE(at != std::string::npos);
+    std::size_t end = at + 1;
+    do end = text.find('\n', end + 1);
+    while (end != std::string::npos && end + 1 < text.size() &&
+           (text[end + 1] == ' ' || text[end + 1] == '#'));
+    return text.substr(at, end - at);
+  };
+  CHECK(section(manhattan, "profile") == section(landmark, "profile"));
+  // The legs driven after 2-opt, and the tour model, are landmark 2-opt's.
+  CHECK(section(manhattan, "improved_profile") != section(landmark, "improved_profile"));
+  CHECK(section(manhattan, "tour_model") != section(landmark, "tour_model"));
+}
+
 TEST_CASE("every subcommand's --help shows the defaults and names file options FILE") {
   for (const char* sub : {"run", "plan", "step", "path", "tour", "calibrate", "compare", "world"}) {
     CAPTURE(sub);

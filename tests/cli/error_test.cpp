@@ -494,6 +494,12 @@ TEST_CASE("a bad command line is one line naming the option or argument and stat
     expect_error({"calibrate", "--tour-trials", "0"}, "--tour-trials");
     expect_error({"calibrate", "--min-locations", "2"}, "--min-locations");
     expect_error({"calibrate", "--min-locations", "10", "--max-locations", "5"}, "--min-locations");
+    expect_error({"calibrate", "--tour-distance", "euclid"}, "--tour-distance");
+    // Landmark tours need a table.
+    expect_error({"calibrate", "--tour-distance", "landmark"}, "--tour-distance",
+                 "give --landmarks K");
+    expect_error({"calibrate", "--tour-distance", "landmark", "--landmarks", "0"},
+                 "--tour-distance", "give --landmarks K");
   }
 }
 

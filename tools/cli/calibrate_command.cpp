@@ -19,6 +19,7 @@
 #include "tools/io/json.hpp"
 #include "tools/io/log.hpp"
 #include "tools/io/text_file.hpp"
+#include "tools/scenario/tour_distance.hpp"
 
 namespace courier {
 namespace {
@@ -31,6 +32,7 @@ struct CalibrateOptions {
   BatchFlags batch;
   bool max_locations_given = false;  // --max-locations: kept with --scenario too
   std::optional<int> landmarks;      // --landmarks
+  std::string tour_distance;         // --tour-distance ("": Manhattan)
   const PathCalibrationOptions& path() const { return setup.path; }
   const TourCalibrationOptions& tour() const { return setup.tour; }
 };
@@ -197,9 +199,17 @@ void run_calibrate(CalibrateOptions o, Streams io) {
                          "' (expected one of: " + path_planner_list() + ")",
                      InputError::Kind::usage);
   if (o.landmarks) {
-    // Any planner: the legs are then measured by the landmark bound (d_L).
-    o.setup.path.landmarks = o.landmarks;
-    o.setup.path.landmark_metric = *o.landmarks > 0;
+    // Any planner: the legs, and the tour model's lengths with them, are
+    // then measured by the landmark bound (d_L), as a scenario's would be.
+    o.setup.path.landmarks = o.setup.tour.landmarks = o.landmarks;
+    o.setup.path.landmark_metric = o.setup.tour.landmark_metric = *o.landmarks > 0;
+  }
+  if (o.tour_distance == "landmark") {
+    if (!o.setup.path.landmark_metric)
+      throw InputError("--tour-distance", 0, 0,
+                       "landmark distance needs a landmark table: give --landmarks K, K > 0",
+                       InputError::Kind::usage);
+    o.setup.path.tour_distance = o.setup.tour.distance = TourDistance::landmark;
   }
   std::vector<ScenarioInput> inputs;  // the scenario's files, for the fingerprint
   if (!o.scenario.empty()) {
@@ -277,6 +287,12 @@ void add_calibrate_command(CLI::App& app, Streams io) {
                               kMaxLandmarks, kDefaultLandmarks))
       ->check(range_check(0, kMaxLandmarks))
       ->type_name("K")
+      ->excludes(scenario);
+  cmd->add_option("--tour-distance", o->tour_distance,
+                  "What 2-opt and the tour model measure tours in: manhattan (default) or "
+                  "landmark (needs --landmarks); with --scenario, the scenario's")
+      ->check(CLI::IsMember({"manhattan", "landmark"}))
+      ->type_name("NAME")
       ->excludes(scenario);
   cmd->add_option("--seed", o->setup.path.seed, "Seed of the first world")->type_name("N");
   cmd->add_option("--tour-trials", o->setup.tour.trials,

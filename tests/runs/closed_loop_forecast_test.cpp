@@ -106,8 +106,11 @@ TEST_CASE("a forecast whose legs cannot vary is its one replay, and the same byt
   }
   const sch::PolicyRun run = sch::replay_policy(*policy, legs, allotments, spread, kProfile, kCost);
   CHECK(f->completion == doctest::Approx(run.completion).epsilon(1e-12));
-  CHECK(f->interval[0] == run.completion);
-  CHECK(f->interval[1] == run.completion);
+  // The interval is that one completion, rounded outward (quantile.hpp):
+  // it holds the replay's completion and is no wider than the rounding.
+  CHECK(f->interval[0] <= run.completion);
+  CHECK(f->interval[1] >= run.completion);
+  CHECK(f->interval[1] - f->interval[0] <= 2.5e-9 * run.completion);
   for (std::size_t i = 0; i < legs.size(); ++i) {
     CHECK(f->begin[i] == doctest::Approx(run.begin[i]).epsilon(1e-12));
     CHECK(f->end[i] == doctest::Approx(run.end[i]).epsilon(1e-12));

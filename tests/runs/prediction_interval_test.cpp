@@ -9,6 +9,7 @@
 
 #include "scheduling/scheduler.hpp"
 #include "sim/rng.hpp"
+#include "tools/scenario/quantile.hpp"
 
 namespace {
 
@@ -78,6 +79,21 @@ TEST_CASE("the 90% interval covers about 90% of completions drawn from the true 
   const double coverage = static_cast<double>(covered) / n;
   CHECK(coverage > 0.87);
   CHECK(coverage < 0.93);
+}
+
+TEST_CASE("an interval's ends are rounded outward: an outcome equal to one in reals is inside") {
+  // 0.1 + 0.2 rounds above 0.3: a run that meets the draws' floor exactly,
+  // summed in another order, must still lie in the interval.
+  const double floor = 0.1 + 0.2, outcome = 0.3;
+  REQUIRE(floor > outcome);
+  const auto [low, high] = rounded_outward(floor, floor);
+  CHECK(low <= outcome);
+  CHECK(high >= floor);
+  CHECK(high - low <= 2.5e-9 * floor);  // the rounding, nothing more
+  const auto [below, above] = rounded_outward(-2.0, 5.0);
+  CHECK(below < -2.0);
+  CHECK(above > 5.0);
+  CHECK(above - below < 7.0 + 1e-8);
 }
 
 TEST_CASE("a spread of exactly 1 gives the prediction itself; none gives no interval") {

@@ -112,8 +112,8 @@ std::optional<ClosedLoopForecast> closed_loop_forecast(
     completion.push_back(run.completion);
   }
   std::sort(completion.begin(), completion.end());
-  forecast.interval = {at_quantile(completion, covering(0.05, draws)),
-                       at_quantile(completion, covering(0.95, draws))};
+  forecast.interval = rounded_outward(at_quantile(completion, covering(0.05, draws)),
+                                      at_quantile(completion, covering(0.95, draws)));
   return forecast;
 }
 

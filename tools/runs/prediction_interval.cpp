@@ -164,7 +164,8 @@ std::optional<CompletionDraws> completion_draws(
     completion.push_back(clock.robot);
   }
   std::sort(completion.begin(), completion.end());
-  CompletionDraws draws{{at_quantile(completion, 0.05), at_quantile(completion, 0.95)}, {}};
+  CompletionDraws draws{
+      rounded_outward(at_quantile(completion, 0.05), at_quantile(completion, 0.95)), {}};
   for (const double w : wait_sum) draws.waits.push_back(w / kIntervalDraws);
   return draws;
 }

@@ -47,7 +47,7 @@ const PathProfile& ClosedLoopModel::class_profile(double d) const {
   return in_.class_profiles[length_class(in_.class_bounds, d)];
 }
 
-PathProfile ClosedLoopModel::open_profile(double d) const {
+const PathProfile& ClosedLoopModel::open_profile(double d) const {
   if (table_.empty()) return class_profile(d);
   const std::size_t own = in_.class_profiles.empty() ? 0 : length_class(in_.class_bounds, d);
   return table_[own][in_.spread->class_of(d)];
@@ -60,15 +60,22 @@ double ClosedLoopModel::allotment_for_use(double d, double use) const {
 
 PathProfile ClosedLoopModel::incomplete(double d, double work) const {
   if (in_.spread)
-    if (auto p = incomplete_profile(*in_.spread, in_.profile, in_.expansion_cost, d, work))
-      return *p;
+    if (const std::optional<PathProfile>& p = measured_incomplete(d, work)) return *p;
   return class_profile(d).after(work / d);
+}
+
+const std::optional<PathProfile>& ClosedLoopModel::measured_incomplete(double d,
+                                                                       double work) const {
+  const std::lock_guard<std::mutex> lock(memo_->mutex);
+  auto [at, added] = memo_->incomplete.try_emplace({d, work});
+  if (added) at->second = incomplete_profile(*in_.spread, in_.profile, in_.expansion_cost, d, work);
+  return at->second;
 }
 
 const SearchOutlook* ClosedLoopModel::outlook(double d) const {
   if (!in_.spread) return nullptr;
-  const std::lock_guard<std::mutex> lock(outlooks_->mutex);
-  auto [at, added] = outlooks_->by_distance.try_emplace(d);
+  const std::lock_guard<std::mutex> lock(memo_->mutex);
+  auto [at, added] = memo_->outlooks.try_emplace(d);
   if (added) {
     SearchOutlook o = search_outlook(*in_.spread, in_.profile, in_.expansion_cost, d);
     if (!o.work.empty()) at->second = std::make_unique<const SearchOutlook>(std::move(o));
@@ -87,11 +94,13 @@ RunState ClosedLoopModel::state(double now, double robot_busy, std::vector<doubl
   state.robot_busy = robot_busy;
   state.open = std::move(open);
   state.window = window;
-  if (has_open_profiles())
-    for (const double d : state.open) state.open_profiles.push_back(open_profile(d));
+  if (has_open_profiles()) {
+    state.open_profiles.reserve(state.open.size());
+    for (const double d : state.open) state.open_profiles.push_back(&open_profile(d));
+  }
   if (state.open.empty() || !(work_done > 0)) return state;
   // A slice never outruns its leg's useful planning; clamp the rounding.
-  const PathProfile& first = has_open_profiles() ? state.open_profiles.front() : in_.profile;
+  const PathProfile& first = has_open_profiles() ? *state.open_profiles.front() : in_.profile;
   state.work_done = std::min(work_done, first.max_useful_deliberation(state.open.front()));
   // What the measured legs still incomplete after that work say (without
   // them, sched1_from shifts the first leg's own profile).

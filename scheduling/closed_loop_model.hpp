@@ -25,6 +25,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scheduling/leg_spread.hpp"
@@ -59,8 +60,9 @@ class ClosedLoopModel {
   double speed() const { return in_.speed; }
   // Open legs are priced with a profile each (classes or expected use).
   bool has_open_profiles() const { return !table_.empty() || !in_.class_profiles.empty(); }
-  // The profile a leg of d cells not begun yet is priced with.
-  PathProfile open_profile(double d) const;
+  // The profile a leg of d cells not begun yet is priced with (the model's
+  // own: valid as long as it).
+  const PathProfile& open_profile(double d) const;
   // Open legs are priced by expected use: decisions give them
   // allotment_for_use's allotment.
   bool prices_by_use() const { return !table_.empty(); }
@@ -68,7 +70,8 @@ class ClosedLoopModel {
   // seconds (expected_use.hpp's inverse); `use` itself without measured legs.
   double allotment_for_use(double d, double use) const;
   // The profile, from now on, of a leg of d cells still incomplete after
-  // `work` seconds.
+  // `work` seconds. The measured legs' is computed once per (d, work): a
+  // forecast's draws reach the same monitoring points again and again.
   PathProfile incomplete(double d, double work) const;
   // The outlook of a search on a leg of d cells; null without measured
   // legs or monitoring points (the leg is then planned as pr1-cl would).
@@ -91,18 +94,23 @@ class ClosedLoopModel {
 
  private:
   const PathProfile& class_profile(double d) const;
+  // incomplete_profile's answer for (d, work), memoised; needs a spread.
+  const std::optional<PathProfile>& measured_incomplete(double d, double work) const;
 
   Inputs in_;
   // [own class][spread class]: the expected-use profiles; empty unless expected_use.
   std::vector<std::vector<PathProfile>> table_;
   // [spread class]: its legs' complete costs, sorted; empty unless expected_use.
   std::vector<std::vector<double>> sorted_needs_;
-  // The outlooks asked for so far, by d (null: none).
-  struct Outlooks {
+  // What decisions asked for so far: the outlooks by d (null: none), the
+  // measured legs' incomplete profiles by (d, work) (none: too few legs).
+  // Map nodes are stable, so the references handed out stay valid.
+  struct Memo {
     std::mutex mutex;
-    std::map<double, std::unique_ptr<const SearchOutlook>> by_distance;
+    std::map<double, std::unique_ptr<const SearchOutlook>> outlooks;
+    std::map<std::pair<double, double>, std::optional<PathProfile>> incomplete;
   };
-  std::shared_ptr<Outlooks> outlooks_ = std::make_shared<Outlooks>();
+  std::shared_ptr<Memo> memo_ = std::make_shared<Memo>();
 };
 
 }  // namespace courier::scheduling

@@ -24,35 +24,59 @@ ClosedLoopDecision decision_from(const Schedule& rest, const ClosedLoopPoint& po
   return decision;
 }
 
-// The completion predicted when the search under way stops at `t` and its leg
-// then takes `travel` seconds, the other open legs re-solved (Sched-1).
-double completion_if_stopped(const PathProfile& profile, const RunState& now_state, double t,
-                             double travel) {
-  RunState s;
-  s.now = t;
-  // The robot travels on meanwhile; once it stands at the leg's start it waits.
-  s.robot_busy = std::max(0.0, now_state.robot_busy - (t - now_state.now)) + travel;
-  s.open.assign(now_state.open.begin() + 1, now_state.open.end());
-  if (!now_state.open_profiles.empty())
-    s.open_profiles.assign(now_state.open_profiles.begin() + 1, now_state.open_profiles.end());
-  return sched1_from(profile, s).predicted_completion;
-}
+// The completion predicted when the search under way stops at `t` and its
+// leg then takes `travel` seconds, the other open legs re-solved (Sched-1).
+// The state after the stop is the same at every point but for its time and
+// the robot's travel: its open legs are solved once (RestCompletion).
+class StoppedSearch {
+ public:
+  StoppedSearch(const PathProfile& profile, const RunState& now_state)
+      : now_(now_state.now),
+        busy_(now_state.robot_busy),
+        after_(rest_of(now_state)),
+        rest_(profile, after_) {}
+  double completion(double t, double travel) const {
+    // The robot travels on meanwhile; once it stands at the leg's start it waits.
+    return rest_.at(t, std::max(0.0, busy_ - (t - now_)) + travel);
+  }
+
+ private:
+  static RunState rest_of(const RunState& now_state) {
+    RunState after;
+    after.open.assign(now_state.open.begin() + 1, now_state.open.end());
+    if (!now_state.open_profiles.empty())
+      after.open_profiles.assign(now_state.open_profiles.begin() + 1,
+                                 now_state.open_profiles.end());
+    return after;
+  }
+
+  double now_, busy_;
+  RunState after_;
+  RestCompletion rest_;
+};
 
 // Along the outlook's chain of "still incomplete" states from point j (the
 // last one the search's work reached): the time each point is reached, and
 // the completion predicted if the search stops there or completes before
-// the next (from the last point, on to completion: its chance is 1).
+// the next (from the last point, on to completion: its chance is 1). Only
+// points up to `through` are valued (the myopic rule looks one ahead).
 struct StoppingChain {
   std::size_t j = 0;
   std::vector<double> at, stop, done;
 };
 
+std::size_t reached(const SearchOutlook& o, double work_done) {
+  std::size_t j = 0;
+  while (j + 1 < o.work.size() && o.work[j + 1] <= work_done * (1 + 1e-9) + 1e-12) ++j;
+  return j;
+}
+
 StoppingChain stopping_chain(const PathProfile& profile, const RunState& state,
                              const SearchOutlook& o, const ClosedLoopPoint& point,
-                             double monitoring_cost) {
+                             double monitoring_cost, std::size_t through) {
   StoppingChain c;
   const double work_done = point.work_done;
-  while (c.j + 1 < o.work.size() && o.work[c.j + 1] <= work_done * (1 + 1e-9) + 1e-12) ++c.j;
+  c.j = reached(o, work_done);
   const std::size_t last = o.work.size() - 1;
   // Monitoring is charged where the execution charges it: at this decision
   // when it is a monitoring point (whatever is decided), and at each later
@@ -63,13 +87,14 @@ StoppingChain stopping_chain(const PathProfile& profile, const RunState& state,
   // The search stands at point j or past it: the work still to do is
   // counted from what it has done.
   const double from = std::max(o.work[c.j], work_done);
-  for (std::size_t i = c.j; i <= last; ++i) {
+  const StoppedSearch stopped(profile, state);
+  for (std::size_t i = c.j; i <= std::min(last, through); ++i) {
     const double so_far = i == c.j ? from : o.work[i];
     if (i > c.j)
       c.at[i] = c.at[i - 1] + (o.work[i] - (i == c.j + 1 ? from : o.work[i - 1])) + monitoring_cost;
-    c.stop[i] = completion_if_stopped(profile, state, c.at[i], o.stop_travel[i]);
-    c.done[i] = completion_if_stopped(
-        profile, state, c.at[i] + std::max(0.0, o.complete_work[i] - so_far), o.complete_travel[i]);
+    c.stop[i] = stopped.completion(c.at[i], o.stop_travel[i]);
+    c.done[i] = stopped.completion(c.at[i] + std::max(0.0, o.complete_work[i] - so_far),
+                                   o.complete_travel[i]);
   }
   return c;
 }
@@ -100,8 +125,11 @@ std::pair<bool, double> choose(const StoppingChain& c, const SearchOutlook& o, M
 void monitor_search(const ClosedLoopModel& model, const RunState& state,
                     const ClosedLoopPoint& point, const SearchOutlook& o, const MonitorRule& rule,
                     ClosedLoopDecision& decision) {
+  // The myopic rule values point j and the next; the DP every point.
+  const std::size_t through =
+      rule.monitor == Monitor::myopic ? reached(o, point.work_done) + 1 : o.work.size() - 1;
   const StoppingChain chain =
-      stopping_chain(model.profile(), state, o, point, rule.monitoring_cost);
+      stopping_chain(model.profile(), state, o, point, rule.monitoring_cost, through);
   const auto [continue_now, value] = choose(chain, o, rule.monitor);
   // The search goes on to the next monitoring point (from the last, on to
   // completion), or stops now.

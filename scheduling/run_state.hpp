@@ -16,10 +16,12 @@
 // tests/scheduling/run_state_test.cpp).
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "scheduling/path_profile.hpp"
+#include "scheduling/sched1.hpp"
 #include "scheduling/schedule.hpp"
 
 namespace courier::scheduling {
@@ -36,8 +38,9 @@ struct RunState {
   std::optional<PathProfile> first_profile;
   // The open legs' own profiles (conditioned on their length), in order;
   // empty: `profile` for every one. open[0]'s is shifted by its work done
-  // unless first_profile says more.
-  std::vector<PathProfile> open_profiles;
+  // unless first_profile says more. Not owned: the closed-loop model's, valid
+  // as long as it (a decision asks for every open leg's, so none is copied).
+  std::vector<const PathProfile*> open_profiles;
   // Pr-III in its prefix: the open legs are the prefix's, and `window`
   // seconds of tour improvement follow their planning, which the robot waits
   // for at the prefix's end. The rest is then max(E, Delta + window), the
@@ -55,5 +58,26 @@ struct RunState {
 // others' is their total. Throws std::invalid_argument for a negative or non-finite field, work
 // done beyond the first leg's useful planning or beyond now.
 Schedule sched1_from(const PathProfile& profile, const RunState& state);
+// sched1_from(profile, state).predicted_completion, the same arithmetic,
+// without building the schedule (a monitor asks it at every point of its
+// outlook, twice).
+double sched1_completion(const PathProfile& profile, const RunState& state);
+
+// sched1_completion for states that differ only in `now` and `robot_busy`,
+// nothing under way (a monitor values stopping at every point of its
+// outlook so): the open legs' part of Sched-1 is solved once
+// (detail::Sched1Tail), to the same bits. `state` must outlive this; its
+// work_done and first_profile must be unset.
+class RestCompletion {
+ public:
+  RestCompletion(const PathProfile& profile, const RunState& state);
+  ~RestCompletion();
+  double at(double now, double robot_busy) const;
+
+ private:
+  const PathProfile& profile_;
+  const RunState& state_;
+  std::unique_ptr<const detail::Sched1Tail> tail_;  // null: nothing open
+};
 
 }  // namespace courier::scheduling

@@ -5,8 +5,10 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scheduling/detail/timeline.hpp"
@@ -220,29 +222,35 @@ double delta_for_r(const PathProfile& profile, double d, double from, double r) 
 
 }  // namespace
 
-// `profile_of(i)`: leg i's profile (one for all legs, or one per leg).
+// The backward pass over legs [from, k): steps[i] for each, and `next`
+// from the marginal value after leg k - 1 (the terminal value) to the one
+// before leg `from`. `profile_of(i)`: leg i's profile.
 template <typename ProfileOf>
-std::vector<double> convex_deliberation(const ProfileOf& profile_of, std::span<const double> legs,
-                                        double window = 0) {
-  const std::size_t k = legs.size();
-  std::vector<Step> steps(k);
-  std::vector<Piece> next, lambda;
-  // Terminal value max(0, window - S): each second of final slack short of
-  // the window is a second less waiting at the end.
-  if (window > 0) next.push_back({window, 1.0, 0});
-  for (std::size_t i = k; i-- > 0;) {
+void backward_pass(const ProfileOf& profile_of, std::span<const double> legs, std::size_t from,
+                   std::vector<Step>& steps, std::vector<Piece>& next) {
+  std::vector<Piece> lambda;
+  for (std::size_t i = legs.size(); i-- > from;) {
     steps[i] = backward_step(profile_of(i), legs[i], next, lambda);
     std::swap(next, lambda);
   }
+}
+
+// The forward pass over k legs from the marginal value before the first
+// (`lambda0`): each leg's delta. `distance_of(i)`, `step_of(i)`: leg i's d
+// and backward step.
+template <typename ProfileOf, typename DistanceOf, typename StepOf>
+std::vector<double> forward_pass(std::size_t k, const ProfileOf& profile_of,
+                                 const DistanceOf& distance_of, const StepOf& step_of,
+                                 const std::vector<Piece>& lambda0) {
   // Wait while slack is worth more than the second it costs (ties: no wait).
   double slack = 0;
-  for (const Piece& p : next)
+  for (const Piece& p : lambda0)
     if (p.val > 1) slack += p.len;
   std::vector<double> delta(k, 0.0);
   for (std::size_t i = 0; i < k; ++i) {
     const PathProfile& profile = profile_of(i);
-    const double d = legs[i];
-    const Step& st = steps[i];
+    const double d = distance_of(i);
+    const Step& st = step_of(i);
     double x;
     if (slack <= st.clamp_end) {
       x = slack;
@@ -263,6 +271,26 @@ std::vector<double> convex_deliberation(const ProfileOf& profile_of, std::span<c
     slack = slack - x + profile.travel_time(d, x);
   }
   return delta;
+}
+
+// Terminal value max(0, window - S): each second of final slack short of
+// the window is a second less waiting at the end.
+std::vector<Piece> terminal(double window) {
+  std::vector<Piece> next;
+  if (window > 0) next.push_back({window, 1.0, 0});
+  return next;
+}
+
+template <typename ProfileOf>
+std::vector<double> convex_deliberation(const ProfileOf& profile_of, std::span<const double> legs,
+                                        double window = 0) {
+  const std::size_t k = legs.size();
+  std::vector<Step> steps(k);
+  std::vector<Piece> next = terminal(window);
+  backward_pass(profile_of, legs, 0, steps, next);
+  return forward_pass(
+      k, profile_of, [&](std::size_t i) { return legs[i]; },
+      [&](std::size_t i) -> const Step& { return steps[i]; }, next);
 }
 
 std::vector<double> convex_deliberation(const PathProfile& profile, std::span<const double> legs,
@@ -298,6 +326,53 @@ std::vector<double> sched1_deliberation(std::span<const PathProfile> profiles,
                               std::to_string(legs.size()) + " legs");
   return convex_deliberation([&](std::size_t i) -> const PathProfile& { return profiles[i]; }, legs,
                              window);
+}
+
+std::vector<double> sched1_deliberation(std::span<const PathProfile* const> profiles,
+                                        std::span<const double> legs, double window) {
+  if (profiles.size() != legs.size())
+    throw SchedulingError(SchedulingError::Code::bad_argument,
+                          "Sched-1: " + std::to_string(profiles.size()) + " profiles for " +
+                              std::to_string(legs.size()) + " legs");
+  return convex_deliberation([&](std::size_t i) -> const PathProfile& { return *profiles[i]; },
+                             legs, window);
+}
+
+struct Sched1Tail::Backward {
+  std::vector<Step> steps;
+  std::vector<Piece> lambda;  // before the tail's first leg
+};
+
+Sched1Tail::Sched1Tail(std::vector<const PathProfile*> profiles, std::vector<double> legs,
+                       double window)
+    : profiles_(std::move(profiles)),
+      legs_(std::move(legs)),
+      solved_(std::make_unique<Backward>()) {
+  if (profiles_.size() != legs_.size())
+    throw SchedulingError(SchedulingError::Code::bad_argument,
+                          "Sched-1: " + std::to_string(profiles_.size()) + " profiles for " +
+                              std::to_string(legs_.size()) + " legs");
+  solved_->steps.resize(legs_.size());
+  solved_->lambda = terminal(window);
+  backward_pass([&](std::size_t i) -> const PathProfile& { return *profiles_[i]; }, legs_, 0,
+                solved_->steps, solved_->lambda);
+}
+
+Sched1Tail::~Sched1Tail() = default;
+
+std::vector<double> Sched1Tail::deliberation(const PathProfile* head, double distance) const {
+  const std::size_t k = legs_.size();
+  auto profile_of = [&](std::size_t i) -> const PathProfile& { return *profiles_[i]; };
+  auto distance_of = [&](std::size_t i) { return legs_[i]; };
+  auto step_of = [&](std::size_t i) -> const Step& { return solved_->steps[i]; };
+  if (!head) return forward_pass(k, profile_of, distance_of, step_of, solved_->lambda);
+  std::vector<Piece> lambda;
+  const Step first = backward_step(*head, distance, solved_->lambda, lambda);
+  return forward_pass(
+      k + 1,
+      [&](std::size_t i) -> const PathProfile& { return i == 0 ? *head : profile_of(i - 1); },
+      [&](std::size_t i) { return i == 0 ? distance : distance_of(i - 1); },
+      [&](std::size_t i) -> const Step& { return i == 0 ? first : step_of(i - 1); }, lambda);
 }
 
 Sched1Outcome sched1_outcome(const PathProfile& profile, std::span<const double> legs) {

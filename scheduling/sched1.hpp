@@ -22,6 +22,7 @@
 // (see tests/scheduling/scheduler_test.cpp).
 #pragma once
 
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -66,6 +67,33 @@ struct Sched1Outcome {
 // above (0: none).
 std::vector<double> sched1_deliberation(std::span<const PathProfile> profiles,
                                         std::span<const double> legs, double window = 0);
+// The same with the profiles by address (the closed loop's live in its
+// model: a decision copies none).
+std::vector<double> sched1_deliberation(std::span<const PathProfile* const> profiles,
+                                        std::span<const double> legs, double window = 0);
+// Sched-1 for many problems that share all legs but a first one (a
+// monitor's stopping chain: the robot's remaining travel, then the same
+// open legs, at every point of its outlook). The DP runs backward from the
+// last leg, so the shared legs' part is solved once; each problem then
+// costs one step and the forward pass, with the same arithmetic as
+// sched1_deliberation on the whole list.
+class Sched1Tail {
+ public:
+  // The shared legs and their profiles (not owned: they must outlive this).
+  Sched1Tail(std::vector<const PathProfile*> profiles, std::vector<double> legs, double window);
+  ~Sched1Tail();
+  Sched1Tail(const Sched1Tail&) = delete;
+  Sched1Tail& operator=(const Sched1Tail&) = delete;
+  // sched1_deliberation of a leg of `distance` following `head`, then the
+  // shared legs; of the shared legs alone when `head` is null.
+  std::vector<double> deliberation(const PathProfile* head, double distance) const;
+
+ private:
+  struct Backward;
+  std::vector<const PathProfile*> profiles_;
+  std::vector<double> legs_;
+  std::unique_ptr<Backward> solved_;
+};
 Sched1Outcome sched1_outcome(const PathProfile& profile, std::span<const double> legs);
 }  // namespace detail
 

@@ -146,7 +146,7 @@ TEST_CASE("the model's state: a profile per open leg, the work clamped, the sear
   CHECK(st.now == 50);
   CHECK(st.robot_busy == 9.5);
   REQUIRE(st.open_profiles.size() == 2);
-  check_same(st.open_profiles[1], model.open_profile(30));
+  check_same(*st.open_profiles[1], model.open_profile(30));
   // 40 s is past the short leg's useful planning: clamped to it.
   CHECK(st.work_done == model.open_profile(10).max_useful_deliberation(10));
   REQUIRE(st.first_profile);

@@ -71,6 +71,7 @@ TEST_CASE("re-solving from the predicted state reproduces the rest of the schedu
       const RunState state = predicted_state(s, legs, t);
       const Schedule rest = sched1_from(profile, state);
       INFO("instance " << n << ", t = " << t << ", " << state.open.size() << " open legs");
+      CHECK(sched1_completion(profile, state) == rest.predicted_completion);
       if (!rest.legs.empty()) {
         const auto problem = rest_problem(rest, profile, state);
         INFO(problem.value_or(""));
@@ -108,13 +109,17 @@ TEST_CASE("with a profile per leg, re-solving from the predicted state reproduce
     for (double t : times) {
       RunState state = predicted_state(s, legs, t);
       const std::size_t first = legs.size() - state.open.size();
-      state.open_profiles.assign(profiles.begin() + static_cast<std::ptrdiff_t>(first),
-                                 profiles.end());
+      for (std::size_t i = first; i < profiles.size(); ++i)
+        state.open_profiles.push_back(&profiles[i]);
       // `profile` is not used for the open legs: pass one that differs.
-      const Schedule rest = sched1_from(testing::random_convex_profile(draw), state);
+      const PathProfile other = testing::random_convex_profile(draw);
+      const Schedule rest = sched1_from(other, state);
       INFO("instance " << n << ", t = " << t << ", " << state.open.size() << " open legs");
+      // The completion alone is the schedule's, to the bit.
+      CHECK(sched1_completion(other, state) == rest.predicted_completion);
       if (!rest.legs.empty()) {
-        std::vector<PathProfile> own = state.open_profiles;
+        std::vector<PathProfile> own(profiles.begin() + static_cast<std::ptrdiff_t>(first),
+                                     profiles.end());
         if (state.open[0] > 0 && state.work_done > 0)
           own[0] = own[0].after(state.work_done / state.open[0]);
         const auto problem = check_feasible(rest, std::span<const PathProfile>(own));
@@ -188,6 +193,7 @@ TEST_CASE("in a Pr-III prefix, re-solving with its window reproduces the prefix'
     start.window = window;
     const Schedule s = sched1_from(profile, start);
     INFO("instance " << n << ", window " << window);
+    CHECK(sched1_completion(profile, start) == s.predicted_completion);
     const double scale = std::max(1.0, value);
     CHECK(std::abs(s.predicted_completion - value) <= 1e-9 * scale);
     CHECK(std::abs(s.tour_improvement - window) <= 1e-12 * scale);
@@ -211,6 +217,7 @@ TEST_CASE("in a Pr-III prefix, re-solving with its window reproduces the prefix'
       state.window = window;
       const Schedule rest = sched1_from(profile, state);
       INFO("t = " << t);
+      CHECK(sched1_completion(profile, state) == rest.predicted_completion);
       const auto problem = rest_problem(rest, profile, state);
       INFO(problem.value_or(""));
       CHECK_FALSE(problem.has_value());
@@ -224,6 +231,31 @@ TEST_CASE("in a Pr-III prefix, re-solving with its window reproduces the prefix'
   }
 }
 
+TEST_CASE(
+    "a rest solved once predicts, at any time and travel, what sched1_from does, to the bit") {
+  Draw draw(0x2e57c0);
+  for (int n = 0; n < instances(200); ++n) {
+    const PathProfile profile = testing::random_convex_profile(draw);
+    RunState state;
+    state.open = testing::random_legs(draw, 12);
+    if (n % 3 == 0) state.open.clear();  // nothing open: the robot's travel alone
+    if (n % 4 == 1) state.window = draw.uniform(0, 100);
+    std::vector<PathProfile> own;
+    for (std::size_t i = 0; i < state.open.size() && n % 2 == 0; ++i)
+      own.push_back(i % 3 == 0 ? testing::random_paper_profile(draw)
+                               : testing::random_convex_profile(draw));
+    for (const PathProfile& p : own) state.open_profiles.push_back(&p);
+    const RestCompletion rest(profile, state);
+    for (int r = 0; r < 4; ++r) {
+      RunState at = state;
+      at.now = draw.uniform(0, 500);
+      at.robot_busy = r == 0 ? 0.0 : draw.uniform(0, 200);
+      INFO("instance " << n << ", now " << at.now << ", robot busy " << at.robot_busy);
+      CHECK(rest.at(at.now, at.robot_busy) == sched1_from(profile, at).predicted_completion);
+    }
+  }
+}
+
 TEST_CASE("a run state with nothing open predicts the robot's remaining travel") {
   const PathProfile profile = PathProfile::paper(1, 3, 0.5, 1);
   RunState state;
@@ -232,14 +264,18 @@ TEST_CASE("a run state with nothing open predicts the robot's remaining travel")
   const Schedule rest = sched1_from(profile, state);
   CHECK(rest.legs.empty());
   CHECK(rest.predicted_completion == 17.5);
+  CHECK(sched1_completion(profile, state) == 17.5);
   state.open = {4};
   state.work_done = 3;  // beyond the leg's useful 2 s
   CHECK_THROWS_AS(sched1_from(profile, state), std::invalid_argument);
+  CHECK_THROWS_AS(sched1_completion(profile, state), std::invalid_argument);
   state.work_done = -1;
   CHECK_THROWS_AS(sched1_from(profile, state), std::invalid_argument);
+  CHECK_THROWS_AS(sched1_completion(profile, state), std::invalid_argument);
   state.work_done = 1;
   state.now = 0.5;  // more work than time
   CHECK_THROWS_AS(sched1_from(profile, state), std::invalid_argument);
+  CHECK_THROWS_AS(sched1_completion(profile, state), std::invalid_argument);
 }
 
 }  // namespace courier::scheduling

@@ -68,7 +68,16 @@ const std::optional<PathProfile>& ClosedLoopModel::measured_incomplete(double d,
                                                                        double work) const {
   const std::lock_guard<std::mutex> lock(memo_->mutex);
   auto [at, added] = memo_->incomplete.try_emplace({d, work});
-  if (added) at->second = incomplete_profile(*in_.spread, in_.profile, in_.expansion_cost, d, work);
+  if (!added) return at->second;
+  const LegSpread& spread = *in_.spread;
+  const double cost = in_.expansion_cost;
+  if (!(d > 0) || !(cost > 0)) return at->second;  // incomplete_profile's answer: none
+  // The legs still incomplete are the same for every work that leaves as many.
+  const std::size_t c = spread.class_of(d);
+  const double e0 = work / cost / d;
+  auto [legs, new_legs] = memo_->incomplete_legs.try_emplace({c, incomplete_count(spread, c, e0)});
+  if (new_legs) legs->second = incomplete_legs(spread, c, e0);
+  at->second = incomplete_profile(spread, in_.profile, cost, d, work, legs->second);
   return at->second;
 }
 

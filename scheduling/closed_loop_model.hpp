@@ -28,6 +28,7 @@
 #include <utility>
 #include <vector>
 
+#include "scheduling/incomplete_profile.hpp"
 #include "scheduling/leg_spread.hpp"
 #include "scheduling/path_profile.hpp"
 #include "scheduling/run_state.hpp"
@@ -103,12 +104,14 @@ class ClosedLoopModel {
   // [spread class]: its legs' complete costs, sorted; empty unless expected_use.
   std::vector<std::vector<double>> sorted_needs_;
   // What decisions asked for so far: the outlooks by d (null: none), the
-  // measured legs' incomplete profiles by (d, work) (none: too few legs).
-  // Map nodes are stable, so the references handed out stay valid.
+  // measured legs' incomplete profiles by (d, work) (none: too few legs),
+  // and the legs they average by (class, how many are left). Map nodes are
+  // stable, so the references handed out stay valid.
   struct Memo {
     std::mutex mutex;
     std::map<double, std::unique_ptr<const SearchOutlook>> outlooks;
     std::map<std::pair<double, double>, std::optional<PathProfile>> incomplete;
+    std::map<std::pair<std::size_t, std::size_t>, IncompleteLegs> incomplete_legs;
   };
   std::shared_ptr<Memo> memo_ = std::make_shared<Memo>();
 };

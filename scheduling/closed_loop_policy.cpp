@@ -162,7 +162,7 @@ ClosedLoopPolicy::ClosedLoopPolicy(std::shared_ptr<const ClosedLoopModel> own, M
                                    std::shared_ptr<const ClosedLoopModel> given_order)
     : own_(std::move(own)), given_order_(std::move(given_order)), rule_(rule) {}
 
-ClosedLoopDecision ClosedLoopPolicy::decide(const ClosedLoopPoint& point) const {
+ClosedLoopDecision ClosedLoopPolicy::decide(const ClosedLoopPoint& point, bool first_only) const {
   const ClosedLoopModel& m = model(point.given_order);
   const RunState state = run_state(m, point);
   ClosedLoopDecision decision = decision_from(sched1_from(m.profile(), state), point);
@@ -174,7 +174,8 @@ ClosedLoopDecision ClosedLoopPolicy::decide(const ClosedLoopPoint& point) const 
   // Each leg not begun yet under the allotment for the use set aside; the
   // search under way keeps its allotment unless Sched-1 decides it and it has
   // not begun.
-  for (std::size_t i = 0; i < decision.allotments.size(); ++i) {
+  const std::size_t mapped = first_only ? 1 : decision.allotments.size();
+  for (std::size_t i = 0; i < std::min(mapped, decision.allotments.size()); ++i) {
     if (i == 0 && (monitored || point.work_done != 0)) continue;
     decision.allotments[i] = m.allotment_for_use(point.open[i], decision.allotments[i]);
   }

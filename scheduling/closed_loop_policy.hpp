@@ -78,7 +78,10 @@ class ClosedLoopPolicy {
     return given_order && given_order_ ? *given_order_ : *own_;
   }
   const MonitorRule& rule() const { return rule_; }
-  ClosedLoopDecision decide(const ClosedLoopPoint& point) const;
+  // `first_only`: only the first open leg's allotment is final (a replay
+  // starts only that slice before the next decision); the others are left
+  // Sched-1's, without the inverse of expected use.
+  ClosedLoopDecision decide(const ClosedLoopPoint& point, bool first_only = false) const;
 
  private:
   std::shared_ptr<const ClosedLoopModel> own_, given_order_;

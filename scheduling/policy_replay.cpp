@@ -69,11 +69,13 @@ class Replay {
   // (planning on, or paying the monitoring first).
   bool decide(double overhead) {
     if (open_ >= legs_.size()) return false;
-    const ClosedLoopDecision d = policy_.decide(point(overhead));
+    // Only the first open leg's allotment is used before the next decision:
+    // each slice starts (start_slice) right after one.
+    const ClosedLoopDecision d = policy_.decide(point(overhead), true);
     ++run_.decisions;
-    for (std::size_t n = 0; n < d.allotments.size() && open_ + n < legs_.size(); ++n)
-      allot_[open_ + n] = d.allotments[n];
-    if (!slicing_ || d.allotments.empty()) return false;
+    if (d.allotments.empty()) return false;
+    allot_[open_] = d.allotments.front();
+    if (!slicing_) return false;
     return resize(d.allotments.front(), overhead);
   }
 

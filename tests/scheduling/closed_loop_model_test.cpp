@@ -138,6 +138,26 @@ TEST_CASE("the model's outlook is the measured legs' search outlook") {
   }
 }
 
+TEST_CASE("the model's incomplete profiles, kept by how many legs are left, are measured anew") {
+  const ClosedLoopModel model(inputs(false));
+  const std::shared_ptr<const LegSpread> measured = two_class_spread();
+  const LegSpread& spread = *measured;
+  // Works that leave the same legs (e0 = 0.5 and 0.7 per cell: all of a
+  // class) but differ in the travel at e0, asked in turn, then again.
+  for (int pass = 0; pass < 2; ++pass)
+    for (const double d : {10.0, 30.0})
+      for (const double e0 : {0.5, 0.7, 1.5, 2.5, 1.0, 0.0}) {
+        const double work = e0 * kCost * d;
+        INFO("d " << d << ", e0 " << e0);
+        const std::optional<PathProfile> want =
+            incomplete_profile(spread, pooled(), kCost, d, work);
+        if (want)
+          check_same(model.incomplete(d, work), *want);
+        else  // too few legs left: the class's profile shifted by the work
+          check_same(model.incomplete(d, work), (d > 20 ? long_class() : pooled()).after(work / d));
+      }
+}
+
 TEST_CASE("the model's state: a profile per open leg, the work clamped, the search's own profile") {
   const ClosedLoopModel model(inputs(true));
   // 3 planned cells at 2 cells/s and 4 cells unplanned at 2 s a cell.

@@ -157,7 +157,7 @@ TEST_CASE("change detectors: today's coverage counts and biases on seeds 5001-50
   const auto by = held_out(40, "plan-first,greedy,pr1,pr1-cl,pr2,pr3");
   const std::map<std::string, std::pair<int, double>> pinned{
       {"plan-first", {34, -0.041448368631017876}}, {"greedy", {34, -0.041448368631017876}},
-      {"pr1", {37, -0.01448932788510179}},         {"pr1-cl", {34, -0.06272610207770263}},
+      {"pr1", {37, -0.01448932788510179}},         {"pr1-cl", {32, -0.074147067860399818}},
       {"pr2", {35, -0.01674108731599109}},         {"pr3", {35, -0.01673880026583822}}};
   for (const auto& [s, pin] : pinned) {
     CAPTURE(s);

@@ -122,6 +122,42 @@ TEST_CASE("a forecast whose legs cannot vary is its one replay, and the same byt
   CHECK(again->end == f->end);
 }
 
+TEST_CASE("a leg is forecast from the measured legs of its length, not its class's mean leg") {
+  // One class mixing 60 short legs that detour (twice the pooled travel at
+  // every budget) with 60 long straight ones; planning is free. A leg of 30
+  // cells is one of the long ones: its forecast is the forecast made from the
+  // long legs alone, whose travel cannot vary (30 cells x 1 s x 1.0), not one
+  // in which half the draws detour like a leg of 2 cells.
+  sch::LegSpread mixed, long_only;
+  mixed.budgets = long_only.budgets = {0, 5, 10, 20};
+  mixed.legs.resize(1);
+  long_only.legs.resize(1);
+  for (int n = 0; n < 60; ++n) {
+    mixed.legs[0].push_back({.complete = 0, .travel = {2, 2, 2, 2}, .distance = 2});
+    const sch::LegSpread::Leg straight{
+        .complete = 0, .travel = {1.5, 1.2, 1.1, 1.0}, .distance = 30};
+    mixed.legs[0].push_back(straight);
+    long_only.legs[0].push_back(straight);
+  }
+  const sch::Schedule schedule = sch::sched1(kProfile, std::vector<double>{30});
+  const auto policy = sched1_policy();
+  const std::optional<ClosedLoopForecast> f =
+      closed_loop_forecast(*policy, schedule, mixed, kProfile, kCost);
+  const std::optional<ClosedLoopForecast> reference =
+      closed_loop_forecast(*policy, schedule, long_only, kProfile, kCost);
+  REQUIRE(f);
+  REQUIRE(reference);
+  CHECK(reference->completion == doctest::Approx(30));
+  CHECK(f->completion == reference->completion);
+  CHECK(f->interval == reference->interval);
+  // A leg of 2 cells is one of the short ones: 2 cells x 1 s x 2.
+  const std::optional<ClosedLoopForecast> short_leg = closed_loop_forecast(
+      *policy, sch::sched1(kProfile, std::vector<double>{2}), mixed, kProfile, kCost);
+  REQUIRE(short_leg);
+  CHECK(short_leg->completion == doctest::Approx(4));
+  CHECK(short_leg->interval[1] == doctest::Approx(4));
+}
+
 TEST_CASE("no forecast without measured legs or legs") {
   const auto policy = sched1_policy();
   const sch::Schedule schedule = sch::sched1(kProfile, std::vector<double>{10});

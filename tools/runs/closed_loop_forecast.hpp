@@ -4,9 +4,10 @@
 //
 // A closed loop leaves its up-front schedule at its first decision, so the
 // schedule's own completion is not what it will do. Each of
-// kForecastDraws draws gives every leg a measured leg of its class
-// (scheduling/leg_spread.hpp), with the planning it needs and its travel at
-// every budget, and replays the policy on them (scheduling/policy_replay.hpp,
+// kForecastDraws draws gives every leg of the given tour one of the measured
+// legs nearest its d (scheduling/leg_spread.hpp; within a class, d varies a
+// leg's travel and planning per cell), with the planning it needs and its
+// travel at every budget, and replays the policy on them (scheduling/policy_replay.hpp,
 // the same policy object the execution asks). The legs of Pr-II's expected
 // improved tour (pr2-cl, and pr3-cl with no prefix) are drawn as the
 // open-loop interval draws them (prediction_interval.hpp): measured legs of

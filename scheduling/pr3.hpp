@@ -28,6 +28,7 @@
 #include <cstdint>
 #include <span>
 
+#include "scheduling/length_profiles.hpp"
 #include "scheduling/path_profile.hpp"
 #include "scheduling/schedule.hpp"
 #include "scheduling/tour_profile.hpp"
@@ -45,6 +46,14 @@ Schedule pr3(const PathProfile& profile, const PathProfile& given_order,
              std::span<const double> legs, const TourProfile& tour);
 // Both orders planned with one profile.
 Schedule pr3(const PathProfile& profile, std::span<const double> legs, const TourProfile& tour);
+// Each order with a profile per class of leg length (pr3-cl's, in the
+// planning each class is expected to use: sched2.hpp says why). Prefix
+// legs follow their classes' profiles; the suffix's equal legs the class
+// of their length G(m) / (k - i), so value(i, m) is convex in m on the
+// exchanges where that class holds, and each class's least minimiser is
+// held in them. One class each: pr3 above, exactly.
+Schedule pr3(const LengthProfiles& profiles, const LengthProfiles& given_order,
+             std::span<const double> legs, const TourProfile& tour);
 
 namespace detail {
 // The decision and its model value (tests check it against an independent
@@ -55,6 +64,8 @@ struct Pr3Choice {
   double value = 0;
 };
 Pr3Choice pr3_choice(const PathProfile& profile, const PathProfile& given_order,
+                     std::span<const double> legs, const TourProfile& tour);
+Pr3Choice pr3_choice(const LengthProfiles& profiles, const LengthProfiles& given_order,
                      std::span<const double> legs, const TourProfile& tour);
 }  // namespace detail
 

@@ -16,6 +16,7 @@
 
 #include <span>
 
+#include "scheduling/length_profiles.hpp"
 #include "scheduling/path_profile.hpp"
 #include "scheduling/schedule.hpp"
 #include "scheduling/tour_profile.hpp"
@@ -34,5 +35,17 @@ double best_improvement_time(const TourProfile& tour, double alpha, double d_s, 
 // tour (LegPlan::expected), and tour_improvement = delta'. Throws
 // std::invalid_argument for bad legs or when lambda(k + 1) is not calibrated.
 Schedule sched2(const PathProfile& profile, std::span<const double> legs, const TourProfile& tour);
+
+// The same with a profile per class of leg length (pr2-cl's: each class's
+// profile in the planning its legs are expected to use, expected_use.hpp,
+// so that what the schedule sets aside is what the closed loop will use).
+// The given legs follow their classes' profiles; the expected improved
+// tour's k equal legs of L(t) = g(t)/k follow L(t)'s class's, so on the
+// improvement times whose L(t) lies in class c, h(t) = t + alpha_c g(t) is
+// convex and least at t* of alpha_c held in those times: the best of these
+// over the classes is the optimum. One class (no bounds): sched2 above,
+// exactly.
+Schedule sched2(const LengthProfiles& profiles, std::span<const double> legs,
+                const TourProfile& tour);
 
 }  // namespace courier::scheduling

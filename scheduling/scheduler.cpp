@@ -43,6 +43,15 @@ Schedule make_pr3_given_order(const PathProfile& p, const PathProfile& given,
   return pr3(p, given, legs, *tour);
 }
 
+Schedule make_pr2_by_length(const LengthProfiles& p, const LengthProfiles&,
+                            std::span<const double> legs, const Tour& tour) {
+  return sched2(p, legs, *tour);
+}
+Schedule make_pr3_by_length(const LengthProfiles& p, const LengthProfiles& given,
+                            std::span<const double> legs, const Tour& tour) {
+  return pr3(p, given, legs, *tour);
+}
+
 constexpr auto kGiven = ProfileVariant::given_order;
 constexpr auto kImproved = ProfileVariant::improved_order;
 
@@ -105,7 +114,8 @@ const std::vector<SchedulerTraits>& builtin() {
        .departs_at_later_of_two = false,
        .profile = kImproved,
        .make = make_pr2,
-       .closed_loop_of = SchedulerId::pr2},
+       .closed_loop_of = SchedulerId::pr2,
+       .make_by_length = make_pr2_by_length},
       {.id = SchedulerId::pr3_cl,
        .name = "pr3-cl",
        .help = "pr3 closed loop: the prefix as pr3, then Sched-1 solved again at every decision "
@@ -115,7 +125,8 @@ const std::vector<SchedulerTraits>& builtin() {
        .profile = kImproved,
        .make = make_pr3,
        .make_with_given_order = make_pr3_given_order,
-       .closed_loop_of = SchedulerId::pr3},
+       .closed_loop_of = SchedulerId::pr3,
+       .make_by_length = make_pr3_by_length},
       {.id = SchedulerId::pr1_dp,
        .name = "pr1-dp",
        .help = "pr1-cl with a dynamic-programming monitor: plan on while the search's outlook pays",
@@ -256,6 +267,28 @@ Schedule make_schedule(const SchedulerTraits& scheduler, const PathProfile& prof
                           ? t->make_with_given_order(profile, *given_order, legs, tour)
                           : t->make(profile, legs, tour);
   schedule.scheduler = t->id;  // the row's, whatever the implementation says
+  return schedule;
+}
+
+Schedule make_schedule(const SchedulerTraits& scheduler, const LengthProfiles& profiles,
+                       const LengthProfiles& given_order, std::span<const double> legs,
+                       const std::optional<TourProfile>& tour) {
+  if (!scheduler.make_by_length)
+    throw SchedulingError(
+        SchedulingError::Code::bad_argument,
+        "scheduler " + std::string(scheduler.name) + " takes no profiles by leg length");
+  if (scheduler.needs_tour_profile && !tour)
+    throw SchedulingError(
+        SchedulingError::Code::needs_tour_profile,
+        "scheduler " + std::string(scheduler.name) + " needs a tour profile (tour_profile)");
+  const bool valid = !profiles.profiles.empty() && !given_order.profiles.empty() &&
+                     profiles.classes() == profiles.bounds.size() + 1 &&
+                     given_order.classes() == given_order.bounds.size() + 1;
+  if (!valid)
+    throw SchedulingError(SchedulingError::Code::bad_argument,
+                          "make_schedule: one profile per class of leg length");
+  Schedule schedule = scheduler.make_by_length(profiles, given_order, legs, tour);
+  schedule.scheduler = scheduler.id;
   return schedule;
 }
 

@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "scheduling/length_profiles.hpp"
 #include "scheduling/path_profile.hpp"
 #include "scheduling/schedule.hpp"
 #include "scheduling/scheduler_id.hpp"
@@ -55,6 +56,13 @@ using GivenOrderScheduleFunction =
 // The same given a profile per leg (conditioned on the leg's length).
 using PerLegScheduleFunction = std::function<Schedule(std::span<const PathProfile> leg_profiles,
                                                       std::span<const double> legs)>;
+
+// The same given a profile per class of leg length for each order
+// (length_profiles.hpp): `profiles` for the row's own order, `given_order`
+// for legs it keeps in the given order.
+using LengthScheduleFunction =
+    std::function<Schedule(const LengthProfiles& profiles, const LengthProfiles& given_order,
+                           std::span<const double> legs, const std::optional<TourProfile>& tour)>;
 
 struct SchedulerTraits {
   SchedulerId id;
@@ -96,6 +104,11 @@ struct SchedulerTraits {
   // them (Sched-1 stays exact with heterogeneous profiles); rows without it
   // plan every leg with `profile`.
   PerLegScheduleFunction make_per_leg = nullptr;
+  // Plans with a profile per class of leg length, when make_schedule is
+  // given them: pr2-cl and pr3-cl, whose expected improved tour's legs are
+  // priced by the planning their class is expected to use, as the loop
+  // prices them (tools/runs/planning.hpp).
+  LengthScheduleFunction make_by_length = nullptr;
 };
 
 // Every scheduler: the built-in rows in the order above, then the registered
@@ -132,5 +145,11 @@ Schedule make_schedule(const SchedulerTraits& scheduler, const PathProfile& prof
                        std::span<const double> legs, const std::optional<TourProfile>& tour,
                        const PathProfile* given_order = nullptr,
                        std::span<const PathProfile> leg_profiles = {});
+
+// The same with a profile per class of leg length for each order, for a
+// row that has make_by_length (std::invalid_argument otherwise).
+Schedule make_schedule(const SchedulerTraits& scheduler, const LengthProfiles& profiles,
+                       const LengthProfiles& given_order, std::span<const double> legs,
+                       const std::optional<TourProfile>& tour);
 
 }  // namespace courier::scheduling

@@ -235,6 +235,55 @@ TEST_CASE("Pr-III's choice is the least of its model, every prefix and exchange 
   }
 }
 
+TEST_CASE("Pr-III by class of leg length is the least of its model, each class's alpha") {
+  // The suffix's equal legs follow the profile of their length's class, so
+  // value(i, m) jumps where G(m) / (k - i) crosses a bound: every m is
+  // scanned until m t0 alone passes the best (value >= m t0).
+  Draw draw(0x45);
+  int classes_differ = 0;
+  for (int n = 0; n < instances(120); ++n) {
+    const Instance in = random_instance(draw, 6, true);
+    const std::size_t k = in.legs.size();
+    double d_s = 0;
+    for (double d : in.legs) d_s += d;
+    LengthProfiles improved{{}, {in.improved}};
+    const int extra = static_cast<int>(draw.uniform() * 3);
+    for (int c = 0; c < extra; ++c) {
+      improved.bounds.push_back(d_s / static_cast<double>(k) * draw.uniform(0.2, 1.0));
+      improved.profiles.push_back(random_profile(draw));
+    }
+    std::sort(improved.bounds.begin(), improved.bounds.end());
+    const LengthProfiles given{{}, {in.given}};
+    INFO("instance " << n << " legs " << k << " classes " << improved.classes());
+    const double t0 = in.tour.exchange_time();
+    double want = lp_prefix(in.given, in.legs, 0);  // i = k: Pr-I of the given tour
+    for (std::size_t i = 0; i < k; ++i) {
+      const Model model(in, i);
+      if (!model.option) continue;
+      const std::size_t rest = k - i;
+      const std::vector<double> prefix = model.prefix();
+      for (std::uint64_t m = 1; static_cast<double>(m) * t0 <= want; ++m) {
+        const PathProfile& p = improved.of(model.length(m) / static_cast<double>(rest));
+        const double alpha =
+            lp_prefix(p, std::vector<double>(rest, 1.0), 0) / static_cast<double>(rest);
+        want = std::min(want, lp_prefix(in.given, prefix, static_cast<double>(m) * t0) +
+                                  alpha * model.length(m));
+      }
+    }
+    const detail::Pr3Choice choice = detail::pr3_choice(improved, given, in.legs, in.tour);
+    CHECK(choice.value == doctest::Approx(want).epsilon(1e-9));
+    const Schedule s = pr3(improved, given, in.legs, in.tour);
+    CHECK(s.predicted_completion <= choice.value * (1 + 1e-12));
+    CHECK(s.prefix == choice.prefix);
+    if (s.prefix < k) {
+      const PathProfile& suffix = improved.of(s.legs.back().distance);
+      REQUIRE_FALSE(check_feasible(s, suffix, in.given).has_value());
+      if (improved.class_of(s.legs.back().distance) > 0) ++classes_differ;
+    }
+  }
+  CHECK(classes_differ > 0);  // the sample plans suffixes on other classes than the first
+}
+
 TEST_CASE(
     "Pr-III is feasible and never worse in expectation than Pr-I or Pr-II (whole exchanges)") {
   Draw draw(0x33);

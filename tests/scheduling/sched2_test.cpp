@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "random_instances.hpp"
+#include "scheduling/expected_use.hpp"
 #include "scheduling/feasibility.hpp"
+#include "scheduling/leg_spread.hpp"
 #include "scheduling/sched1.hpp"
 #include "scheduling/sched2.hpp"
 
@@ -60,7 +62,123 @@ std::pair<double, double> numeric_minimum(const PathProfile& p, const TourProfil
 
 int instances(int n) { return testing::sanitized() ? n / 10 : n; }
 
+// A random partition of leg lengths into 1..3 classes, each its own profile.
+LengthProfiles random_classes(Draw& draw, double typical_leg) {
+  LengthProfiles p;
+  const int classes = 1 + static_cast<int>(draw.uniform() * 3);
+  for (int c = 1; c < classes; ++c)
+    p.bounds.push_back(typical_leg * draw.uniform(0.3, 1.2) * c / (classes - 1));
+  std::sort(p.bounds.begin(), p.bounds.end());
+  for (int c = 0; c < classes; ++c) p.profiles.push_back(random_profile(draw));
+  return p;
+}
+
+// h(t) by Sched-1 itself on k equal legs of g(t)/k, with their class's profile.
+double expected_completion(const LengthProfiles& p, const TourProfile& tour, double d_s,
+                           std::size_t k, double t) {
+  const double leg = tour.expected_length(d_s, k + 1, t) / static_cast<double>(k);
+  return expected_completion(p.of(leg), tour, d_s, k, t);
+}
+
+void check_same(const Schedule& a, const Schedule& b) {
+  CHECK(a.predicted_completion == b.predicted_completion);
+  CHECK(a.tour_improvement == b.tour_improvement);
+  REQUIRE(a.legs.size() == b.legs.size());
+  for (std::size_t i = 0; i < a.legs.size(); ++i) {
+    CHECK(a.legs[i].distance == b.legs[i].distance);
+    CHECK(a.legs[i].deliberation == b.legs[i].deliberation);
+    CHECK(a.legs[i].begin == b.legs[i].begin);
+    CHECK(a.legs[i].end == b.legs[i].end);
+    CHECK(a.legs[i].expected == b.legs[i].expected);
+  }
+}
+
 }  // namespace
+
+TEST_CASE("Sched-2 with one class of leg length is Sched-2, exactly") {
+  Draw draw(23);
+  for (int n = 0; n < instances(300); ++n) {
+    const PathProfile p = random_profile(draw);
+    const std::vector<double> legs = testing::random_legs(draw, 12);
+    double d_s = 0;
+    for (double d : legs) d_s += d;
+    const TourProfile tour = random_tour(draw, d_s);
+    check_same(sched2(LengthProfiles{{}, {p}}, legs, tour), sched2(p, legs, tour));
+  }
+}
+
+TEST_CASE("Sched-2 by class of leg length is the least of h over t, each leg on its class") {
+  Draw draw(29);
+  int improved = 0;
+  for (int n = 0; n < instances(150); ++n) {
+    const std::vector<double> legs = testing::random_legs(draw, 10);
+    const std::size_t k = legs.size();
+    double d_s = 0;
+    for (double d : legs) d_s += d;
+    const TourProfile tour = random_tour(draw, d_s);
+    const LengthProfiles p = random_classes(draw, d_s / static_cast<double>(k));
+    const Schedule s = sched2(p, legs, tour);
+    // Independent: h on a fine grid of t (h jumps where g(t)/k crosses a
+    // bound, so no local search); as Sched-2 decides, the given tour (each
+    // leg on its own class) where h is least at t = 0 or no better.
+    std::vector<PathProfile> own;
+    for (const double d : legs) own.push_back(p.of(d));
+    const double given = sched1(own, legs).predicted_completion;
+    const double horizon = 30 * tour.exchange_time() / tour.lambda_for(k + 1);
+    double best = expected_completion(p, tour, d_s, k, 0), best_t = 0;
+    for (int g = 1; g <= 3000; ++g) {
+      const double v = expected_completion(p, tour, d_s, k, horizon * g / 3000);
+      if (v < best) best = v, best_t = horizon * g / 3000;
+    }
+    best = best_t > 0 ? std::min(best, given) : given;
+    INFO("instance " << n << " k " << k << " classes " << p.classes() << " t " << s.tour_improvement
+                     << " t* " << best_t);
+    CHECK(s.predicted_completion <= best * (1 + 1e-9) + 1e-9);
+    if (s.tour_improvement > 0) {
+      ++improved;
+      // Its value is h at its own t, its legs on their class's profile.
+      CHECK(s.predicted_completion ==
+            doctest::Approx(expected_completion(p, tour, d_s, k, s.tour_improvement)));
+      REQUIRE_FALSE(check_feasible(s, p.of(s.legs[0].distance)).has_value());
+    }
+  }
+  CHECK(improved > 0);
+}
+
+TEST_CASE("priced by expected use, Sched-2 sets aside only what legs that complete early use") {
+  // Every measured leg completes at 2 expansions per cell, at 0.3 s an
+  // expansion: 0.6 s per cell, where the profile's allotment is up to 3 s.
+  const double cost = 0.3, need = 2 * cost;
+  LegSpread spread;
+  spread.budgets = {1, 2, 4};
+  spread.legs = {std::vector<LegSpread::Leg>(10, {.complete = 2, .travel = {1, 1, 1}})};
+  const PathProfile p = PathProfile::piecewise({{0, 2.4}, {1, 1.6}, {3, 1.2}});
+  const std::vector<double> legs{40, 35, 50, 45, 38, 42};
+  const TourProfile tour(120.0, 0.29, 0.2);
+  const PathProfile by_use = expected_use_profile(spread, p, cost, 40);
+  // The whole profile in use: planning until complete uses 0.6 s per cell.
+  CHECK(by_use.breakpoints().back().x == doctest::Approx(need));
+  const Schedule allotted = sched2(p, legs, tour);
+  const Schedule used = sched2(LengthProfiles{{}, {by_use}}, legs, tour);
+  REQUIRE(allotted.tour_improvement > 0);
+  REQUIRE(used.tour_improvement > 0);
+  double set_aside = 0, allotted_total = 0;
+  for (const LegPlan& leg : used.legs) {
+    CHECK(leg.expected);
+    CHECK(leg.deliberation <= need * leg.distance * (1 + 1e-12));  // never more than is used
+    CHECK(leg.deliberation > 0);
+    set_aside += leg.deliberation;
+  }
+  bool beyond = false;  // the allotment sets aside more than a complete plan uses
+  for (const LegPlan& leg : allotted.legs) {
+    beyond = beyond || leg.deliberation > need * leg.distance * 1.01;
+    allotted_total += leg.deliberation;
+  }
+  CHECK(beyond);
+  CHECK(set_aside < allotted_total);
+  // Planning is cheaper priced by use: the trade-off improves the tour less.
+  CHECK(used.tour_improvement < allotted.tour_improvement);
+}
 
 TEST_CASE("Pr-I of k equal legs is linear in their length: alpha k L") {
   Draw draw(0x11);

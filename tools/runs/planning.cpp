@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "planners/spanning_tree.hpp"
+#include "scheduling/expected_use.hpp"
 #include "scheduling/sched1.hpp"
 #include "scheduling/scheduler.hpp"
 #include "sim/closed_loop.hpp"
@@ -32,12 +33,14 @@ const ProfileFile* measured_file(const Scenario& s) {
   return &default_profile_file();
 }
 
-// Closed loop in the given order: it gets back what a complete plan leaves of
-// its allotment, so it plans each leg on its expected-use profile
-// (leg_spread.hpp). pr2-cl and pr3-cl drive the improved tour, whose legs the
-// spread (measured in the random order) does not describe.
+// A closed loop gets back what a complete plan leaves of its allotment, so
+// its up-front schedule sets aside the planning each leg is expected to use
+// (expected_use.hpp): in the given order each leg on its expected-use
+// profile; pr2-cl and pr3-cl, which plan the expected improved tour, with
+// each class of leg length's (make_by_length, expected_use_by_length).
 bool plans_expected_use(const scheduling::SchedulerTraits* t) {
-  return t != nullptr && t->closed_loop() && t->profile == scheduling::ProfileVariant::given_order;
+  return t != nullptr && t->closed_loop() &&
+         (t->profile == scheduling::ProfileVariant::given_order || t->make_by_length);
 }
 
 }  // namespace
@@ -272,6 +275,52 @@ void check_finite(const Scenario& s, const scheduling::Schedule& schedule) {
 
 }  // namespace
 
+namespace {
+
+// The profiles by class of leg length a closed loop prices the legs it has
+// not begun with (closed_loop_policy): every class of the order's profile
+// classes and of the measured legs' classes of d (those of the given order,
+// which every decision reads) has its profile in the planning legs of that
+// class are expected to use, as ClosedLoopModel::open_profile. Nothing
+// without measured legs or an expansion cost (the loop then prices by
+// allotment too).
+std::optional<scheduling::LengthProfiles> expected_use_by_length(
+    const ResolvedScenario& r, scheduling::ProfileVariant variant) {
+  const LegSpread* spread = r.model(scheduling::ProfileVariant::given_order).spread;
+  const double cost = r.scenario().expansion_cost;
+  if (spread == nullptr || spread->empty() || !(cost > 0)) return std::nullopt;
+  const LegOrderModel& model = r.model(variant);
+  scheduling::LengthProfiles by_length{spread->class_bounds, {}};
+  if (model.classes)
+    by_length.bounds.insert(by_length.bounds.end(), model.classes->bounds.begin(),
+                            model.classes->bounds.end());
+  std::vector<double>& bounds = by_length.bounds;
+  std::sort(bounds.begin(), bounds.end());
+  bounds.erase(std::unique(bounds.begin(), bounds.end()), bounds.end());
+  for (std::size_t c = 0; c <= bounds.size(); ++c) {
+    // A length in class c (its upper bound; past the last one, twice it).
+    const double d = c < bounds.size() ? bounds[c] : bounds.empty() ? 1.0 : 2 * bounds.back();
+    const scheduling::PathProfile& own = model.classes ? model.classes->of(d) : model.profile;
+    by_length.profiles.push_back(scheduling::expected_use_profile(*spread, own, cost, d));
+  }
+  return by_length;
+}
+
+// The schedule of a closed loop that plans the expected improved tour
+// (make_by_length) priced by expected use; nothing for other rows, or
+// without measured legs.
+std::optional<scheduling::Schedule> expected_use_schedule(const ResolvedScenario& r) {
+  const scheduling::SchedulerTraits& t = r.traits();
+  if (!t.make_by_length || !plans_expected_use(&t)) return std::nullopt;
+  std::optional<scheduling::LengthProfiles> own = expected_use_by_length(r, t.profile);
+  std::optional<scheduling::LengthProfiles> given =
+      expected_use_by_length(r, scheduling::ProfileVariant::given_order);
+  if (!own || !given) return std::nullopt;
+  return scheduling::make_schedule(t, *own, *given, r.legs(), r.tour());
+}
+
+}  // namespace
+
 scheduling::Schedule plan_scenario(const ResolvedScenario& r) {
   const Scenario& s = r.scenario();
   std::vector<scheduling::PathProfile> leg_profiles;
@@ -286,9 +335,12 @@ scheduling::Schedule plan_scenario(const ResolvedScenario& r) {
   }
   scheduling::Schedule schedule;
   try {
-    schedule = scheduling::make_schedule(r.traits(), r.model().profile, r.legs(), r.tour(),
-                                         &r.model(scheduling::ProfileVariant::given_order).profile,
-                                         leg_profiles);
+    if (std::optional<scheduling::Schedule> by_use = expected_use_schedule(r))
+      schedule = std::move(*by_use);
+    else
+      schedule = scheduling::make_schedule(
+          r.traits(), r.model().profile, r.legs(), r.tour(),
+          &r.model(scheduling::ProfileVariant::given_order).profile, leg_profiles);
   } catch (const scheduling::SchedulingError& e) {
     throw input_error(s.file, e);
   } catch (const std::invalid_argument& e) {

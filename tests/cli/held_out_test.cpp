@@ -133,11 +133,15 @@ TEST_CASE(
   // wholly above zero; measured -10.1 +- 5.8 s: better here).
   const Paired dp = paired(by.at("pr1-dp"), by.at("pr1-cl"));
   CHECK(dp.mean - dp.half_width <= 0);
-  // pr3 simulates as pr2 (the prefix does not pay on standard worlds), open
-  // and closed loop, and greedy as plan-first (both plan every path whole
-  // while the robot waits; to the last bits of the sums).
-  for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{
-           {"pr3", "pr2"}, {"pr3-cl", "pr2-cl"}, {"greedy", "plan-first"}}) {
+  // pr3 simulates as pr2 (the prefix does not pay on standard worlds), and
+  // greedy as plan-first (both plan every path whole while the robot waits;
+  // to the last bits of the sums). Closed loop, priced by expected use per
+  // class of leg length, Pr-III sometimes keeps a short prefix (its
+  // planning is cheaper so priced): pr3-cl is then no worse than pr2-cl.
+  const Paired closed = paired(by.at("pr3-cl"), by.at("pr2-cl"));
+  CHECK(closed.mean - closed.half_width <= 0);
+  for (const auto& [a, b] :
+       std::vector<std::pair<std::string, std::string>>{{"pr3", "pr2"}, {"greedy", "plan-first"}}) {
     CAPTURE(a + " = " + b);
     const double tolerance = a == "greedy" ? 1e-12 : 0.0;
     int differ = 0;

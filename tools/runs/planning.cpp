@@ -43,6 +43,9 @@ bool plans_expected_use(const scheduling::SchedulerTraits* t) {
          (t->profile == scheduling::ProfileVariant::given_order || t->make_by_length);
 }
 
+std::optional<scheduling::LengthProfiles> expected_use_by_length(
+    const ResolvedScenario& r, scheduling::ProfileVariant variant);
+
 }  // namespace
 
 scheduling::PathProfile scenario_profile(const Scenario& s, scheduling::ProfileVariant variant) {
@@ -74,6 +77,24 @@ std::optional<ProfileClasses> scenario_profile_classes(const Scenario& s,
 std::vector<scheduling::PathProfile> scenario_leg_profiles(const ResolvedScenario& r,
                                                            const std::vector<double>& legs) {
   const scheduling::SchedulerTraits& t = r.traits();
+  // pr2-cl, pr3-cl: each leg on its class's expected-use profile of the
+  // row's order; a Pr-III prefix on the given order's. The prefix is what
+  // `legs` shares, from the first, with the scenario's given legs (the
+  // expected improved tour's legs are the tour model's, never a given one).
+  if (t.make_by_length && plans_expected_use(&t)) {
+    const std::optional<scheduling::LengthProfiles> own = expected_use_by_length(r, t.profile);
+    const std::optional<scheduling::LengthProfiles> given =
+        expected_use_by_length(r, scheduling::ProfileVariant::given_order);
+    std::vector<scheduling::PathProfile> profiles;
+    if (!own || !given) return profiles;
+    std::size_t prefix = 0;
+    if (t.make_with_given_order)
+      while (prefix < legs.size() && prefix < r.legs().size() && legs[prefix] == r.legs()[prefix])
+        ++prefix;
+    for (std::size_t i = 0; i < legs.size(); ++i)
+      profiles.push_back((i < prefix ? *given : *own).of(legs[i]));
+    return profiles;
+  }
   if (!t.make_per_leg) return {};
   const LegOrderModel& model = r.model();
   const std::optional<ProfileClasses>& classes = model.classes;
@@ -326,7 +347,8 @@ scheduling::Schedule plan_scenario(const ResolvedScenario& r) {
   std::vector<scheduling::PathProfile> leg_profiles;
   try {
     // The default profiles scale with speed and costs: extreme ones overflow.
-    leg_profiles = scenario_leg_profiles(r, r.legs());
+    // (A row planning by length makes its own: expected_use_schedule.)
+    if (!r.traits().make_by_length) leg_profiles = scenario_leg_profiles(r, r.legs());
   } catch (const std::invalid_argument& e) {
     throw InputError(s.file, 0, 0,
                      std::string("the performance profile for this robot speed and these "

@@ -53,7 +53,9 @@ std::optional<ProfileClasses> scenario_profile_classes(const Scenario& s,
                                                        scheduling::ProfileVariant variant);
 // The profile of each of `legs` for the scenario's scheduler: its class's
 // when the scheduler plans the given legs with a profile each (make_per_leg)
-// and there are classes; empty otherwise (every leg: the model's profile).
+// and there are classes; for pr2-cl and pr3-cl (make_by_length, measured
+// legs) its class's in expected use, a Pr-III prefix's of the given order;
+// empty otherwise (every leg: the model's profile).
 std::vector<scheduling::PathProfile> scenario_leg_profiles(const ResolvedScenario& r,
                                                            const std::vector<double>& legs);
 

@@ -1109,7 +1109,7 @@ $b5 << EOD
 259.05
 233.1
 227.5
-160.7
+163.65
 253.85
 262.48426651735724
 292.2
@@ -1213,6 +1213,208 @@ $b5 << EOD
 217.2
 EOD
 $b6 << EOD
+258.3
+221.2
+217.4
+251.7
+256.2
+239.5
+282.45
+214.7
+189.68964165733482
+206.65
+281.95
+254.1
+153.85
+262.75
+271.85
+357.8406494960808
+264.3
+257.05
+220.55
+237.75
+209.82928331466965
+211.9
+199.55
+228.05
+272.35
+199.35
+272.6
+233.15
+199.25
+270.1
+311.15
+242.3
+226.55
+264.15
+307.5824748040314
+233.15
+236.15
+279.15
+264.15
+289.45
+199.4
+256.6
+276.7
+203.9
+244.55
+236.9
+275
+238.3
+274.45
+220.65
+280.6
+165.2
+290.75
+262.8
+197
+253.85
+243.7
+385.3717245240763
+261.85
+236.35
+198.45
+250.8
+229
+278.6
+284.95
+230.05
+205.7
+206.35
+238.35
+302
+191.55
+250.75
+269.75
+260.4
+273.15
+307.75
+236.25
+205.85
+257.5
+280.1
+235.85
+272.45
+295.2
+282.05
+255.65
+232.6
+255.05
+214.5
+201.75
+280.5
+274.1
+241.02928331466967
+284.65
+261.7
+279.8
+259.05
+233.1
+227.5
+160.7
+253.6
+262.48426651735724
+292.2
+224.85
+234.85
+276.8
+220.85
+233.05
+208.05
+226.6
+279.4
+208.6
+272.8
+238.45
+241.85
+254
+255.05
+288.95
+247.9
+295.2
+214.6
+250.6
+333.75
+219.15
+251.25
+216
+237.5
+276.35
+280.9
+221.1
+286.15
+235.7
+247.2
+365.62709966405384
+226.6
+230.45
+247.4
+244.05
+242.05
+201.35
+285.75
+264.85
+216.6
+233.65
+260.55
+326.2513997760359
+276.55
+318.55
+280.15
+266.2
+220.15
+218.95
+277.15
+172.05
+259.2
+308.15
+215.8
+236.1
+258.3
+205.95
+205.15
+170.6
+239.55
+318.15
+310.85
+247
+261.8
+259.4
+252.7
+235.75
+272.2
+299.4
+226.4
+270.55
+224.1
+251.55
+245
+325.80996640537523
+240.3
+275.45
+301.55
+289.7
+305.75
+239.25
+246.8
+278.75
+279.8
+263.9
+249.1
+244
+276.35
+240
+257.4
+188.45
+160.65
+258.9
+286
+297.05
+285.35
+263.85
+217.2
+EOD
+$b7 << EOD
 506.7
 636.8
 427
@@ -1414,7 +1616,7 @@ $b6 << EOD
 568.25
 423.65
 EOD
-$b7 << EOD
+$b8 << EOD
 687.4569988801761
 717.4595744680837
 493.4613661814111
@@ -1616,7 +1818,7 @@ $b7 << EOD
 679.1077827547576
 508.3095744680848
 EOD
-$b8 << EOD
+$b9 << EOD
 745.3426651735688
 807.2862821948465
 450.07390817469206
@@ -1818,7 +2020,7 @@ $b8 << EOD
 953.0540313549786
 475.9960246360583
 EOD
-$b9 << EOD
+$b10 << EOD
 281.6549832026876
 268.19104143337074
 217.4
@@ -2026,9 +2228,9 @@ set grid y
 set style boxplot outliers pointtype 6
 set style fill empty
 set boxwidth 0.5
-set xrange [0.4:10.6]
+set xrange [0.4:11.6]
 set yrange [0:*]
-set xtics ('none' 1, 'plan-first = greedy' 2, 'pr1' 3, 'pr2 = pr3' 4, 'pr1-cl' 5, 'pr2-cl = pr3-cl' 6, 'pr1-dp' 7, 'pr1-voc' 8, 'pr1:paper' 9, 'pr2:paper' 10) rotate by -30 left
-plot $b0 using (1):1 with boxplot lw 1.2 lc rgb '#1f77b4' notitle, $b1 using (2):1 with boxplot lw 1.2 lc rgb '#d62728' notitle, $b2 using (3):1 with boxplot lw 1.2 lc rgb '#2ca02c' notitle, $b3 using (4):1 with boxplot lw 1.2 lc rgb '#9467bd' notitle, $b4 using (5):1 with boxplot lw 1.2 lc rgb '#ff7f0e' notitle, $b5 using (6):1 with boxplot lw 1.2 lc rgb '#17becf' notitle, $b6 using (7):1 with boxplot lw 1.2 lc rgb '#8c564b' notitle, $b7 using (8):1 with boxplot lw 1.2 lc rgb '#e377c2' notitle, $b8 using (9):1 with boxplot lw 1.2 lc rgb '#1f77b4' notitle, $b9 using (10):1 with boxplot lw 1.2 lc rgb '#d62728' notitle
+set xtics ('none' 1, 'plan-first = greedy' 2, 'pr1' 3, 'pr2 = pr3' 4, 'pr1-cl' 5, 'pr2-cl' 6, 'pr3-cl' 7, 'pr1-dp' 8, 'pr1-voc' 9, 'pr1:paper' 10, 'pr2:paper' 11) rotate by -30 left
+plot $b0 using (1):1 with boxplot lw 1.2 lc rgb '#1f77b4' notitle, $b1 using (2):1 with boxplot lw 1.2 lc rgb '#d62728' notitle, $b2 using (3):1 with boxplot lw 1.2 lc rgb '#2ca02c' notitle, $b3 using (4):1 with boxplot lw 1.2 lc rgb '#9467bd' notitle, $b4 using (5):1 with boxplot lw 1.2 lc rgb '#ff7f0e' notitle, $b5 using (6):1 with boxplot lw 1.2 lc rgb '#17becf' notitle, $b6 using (7):1 with boxplot lw 1.2 lc rgb '#8c564b' notitle, $b7 using (8):1 with boxplot lw 1.2 lc rgb '#e377c2' notitle, $b8 using (9):1 with boxplot lw 1.2 lc rgb '#1f77b4' notitle, $b9 using (10):1 with boxplot lw 1.2 lc rgb '#d62728' notitle, $b10 using (11):1 with boxplot lw 1.2 lc rgb '#2ca02c' notitle
 
 unset output
